@@ -1,0 +1,78 @@
+//! The command line: `glint [render|check|presets] ...`.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+/// glint: a recursive (Whitted-style) ray tracer.
+///
+/// With no command, renders the built-in scene (a mirror ball and a glass ball over a
+/// checkerboard) to glint.png.
+#[derive(Debug, Parser)]
+#[command(name = "glint", version, about, long_about, propagate_version = true)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Render a scene to PNG, OpenEXR or PPM.
+    Render(RenderArgs),
+    /// Validate scene files without rendering; report every error.
+    Check(CheckArgs),
+    /// List the ready materials and the named refractive indices.
+    Presets,
+}
+
+#[derive(Debug, Args, Default)]
+pub struct RenderArgs {
+    /// Scene file (.toml or .json); without one, the built-in scene.
+    pub scene: Option<PathBuf>,
+
+    /// Output image; the format follows the extension (.png, .exr, .ppm).
+    /// [default: the scene's name with .png, in the current directory; glint.png for the
+    /// built-in scene]
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+
+    /// Image width in pixels (overrides the scene's [render] width).
+    #[arg(short = 'W', long, value_name = "PIXELS")]
+    pub width: Option<u32>,
+
+    /// Image height in pixels.
+    #[arg(short = 'H', long, value_name = "PIXELS")]
+    pub height: Option<u32>,
+
+    /// Samples per pixel along each axis: 3 means 3x3 stratified samples.
+    #[arg(short, long, value_name = "N")]
+    pub samples: Option<u32>,
+
+    /// Deepest recursion level (reflected and refracted bounces).
+    #[arg(short = 'd', long, value_name = "N")]
+    pub max_depth: Option<u32>,
+
+    /// Worker threads [default: one per core].
+    #[arg(short, long, value_name = "N")]
+    pub threads: Option<usize>,
+
+    /// Print nothing but errors (no progress bar, no summary).
+    #[arg(short, long)]
+    pub quiet: bool,
+
+    /// Print render statistics to standard output: rays by kind and depth, time, speed.
+    #[arg(long, value_name = "FORMAT", num_args = 0..=1, require_equals = true, default_missing_value = "table")]
+    pub stats: Option<StatsFormat>,
+}
+
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// Scene files to validate.
+    #[arg(required = true)]
+    pub scenes: Vec<PathBuf>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum StatsFormat {
+    Table,
+    Json,
+}

@@ -1,0 +1,46 @@
+//! The `glint` command.
+
+mod builtin;
+mod check_command;
+mod cli;
+mod presets_command;
+mod progress;
+mod render_command;
+mod stats_report;
+
+use clap::Parser;
+use cli::{Cli, Command};
+use std::process::ExitCode;
+
+/// How a command failed, which decides the exit status.
+#[derive(Debug)]
+pub enum Failure {
+    /// The input was wrong (a scene error, a bad option): exit status 2, like a usage error.
+    Input(String),
+    /// Something went wrong doing the work (writing the image): exit status 1.
+    Runtime(String),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        None => render_command::run(&cli::RenderArgs::default()),
+        Some(Command::Render(args)) => render_command::run(&args),
+        Some(Command::Check(args)) => check_command::run(&args),
+        Some(Command::Presets) => {
+            presets_command::run();
+            Ok(())
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Input(message)) => {
+            eprintln!("{message}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Runtime(message)) => {
+            eprintln!("glint: error: {message}");
+            ExitCode::from(1)
+        }
+    }
+}

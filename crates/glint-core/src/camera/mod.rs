@@ -1,0 +1,107 @@
+//! The pinhole camera: where rays start and which way they go for each point of the film.
+
+use crate::math::{Ray, Vec3A};
+
+/// Why a camera cannot be built.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CameraError {
+    #[error("the camera looks at its own position")]
+    LooksAtItself,
+    #[error("the up vector is parallel to the viewing direction")]
+    UpParallelToView,
+    #[error("the field of view must be between 0 and 180 degrees, not {0}")]
+    FieldOfView(f32),
+}
+
+/// A pinhole camera. `fov` is the vertical field of view in degrees.
+///
+/// The view is left-handed, as in POV-Ray and The Ray Tracer Challenge, so their scenes
+/// look the same here: with `up` along +y and the camera looking along +z, +x is to the
+/// right of the image.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    position: Vec3A,
+    forward: Vec3A,
+    right: Vec3A,
+    up: Vec3A,
+    vertical_fov_degrees: f32,
+}
+
+impl Camera {
+    pub fn look_at(position: Vec3A, target: Vec3A, up: Vec3A, vertical_fov_degrees: f32) -> Result<Self, CameraError> {
+        if !(vertical_fov_degrees > 0.0 && vertical_fov_degrees < 180.0) {
+            return Err(CameraError::FieldOfView(vertical_fov_degrees));
+        }
+        let forward = (target - position).try_normalize().ok_or(CameraError::LooksAtItself)?;
+        let right = up.cross(forward).try_normalize().ok_or(CameraError::UpParallelToView)?;
+        Ok(Self { position, forward, right, up: forward.cross(right), vertical_fov_degrees })
+    }
+
+    pub fn position(&self) -> Vec3A {
+        self.position
+    }
+
+    /// The rays of a film `width` x `height` pixels.
+    pub fn film_rays(&self, width: u32, height: u32) -> FilmRays {
+        let half_height = (self.vertical_fov_degrees.to_radians() * 0.5).tan();
+        let half_width = half_height * width as f32 / height as f32;
+        FilmRays {
+            origin: self.position,
+            top_left: self.forward - half_width * self.right + half_height * self.up,
+            step_right: self.right * (2.0 * half_width / width as f32),
+            step_down: -self.up * (2.0 * half_height / height as f32),
+        }
+    }
+}
+
+/// Camera rays for one film size.
+#[derive(Clone, Copy, Debug)]
+pub struct FilmRays {
+    origin: Vec3A,
+    top_left: Vec3A,
+    step_right: Vec3A,
+    step_down: Vec3A,
+}
+
+impl FilmRays {
+    /// The ray through film position `(x, y)`, in pixels from the top-left corner; the
+    /// centre of pixel `(i, j)` is `(i + 0.5, j + 0.5)`.
+    #[inline]
+    pub fn ray(&self, x: f32, y: f32) -> Ray {
+        let direction = self.top_left + x * self.step_right + y * self.step_down;
+        Ray::new(self.origin, direction.normalize())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn the_centre_of_the_film_looks_at_the_target() {
+        let camera = Camera::look_at(Vec3A::ZERO, Vec3A::new(0.0, 0.0, 5.0), Vec3A::Y, 90.0).unwrap();
+        let ray = camera.film_rays(100, 50).ray(50.0, 25.0);
+        assert_relative_eq!(ray.direction.z, 1.0);
+    }
+
+    #[test]
+    fn the_top_edge_is_half_the_vertical_field_of_view_up_and_x_grows_to_the_right() {
+        let camera = Camera::look_at(Vec3A::ZERO, Vec3A::new(0.0, 0.0, -1.0), Vec3A::Y, 90.0).unwrap();
+        let rays = camera.film_rays(200, 100);
+        let top = rays.ray(100.0, 0.0).direction;
+        assert_relative_eq!(top.y, -top.z, epsilon = 1e-6);
+        // Left-handed view: looking down -z with y up, +x is to the left...
+        assert!(rays.ray(200.0, 50.0).direction.x < 0.0);
+        // ...and looking down +z it is to the right.
+        let forward = Camera::look_at(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, 90.0).unwrap().film_rays(200, 100);
+        assert!(forward.ray(200.0, 50.0).direction.x > 0.0);
+    }
+
+    #[test]
+    fn degenerate_cameras_are_rejected() {
+        assert_eq!(Camera::look_at(Vec3A::ONE, Vec3A::ONE, Vec3A::Y, 45.0), Err(CameraError::LooksAtItself));
+        assert_eq!(Camera::look_at(Vec3A::ZERO, Vec3A::Y, Vec3A::Y, 45.0), Err(CameraError::UpParallelToView));
+        assert_eq!(Camera::look_at(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, 180.0), Err(CameraError::FieldOfView(180.0)));
+    }
+}

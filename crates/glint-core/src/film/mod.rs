@@ -1,0 +1,59 @@
+//! The image being made: linear RGB per pixel, and the tiles it is rendered in.
+
+mod tile;
+
+pub use tile::{Tile, tiles};
+
+use crate::math::Color;
+
+/// Linear RGB pixels, row by row from the top-left corner.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Film {
+    width: u32,
+    height: u32,
+    pixels: Vec<Color>,
+}
+
+impl Film {
+    /// A black film.
+    pub fn new(width: u32, height: u32) -> Self {
+        Self { width, height, pixels: vec![Color::BLACK; width as usize * height as usize] }
+    }
+
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    pub fn pixels(&self) -> &[Color] {
+        &self.pixels
+    }
+
+    #[inline]
+    pub fn pixel(&self, x: u32, y: u32) -> Color {
+        self.pixels[self.index(x, y)]
+    }
+
+    #[inline]
+    pub fn set_pixel(&mut self, x: u32, y: u32, color: Color) {
+        let index = self.index(x, y);
+        self.pixels[index] = color;
+    }
+
+    #[inline]
+    fn index(&self, x: u32, y: u32) -> usize {
+        y as usize * self.width as usize + x as usize
+    }
+
+    /// Copies a tile's pixels (row by row within the tile) into place.
+    pub fn write_tile(&mut self, tile: &Tile, pixels: &[Color]) {
+        let width = tile.width() as usize;
+        for (row, y) in (tile.y0..tile.y1).enumerate() {
+            let start = self.index(tile.x0, y);
+            self.pixels[start..start + width].copy_from_slice(&pixels[row * width..(row + 1) * width]);
+        }
+    }
+}

@@ -1,0 +1,159 @@
+//! Shapes in their own object space, and the contract every shape keeps.
+//!
+//! A shape answers three questions about a ray in object space: the nearest hit
+//! ([`Intersect::intersect`]), every hit ([`Intersect::for_each_hit`], for shadow feelers
+//! that multiply the transparency of each surface they cross) and, for the nearest one, the
+//! full surface record ([`Intersect::surface`]). Splitting "where" from "what is there" keeps
+//! the closest-hit search from building records for hits it then discards.
+//!
+//! Adding a shape: a file with a struct implementing [`Intersect`], a variant in [`Shape`],
+//! and one line in the `dispatch!` macro below.
+
+mod axis_box;
+mod plane;
+mod primitive;
+mod sphere;
+mod triangle;
+
+pub use axis_box::AxisBox;
+pub use plane::Plane;
+pub use primitive::{Primitive, SurfaceHit};
+pub use sphere::Sphere;
+pub use triangle::Triangle;
+
+use crate::math::{Bounds3, Ray, Vec2, Vec3A};
+use std::ops::ControlFlow;
+
+/// Where a ray meets a shape, before the surface record is built. `part` and `(u, v)` carry
+/// what the shape needs to finish the record (a box face, barycentric coordinates).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Candidate {
+    pub t: f32,
+    pub part: u32,
+    pub u: f32,
+    pub v: f32,
+}
+
+impl Candidate {
+    #[inline]
+    pub fn at(t: f32) -> Self {
+        Self { t, part: 0, u: 0.0, v: 0.0 }
+    }
+}
+
+/// The surface at a hit, in object space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LocalHit {
+    /// The hit point, and a bound on its absolute error per axis (pbrt-v4, section 6.8).
+    pub point: Vec3A,
+    pub point_error: Vec3A,
+    /// Geometric normal, pointing out of closed shapes; not necessarily unit length.
+    pub normal: Vec3A,
+    /// Normal for shading (interpolated on smooth triangles); on the same side as `normal`.
+    pub shading_normal: Vec3A,
+    /// Surface coordinates for 2D patterns.
+    pub uv: Vec2,
+}
+
+/// The contract of a shape. All arguments and results are in the shape's object space;
+/// `t` is a ray parameter, never a distance, so it survives affine maps unchanged.
+pub trait Intersect {
+    /// The nearest hit with `0 < t < t_max`.
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate>;
+
+    /// Every hit with `0 < t < t_max`, in no particular order, until `visit` breaks.
+    fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate) -> ControlFlow<()>;
+
+    /// The surface record of a candidate this shape returned for `ray`.
+    fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit;
+
+    /// Object-space bounds; [`Bounds3::INFINITE`] for unbounded shapes.
+    fn bounds(&self) -> Bounds3;
+
+    /// Whether the shape encloses a volume, so a ray crossing it enters or leaves a medium.
+    fn is_closed(&self) -> bool;
+
+    /// Whether `point` is strictly inside the enclosed volume (false for open shapes).
+    fn contains(&self, point: Vec3A) -> bool;
+}
+
+/// Every shape glint knows (DESIGN.md principle 2: a closed set is an enum).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    Sphere(Sphere),
+    Plane(Plane),
+    Box(AxisBox),
+    Triangle(Triangle),
+}
+
+/// Forwards a method to the variant: the one match that lists every shape.
+macro_rules! dispatch {
+    ($self:expr, $shape:ident => $call:expr) => {
+        match $self {
+            Shape::Sphere($shape) => $call,
+            Shape::Plane($shape) => $call,
+            Shape::Box($shape) => $call,
+            Shape::Triangle($shape) => $call,
+        }
+    };
+}
+
+impl Shape {
+    /// The shape's kind as a user sees it in scene files and diagnostics.
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            Shape::Sphere(_) => "sphere",
+            Shape::Plane(_) => "plane",
+            Shape::Box(_) => "box",
+            Shape::Triangle(_) => "triangle",
+        }
+    }
+}
+
+impl Intersect for Shape {
+    #[inline]
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
+        dispatch!(self, shape => shape.intersect(ray, t_max))
+    }
+
+    #[inline]
+    fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate) -> ControlFlow<()>,
+    {
+        dispatch!(self, shape => shape.for_each_hit(ray, t_max, visit))
+    }
+
+    #[inline]
+    fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        dispatch!(self, shape => shape.surface(ray, candidate))
+    }
+
+    fn bounds(&self) -> Bounds3 {
+        dispatch!(self, shape => shape.bounds())
+    }
+
+    fn is_closed(&self) -> bool {
+        dispatch!(self, shape => shape.is_closed())
+    }
+
+    fn contains(&self, point: Vec3A) -> bool {
+        dispatch!(self, shape => shape.contains(point))
+    }
+}
+
+/// Visits the hits of a shape that has at most two, already ordered `near <= far`.
+#[inline]
+fn visit_pair<F>(near: Candidate, far: Candidate, t_max: f32, visit: &mut F) -> ControlFlow<()>
+where
+    F: FnMut(Candidate) -> ControlFlow<()>,
+{
+    for candidate in [near, far] {
+        if candidate.t > 0.0 && candidate.t < t_max {
+            visit(candidate)?;
+        }
+    }
+    ControlFlow::Continue(())
+}

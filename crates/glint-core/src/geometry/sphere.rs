@@ -1,0 +1,142 @@
+use super::{Candidate, Intersect, LocalHit, visit_pair};
+use crate::math::float::gamma;
+use crate::math::{Bounds3, Ray, Vec2, Vec3A};
+use std::f32::consts::{PI, TAU};
+use std::ops::ControlFlow;
+
+/// A sphere given by centre and radius in object space.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sphere {
+    pub center: Vec3A,
+    pub radius: f32,
+}
+
+impl Sphere {
+    pub fn new(center: Vec3A, radius: f32) -> Self {
+        Self { center, radius }
+    }
+
+    /// Both roots of `|o + t d - c|^2 = r^2`, ordered, or `None` for a miss.
+    ///
+    /// The discriminant is formed as `r^2 - |f_perp|^2`, the squared distance between the
+    /// line and the centre subtracted from `r^2`, which keeps its precision for small spheres
+    /// far away, and the roots come from the stable pair `q / a`, `c / q` (Haines et al.,
+    /// "Precision Improvements for Ray/Sphere Intersection", Ray Tracing Gems, chapter 7).
+    #[inline]
+    fn roots(&self, ray: &Ray) -> Option<(f32, f32)> {
+        let f = ray.origin - self.center;
+        let a = ray.direction.length_squared();
+        let half_b = f.dot(ray.direction);
+        let f_perp = f - (half_b / a) * ray.direction;
+        let radius_squared = self.radius * self.radius;
+        let discriminant = radius_squared - f_perp.length_squared();
+        if discriminant < 0.0 || a == 0.0 {
+            return None;
+        }
+        let c = f.length_squared() - radius_squared;
+        let q = -(half_b + (a * discriminant).sqrt().copysign(half_b));
+        if q == 0.0 {
+            let t = -half_b / a;
+            return Some((t, t));
+        }
+        let (t0, t1) = (q / a, c / q);
+        Some(if t0 <= t1 { (t0, t1) } else { (t1, t0) })
+    }
+}
+
+impl Intersect for Sphere {
+    #[inline]
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
+        let (near, far) = self.roots(ray)?;
+        if near > 0.0 && near < t_max {
+            Some(Candidate::at(near))
+        } else if far > 0.0 && far < t_max {
+            Some(Candidate::at(far))
+        } else {
+            None
+        }
+    }
+
+    fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate) -> ControlFlow<()>,
+    {
+        match self.roots(ray) {
+            Some((near, far)) => visit_pair(Candidate::at(near), Candidate::at(far), t_max, visit),
+            None => ControlFlow::Continue(()),
+        }
+    }
+
+    fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        // Re-project the hit onto the sphere, which bounds its error by gamma(5) of the
+        // offset from the centre (pbrt-v4, section 6.8.5), plus the rounding of adding the
+        // centre back.
+        let offset = ray.at(candidate.t) - self.center;
+        let length = offset.length();
+        let offset = if length > 0.0 { offset * (self.radius / length) } else { Vec3A::Y * self.radius };
+        let point = self.center + offset;
+        let point_error = gamma(5) * offset.abs() + gamma(1) * point.abs();
+        let normal = offset / self.radius;
+        // u runs once around the y axis, v from the south pole (0) to the north pole (1).
+        let u = normal.x.atan2(normal.z) / TAU + 0.5;
+        let v = 1.0 - normal.y.clamp(-1.0, 1.0).acos() / PI;
+        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::new(u, v) }
+    }
+
+    fn bounds(&self) -> Bounds3 {
+        Bounds3::new(self.center - Vec3A::splat(self.radius), self.center + Vec3A::splat(self.radius))
+    }
+
+    fn is_closed(&self) -> bool {
+        true
+    }
+
+    fn contains(&self, point: Vec3A) -> bool {
+        (point - self.center).length_squared() < self.radius * self.radius
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn a_ray_through_the_centre_hits_at_distance_minus_radius() {
+        let sphere = Sphere::new(Vec3A::new(0.0, 0.0, 5.0), 2.0);
+        let ray = Ray::new(Vec3A::ZERO, Vec3A::Z);
+        assert_relative_eq!(sphere.intersect(&ray, f32::INFINITY).unwrap().t, 3.0);
+        let hit = sphere.surface(&ray, &Candidate::at(3.0));
+        assert_relative_eq!(hit.normal.z, -1.0);
+    }
+
+    #[test]
+    fn from_inside_the_far_root_is_the_hit() {
+        let sphere = Sphere::new(Vec3A::ZERO, 1.0);
+        let ray = Ray::new(Vec3A::ZERO, Vec3A::X);
+        assert_relative_eq!(sphere.intersect(&ray, f32::INFINITY).unwrap().t, 1.0);
+        let mut hits = Vec::new();
+        let _ = sphere.for_each_hit(&ray, f32::INFINITY, &mut |c| {
+            hits.push(c.t);
+            ControlFlow::Continue(())
+        });
+        assert_eq!(hits, vec![1.0]);
+    }
+
+    #[test]
+    fn misses_and_hits_beyond_t_max_are_not_reported() {
+        let sphere = Sphere::new(Vec3A::new(0.0, 0.0, 5.0), 1.0);
+        assert!(sphere.intersect(&Ray::new(Vec3A::new(0.0, 1.01, 0.0), Vec3A::Z), f32::INFINITY).is_none());
+        assert!(sphere.intersect(&Ray::new(Vec3A::ZERO, Vec3A::Z), 3.9).is_none());
+        assert!(sphere.intersect(&Ray::new(Vec3A::ZERO, -Vec3A::Z), f32::INFINITY).is_none());
+    }
+
+    #[test]
+    fn a_tiny_sphere_far_away_is_still_hit() {
+        // The naive discriminant b^2 - 4ac loses this sphere entirely in f32.
+        let sphere = Sphere::new(Vec3A::new(0.0, 0.0, 1.0e5), 0.01);
+        let ray = Ray::new(Vec3A::ZERO, Vec3A::Z);
+        let t = sphere.intersect(&ray, f32::INFINITY).unwrap().t;
+        assert_relative_eq!(t, 1.0e5 - 0.01, max_relative = 1e-6);
+    }
+}

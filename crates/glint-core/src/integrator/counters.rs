@@ -1,0 +1,69 @@
+/// Deepest recursion level a render may ask for.
+pub const MAX_DEPTH_LIMIT: u32 = 64;
+
+/// What the tracer did, counted per tile and summed: integer sums do not depend on the
+/// order tiles finish in, so the totals are as reproducible as the image.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RayCounters {
+    pub camera: u64,
+    pub reflected: u64,
+    pub refracted: u64,
+    pub shadow: u64,
+    /// Rays continued past a false hit (a surface inside a higher-priority medium).
+    pub continued: u64,
+    /// Camera, reflected and refracted rays by the tree depth they start at (camera = 0).
+    pub by_depth: [u64; MAX_DEPTH_LIMIT as usize + 1],
+    pub total_internal_reflections: u64,
+    /// The deepest tree level any ray reached.
+    pub deepest: u32,
+    /// Entries the media stack could not hold (more overlapping media than it has room for).
+    pub media_overflows: u64,
+    /// Samples whose colour came out NaN or infinite and were replaced by black.
+    pub non_finite_samples: u64,
+}
+
+impl Default for RayCounters {
+    fn default() -> Self {
+        Self {
+            camera: 0,
+            reflected: 0,
+            refracted: 0,
+            shadow: 0,
+            continued: 0,
+            by_depth: [0; MAX_DEPTH_LIMIT as usize + 1],
+            total_internal_reflections: 0,
+            deepest: 0,
+            media_overflows: 0,
+            non_finite_samples: 0,
+        }
+    }
+}
+
+impl RayCounters {
+    /// Every ray cast, of every kind.
+    pub fn total(&self) -> u64 {
+        self.camera + self.reflected + self.refracted + self.shadow + self.continued
+    }
+
+    pub fn merge(&mut self, other: &RayCounters) {
+        self.camera += other.camera;
+        self.reflected += other.reflected;
+        self.refracted += other.refracted;
+        self.shadow += other.shadow;
+        self.continued += other.continued;
+        for (mine, theirs) in self.by_depth.iter_mut().zip(other.by_depth.iter()) {
+            *mine += theirs;
+        }
+        self.total_internal_reflections += other.total_internal_reflections;
+        self.deepest = self.deepest.max(other.deepest);
+        self.media_overflows += other.media_overflows;
+        self.non_finite_samples += other.non_finite_samples;
+    }
+
+    /// Counts a tree ray (camera, reflected or refracted) starting at `depth`.
+    #[inline]
+    pub(crate) fn tree_ray(&mut self, depth: u32) {
+        self.by_depth[depth.min(MAX_DEPTH_LIMIT) as usize] += 1;
+        self.deepest = self.deepest.max(depth);
+    }
+}

@@ -1,0 +1,94 @@
+//! The local illumination of one hit: the seed's emissive, ambient, and for each light not
+//! in shadow, the light's own ambient, Lambert diffuse and a specular highlight.
+
+use super::Tracer;
+use super::counters::RayCounters;
+use crate::light::LightTarget;
+use crate::material::{Material, SpecularModel};
+use crate::math::optics::reflect;
+use crate::math::{Color, Ray, Vec3A, spawn_ray, spawn_ray_to};
+
+/// A hit as shading sees it: normals already facing the incoming ray.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct ShadingPoint {
+    pub point: Vec3A,
+    pub point_error: Vec3A,
+    pub geometric_normal: Vec3A,
+    pub shading_normal: Vec3A,
+    /// Unit vector towards the viewer, `-I`.
+    pub to_viewer: Vec3A,
+}
+
+impl Tracer<'_> {
+    /// Emissive plus ambient: "add emissive and ambient component to color".
+    #[inline]
+    pub(super) fn emissive_and_ambient(&self, material: &Material, surface_color: Color) -> Color {
+        material.emissive + self.scene.environment().ambient * material.ambient * surface_color
+    }
+
+    /// "For each light source: if not in shadow (generate shadow ray to determine if in
+    /// shadow), add ambient (due to light source), reflected and specular local illumination."
+    pub(super) fn direct_light(
+        &self,
+        at: &ShadingPoint,
+        material: &Material,
+        surface_color: Color,
+        counters: &mut RayCounters,
+    ) -> Color {
+        let mut color = Color::BLACK;
+        for light in self.scene.lights() {
+            let Some(sample) = light.illuminate(at.point) else { continue };
+            let n_dot_l = at.shading_normal.dot(sample.to_light);
+            let light_ambient = light.ambient() * material.ambient * surface_color;
+            let lights_surface = n_dot_l > 0.0 && !sample.radiance.is_black();
+            if !lights_surface && light_ambient.is_black() {
+                // Nothing this light could add: save the feeler.
+                continue;
+            }
+            let through = self.shadow_feeler(at, sample.target, counters);
+            if through.is_black() {
+                continue; // In shadow: only the ambient terms remain.
+            }
+            color += through * light_ambient;
+            if lights_surface {
+                let diffuse = surface_color * (material.diffuse * n_dot_l);
+                let highlight = material.specular * highlight(material, at, sample.to_light);
+                color += through * sample.radiance * (diffuse + highlight);
+            }
+        }
+        color
+    }
+
+    /// One shadow feeler to a light: what fraction of its light arrives.
+    #[inline]
+    fn shadow_feeler(&self, at: &ShadingPoint, target: LightTarget, counters: &mut RayCounters) -> Color {
+        counters.shadow += 1;
+        let (feeler, t_max): (Ray, f32) = match target {
+            LightTarget::Point(position) => {
+                (spawn_ray_to(at.point, at.point_error, at.geometric_normal, position), 1.0)
+            }
+            LightTarget::Direction(to_light) => {
+                (spawn_ray(at.point, at.point_error, at.geometric_normal, to_light), f32::INFINITY)
+            }
+        };
+        self.scene.transmittance(&feeler, t_max)
+    }
+}
+
+/// The specular factor for a light at unit direction `to_light`.
+#[inline]
+fn highlight(material: &Material, at: &ShadingPoint, to_light: Vec3A) -> f32 {
+    if material.specular.is_black() {
+        return 0.0;
+    }
+    let alignment = match material.specular_model {
+        // Phong: the light vector mirrored about the normal, R = 2 (N . L) N - L, against V.
+        SpecularModel::Phong => reflect(-to_light, at.shading_normal).dot(at.to_viewer),
+        // Blinn: the normal against the half vector H = (L + V) / |L + V|.
+        SpecularModel::BlinnPhong => match (to_light + at.to_viewer).try_normalize() {
+            Some(half) => at.shading_normal.dot(half),
+            None => 0.0,
+        },
+    };
+    if alignment > 0.0 { alignment.powf(material.shininess) } else { 0.0 }
+}

@@ -1,0 +1,200 @@
+//! TraceRay: the seed's recursive ray tracer.
+//!
+//! [`Tracer::trace`] follows the seed's pseudo code step by step; each step is marked with
+//! the seed's words. A ray carries its depth in the ray tree (camera rays are depth 0) and
+//! the stack of media it is inside.
+
+mod counters;
+mod local;
+pub mod media;
+
+pub use counters::{MAX_DEPTH_LIMIT, RayCounters};
+pub use media::{MEDIA_STACK_CAPACITY, MediaStack, Transition};
+
+use crate::geometry::SurfaceHit;
+use crate::math::optics::{reflect, refract};
+use crate::math::{Color, Ray, spawn_ray};
+use crate::scene::{ObjectId, Scene};
+use crate::texture::TextureContext;
+use local::ShadingPoint;
+
+/// What happens to the transmitted share of light under total internal reflection.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum TirMode {
+    /// It is reflected, as physically it is: the transparency weight joins the reflected ray.
+    #[default]
+    Reflect,
+    /// It is lost: the seed's literal "do not spawn a refractive ray".
+    Drop,
+}
+
+/// Choices that change what the tracer computes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TracerOptions {
+    /// The seed's maxRecursion: a hit at this depth spawns no reflected or refracted rays.
+    pub max_depth: u32,
+    pub tir: TirMode,
+    /// Add local colour at hits reached from inside a transparent object (the seed says
+    /// normally not to).
+    pub shade_inside: bool,
+}
+
+impl Default for TracerOptions {
+    fn default() -> Self {
+        Self { max_depth: 8, tir: TirMode::Reflect, shade_inside: false }
+    }
+}
+
+/// How many false hits one ray may pass before it is given up as lost.
+const MAX_FALSE_HITS: u32 = 64;
+
+/// Traces rays through one scene.
+#[derive(Clone, Copy, Debug)]
+pub struct Tracer<'scene> {
+    scene: &'scene Scene,
+    options: TracerOptions,
+}
+
+/// The nearest real hit of a ray, after stepping through any false hits.
+struct Found {
+    hit: SurfaceHit,
+    /// The media at the hit, on the arriving side.
+    media: MediaStack,
+    /// What the surface separates, when it bounds a transparent medium.
+    transition: Option<Transition>,
+}
+
+/// What the transparent part of a material does at a hit.
+enum Transmission {
+    None,
+    Refracted { ray: Ray, media: MediaStack },
+    TotalInternalReflection,
+}
+
+impl<'scene> Tracer<'scene> {
+    pub fn new(scene: &'scene Scene, options: TracerOptions) -> Self {
+        Self { scene, options: TracerOptions { max_depth: options.max_depth.min(MAX_DEPTH_LIMIT), ..options } }
+    }
+
+    /// The media a camera ray starts in: those containing the camera.
+    pub fn camera_media(&self) -> MediaStack {
+        MediaStack::from_interiors(&self.scene.interiors_containing(self.scene.camera().position()))
+    }
+
+    /// The colour seen along `ray`, which starts at tree depth `depth` inside `media`.
+    pub fn trace(&self, ray: &Ray, depth: u32, media: &MediaStack, counters: &mut RayCounters) -> Color {
+        counters.tree_ray(depth);
+        let environment = self.scene.environment();
+
+        // "Get the nearest positive intersection - populate hitInfo."
+        // "Halt ... when the ray intersects no objects in the scene": the background.
+        let Some(found) = self.nearest_hit(ray, media, counters) else {
+            return environment.background;
+        };
+        let hit = &found.hit;
+
+        // "Get the material definition for hit."
+        let material = self.scene.material_of(ObjectId(hit.primitive));
+        let surface_color = material.color.evaluate(&TextureContext { object_point: hit.object_point, uv: hit.uv });
+
+        // Seed: "when the ray is inside the object, reverse the sign of the normal".
+        let inside = !hit.is_front_face(ray.direction);
+        let flip = if inside { -1.0 } else { 1.0 };
+        let at = ShadingPoint {
+            point: hit.point,
+            point_error: hit.point_error,
+            geometric_normal: hit.geometric_normal * flip,
+            shading_normal: hit.shading_normal * flip,
+            to_viewer: -ray.direction,
+        };
+
+        // Seed: "normally do not add any local color contribution" at a hit from inside.
+        let mut color = Color::BLACK;
+        if !(inside && material.is_transparent() && !self.options.shade_inside) {
+            // "Add emissive and ambient component to color."
+            color += self.emissive_and_ambient(material, surface_color);
+            // "For each light source ... add ambient (due to light source), reflected and
+            // specular local illumination to color."
+            color += self.direct_light(&at, material, surface_color, counters);
+        }
+
+        // "if (recursionLevel == maxRecursion) return color"
+        if depth >= self.options.max_depth {
+            return color;
+        }
+
+        let transmission = self.transmission(ray, &found, &at, material.is_transparent());
+        let mut reflected_weight = material.reflective;
+        if let Transmission::TotalInternalReflection = transmission {
+            counters.total_internal_reflections += 1;
+            if self.options.tir == TirMode::Reflect {
+                reflected_weight += material.transparency;
+            }
+        }
+
+        // "if (material is reflective): reflectedRay = build reflected ray;
+        //  color += material reflective coefficient * TraceRay(reflectedRay)"
+        if !reflected_weight.is_black() {
+            let direction = reflect(ray.direction, at.shading_normal).normalize();
+            let reflected = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
+            counters.reflected += 1;
+            color += reflected_weight * self.trace(&reflected, depth + 1, &found.media, counters);
+        }
+
+        // "if (material is transparent) if (not total internal reflection):
+        //  refractedRay = build refracted ray;
+        //  color += material transparency coefficient * TraceRay(refractedRay)"
+        if let Transmission::Refracted { ray: refracted, media } = transmission {
+            counters.refracted += 1;
+            color += material.transparency * self.trace(&refracted, depth + 1, &media, counters);
+        }
+        color
+    }
+
+    /// The nearest hit that is a real surface. Surfaces of a medium inside a higher-priority
+    /// medium are false hits (Schmidt and Budge 2002): the ray goes on through them, keeping
+    /// count of the media it enters and leaves.
+    fn nearest_hit(&self, ray: &Ray, media: &MediaStack, counters: &mut RayCounters) -> Option<Found> {
+        let outside_ior = self.scene.environment().outside_ior;
+        let mut ray = *ray;
+        let mut media = *media;
+        for _ in 0..MAX_FALSE_HITS {
+            let hit = self.scene.closest_hit(&ray, f32::INFINITY)?;
+            let Some(interior) = self.scene.interior_of(ObjectId(hit.primitive)) else {
+                return Some(Found { hit, media, transition: None });
+            };
+            let transition = if hit.is_front_face(ray.direction) {
+                media.enter(interior, outside_ior)
+            } else {
+                media.leave(interior, outside_ior)
+            };
+            if transition.overflowed {
+                counters.media_overflows += 1;
+            }
+            if !transition.is_false_hit {
+                return Some(Found { hit, media, transition: Some(transition) });
+            }
+            counters.continued += 1;
+            media = transition.after;
+            ray = spawn_ray(hit.point, hit.point_error, hit.geometric_normal, ray.direction);
+        }
+        None
+    }
+
+    /// The refracted ray by the seed's formula, or total internal reflection. An open
+    /// surface (a triangle) bounds no medium: light passes it unbent, as through a film.
+    fn transmission(&self, ray: &Ray, found: &Found, at: &ShadingPoint, is_transparent: bool) -> Transmission {
+        if !is_transparent {
+            return Transmission::None;
+        }
+        let (direction, media) = match &found.transition {
+            Some(transition) => match refract(ray.direction, at.shading_normal, transition.mu1 / transition.mu2) {
+                Some(direction) => (direction.normalize(), transition.after),
+                None => return Transmission::TotalInternalReflection,
+            },
+            None => (ray.direction, found.media),
+        };
+        let refracted = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
+        Transmission::Refracted { ray: refracted, media }
+    }
+}

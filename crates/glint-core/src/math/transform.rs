@@ -1,0 +1,221 @@
+use super::float::gamma;
+use super::ray::Ray;
+use glam::{Affine3A, Mat3A, Vec3A};
+
+/// Why a matrix cannot be a transform.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum TransformError {
+    #[error("the matrix has non-finite entries")]
+    NotFinite,
+    #[error("the matrix is singular (determinant {determinant:e}); a scale of zero flattens the object")]
+    Singular { determinant: f32 },
+}
+
+/// An invertible affine map with its inverse precomputed. A field holding one is named for
+/// what it maps, `a_from_b` (DESIGN.md principle 3): `world_from_object.point(p_object)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Transform {
+    forward: Affine3A,
+    inverse: Affine3A,
+    is_identity: bool,
+}
+
+impl Default for Transform {
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
+/// Determinants below this are treated as singular: the inverse would overflow `f32` range
+/// for any point of a sane scene.
+const MIN_DETERMINANT: f32 = 1e-18;
+
+impl Transform {
+    pub const IDENTITY: Self = Self { forward: Affine3A::IDENTITY, inverse: Affine3A::IDENTITY, is_identity: true };
+
+    /// The map `forward`, rejecting matrices without a finite inverse.
+    pub fn from_affine(forward: Affine3A) -> Result<Self, TransformError> {
+        if !forward.is_finite() {
+            return Err(TransformError::NotFinite);
+        }
+        let determinant = forward.matrix3.determinant();
+        if determinant.abs() < MIN_DETERMINANT || !determinant.is_finite() {
+            return Err(TransformError::Singular { determinant });
+        }
+        let inverse = forward.inverse();
+        if !inverse.is_finite() {
+            return Err(TransformError::NotFinite);
+        }
+        Ok(Self { forward, inverse, is_identity: forward == Affine3A::IDENTITY })
+    }
+
+    pub fn translation(offset: Vec3A) -> Self {
+        Self {
+            forward: Affine3A::from_translation(offset.into()),
+            inverse: Affine3A::from_translation((-offset).into()),
+            is_identity: offset == Vec3A::ZERO,
+        }
+    }
+
+    /// A scale by `factors` per axis; zero factors are an error.
+    pub fn scale(factors: Vec3A) -> Result<Self, TransformError> {
+        Self::from_affine(Affine3A::from_scale(factors.into()))
+    }
+
+    /// A right-handed rotation by `radians` about the x axis.
+    pub fn rotation_x(radians: f32) -> Self {
+        Self::rotation(Mat3A::from_rotation_x(radians))
+    }
+
+    pub fn rotation_y(radians: f32) -> Self {
+        Self::rotation(Mat3A::from_rotation_y(radians))
+    }
+
+    pub fn rotation_z(radians: f32) -> Self {
+        Self::rotation(Mat3A::from_rotation_z(radians))
+    }
+
+    /// A rotation about a unit `axis`.
+    pub fn rotation_axis(axis: Vec3A, radians: f32) -> Self {
+        Self::rotation(Mat3A::from_axis_angle(axis.normalize().into(), radians))
+    }
+
+    fn rotation(matrix: Mat3A) -> Self {
+        // The inverse of a rotation is its transpose: exact, no division.
+        Self {
+            forward: Affine3A::from_mat3(matrix.into()),
+            inverse: Affine3A::from_mat3(matrix.transpose().into()),
+            is_identity: matrix == Mat3A::IDENTITY,
+        }
+    }
+
+    /// The map that applies `self` first and `next` after it.
+    pub fn then(&self, next: &Transform) -> Transform {
+        if self.is_identity {
+            return *next;
+        }
+        if next.is_identity {
+            return *self;
+        }
+        Self { forward: next.forward * self.forward, inverse: self.inverse * next.inverse, is_identity: false }
+    }
+
+    /// The map back.
+    pub fn inverse(&self) -> Transform {
+        Self { forward: self.inverse, inverse: self.forward, is_identity: self.is_identity }
+    }
+
+    pub fn is_identity(&self) -> bool {
+        self.is_identity
+    }
+
+    pub fn matrix(&self) -> Affine3A {
+        self.forward
+    }
+
+    #[inline]
+    pub fn point(&self, point: Vec3A) -> Vec3A {
+        if self.is_identity { point } else { self.forward.transform_point3a(point) }
+    }
+
+    #[inline]
+    pub fn vector(&self, vector: Vec3A) -> Vec3A {
+        if self.is_identity { vector } else { self.forward.transform_vector3a(vector) }
+    }
+
+    /// Maps a surface normal by the inverse transpose, so it stays perpendicular to the
+    /// mapped surface under non-uniform scale. The result is not normalised.
+    #[inline]
+    pub fn normal(&self, normal: Vec3A) -> Vec3A {
+        if self.is_identity { normal } else { self.inverse.matrix3.transpose() * normal }
+    }
+
+    /// Maps origin and direction. The direction is not renormalised, so a ray parameter `t`
+    /// names the same point before and after.
+    #[inline]
+    pub fn ray(&self, ray: &Ray) -> Ray {
+        if self.is_identity { *ray } else { Ray::new(self.point(ray.origin), self.vector(ray.direction)) }
+    }
+
+    /// Maps a point known to within `error` per axis, returning the mapped point and a
+    /// conservative bound on its error (pbrt-v4, section 6.8.5, equation 6.32).
+    pub fn point_with_error(&self, point: Vec3A, error: Vec3A) -> (Vec3A, Vec3A) {
+        if self.is_identity {
+            return (point, error);
+        }
+        let m = self.forward.matrix3;
+        let abs_m = Mat3A::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
+        let mapped = self.forward.transform_point3a(point);
+        let rounding = gamma(3) * (abs_m * point.abs() + self.forward.translation.abs());
+        let carried = (gamma(3) + 1.0) * (abs_m * error);
+        (mapped, rounding + carried)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn close(a: Vec3A, b: Vec3A) -> bool {
+        (a - b).abs().max_element() < 1e-5
+    }
+
+    #[test]
+    fn then_applies_in_the_order_written() {
+        // Scale by 2, then move by +1 in x: the point 1 maps to 3 (not 4).
+        let scale = Transform::scale(Vec3A::splat(2.0)).unwrap();
+        let shift = Transform::translation(Vec3A::X);
+        let both = scale.then(&shift);
+        assert!(close(both.point(Vec3A::X), Vec3A::new(3.0, 0.0, 0.0)));
+        assert!(close(both.inverse().point(Vec3A::new(3.0, 0.0, 0.0)), Vec3A::X));
+    }
+
+    #[test]
+    fn rotation_about_y_turns_x_to_minus_z() {
+        let turn = Transform::rotation_y(std::f32::consts::FRAC_PI_2);
+        assert!(close(turn.point(Vec3A::X), Vec3A::new(0.0, 0.0, -1.0)));
+    }
+
+    #[test]
+    fn normals_stay_perpendicular_under_non_uniform_scale() {
+        let squash = Transform::scale(Vec3A::new(1.0, 4.0, 1.0)).unwrap();
+        // A surface with tangent (1,1,0) and normal (1,-1,0).
+        let tangent = squash.vector(Vec3A::new(1.0, 1.0, 0.0));
+        let normal = squash.normal(Vec3A::new(1.0, -1.0, 0.0));
+        assert_relative_eq!(tangent.dot(normal), 0.0, epsilon = 1e-6);
+    }
+
+    #[test]
+    fn singular_and_non_finite_matrices_are_rejected() {
+        assert!(matches!(Transform::scale(Vec3A::new(1.0, 0.0, 1.0)), Err(TransformError::Singular { .. })));
+        assert_eq!(
+            Transform::from_affine(Affine3A::from_translation(glam::Vec3::new(f32::NAN, 0.0, 0.0))),
+            Err(TransformError::NotFinite)
+        );
+    }
+
+    #[test]
+    fn error_bounds_cover_the_rounding_of_the_map() {
+        let map = Transform::rotation_axis(Vec3A::new(1.0, 2.0, 3.0), 0.7)
+            .then(&Transform::translation(Vec3A::new(100.0, -50.0, 3.0)));
+        let point = Vec3A::new(0.3, -7.0, 12.5);
+        let (mapped, error) = map.point_with_error(point, Vec3A::ZERO);
+        let exact = map.matrix().as_dmat4_point(point);
+        for axis in 0..3 {
+            assert!((mapped[axis] as f64 - exact[axis]).abs() <= error[axis] as f64);
+        }
+    }
+
+    trait AsDouble {
+        fn as_dmat4_point(&self, point: Vec3A) -> [f64; 3];
+    }
+
+    impl AsDouble for Affine3A {
+        fn as_dmat4_point(&self, point: Vec3A) -> [f64; 3] {
+            let m = glam::Mat4::from(*self).as_dmat4();
+            let p = m.transform_point3(glam::DVec3::new(point.x as f64, point.y as f64, point.z as f64));
+            [p.x, p.y, p.z]
+        }
+    }
+}

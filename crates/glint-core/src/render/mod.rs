@@ -1,0 +1,234 @@
+//! Rendering a film: tiles on all cores, samples per pixel, statistics.
+//!
+//! Output is a pure function of (scene, settings): every pixel is computed on its own from
+//! its coordinates, so thread count and tile order never change a bit (DESIGN.md
+//! principle 9).
+
+mod sampler;
+mod stats;
+
+pub use sampler::sample_offset;
+pub use stats::RenderStats;
+
+use crate::camera::FilmRays;
+use crate::film::{Film, Tile, tiles};
+use crate::integrator::{MAX_DEPTH_LIMIT, MediaStack, RayCounters, Tracer, TracerOptions};
+use crate::math::Color;
+use crate::scene::Scene;
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+/// The largest width or height glint renders.
+pub const MAX_IMAGE_SIDE: u32 = 16_384;
+/// The most samples per axis of a pixel (so at most 64 x 64 per pixel).
+pub const MAX_SAMPLES_PER_AXIS: u32 = 64;
+
+/// How to render.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RenderSettings {
+    pub width: u32,
+    pub height: u32,
+    /// `n` for `n x n` stratified samples per pixel.
+    pub samples_per_axis: u32,
+    pub tracer: TracerOptions,
+    /// Tile edge in pixels.
+    pub tile_size: u32,
+    /// Worker threads; `None` uses rayon's pool (one per core).
+    pub threads: Option<usize>,
+}
+
+impl Default for RenderSettings {
+    fn default() -> Self {
+        Self {
+            width: 800,
+            height: 600,
+            samples_per_axis: 1,
+            tracer: TracerOptions::default(),
+            tile_size: 16,
+            threads: None,
+        }
+    }
+}
+
+/// Settings that cannot be rendered.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum RenderError {
+    #[error("the image size {width}x{height} has no pixels")]
+    EmptyImage { width: u32, height: u32 },
+    #[error("the image size {width}x{height} exceeds the limit of {MAX_IMAGE_SIDE} pixels per side")]
+    ImageTooLarge { width: u32, height: u32 },
+    #[error("{0} samples per axis exceeds the limit of {MAX_SAMPLES_PER_AXIS}")]
+    TooManySamples(u32),
+    #[error("samples per axis must be at least 1")]
+    NoSamples,
+    #[error("max depth {0} exceeds the limit of {MAX_DEPTH_LIMIT}")]
+    DepthTooLarge(u32),
+    #[error("cannot start {threads} render threads: {reason}")]
+    ThreadPool { threads: usize, reason: String },
+}
+
+impl RenderSettings {
+    pub fn validate(&self) -> Result<(), RenderError> {
+        let (width, height) = (self.width, self.height);
+        if width == 0 || height == 0 {
+            return Err(RenderError::EmptyImage { width, height });
+        }
+        if width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
+            return Err(RenderError::ImageTooLarge { width, height });
+        }
+        if self.samples_per_axis == 0 {
+            return Err(RenderError::NoSamples);
+        }
+        if self.samples_per_axis > MAX_SAMPLES_PER_AXIS {
+            return Err(RenderError::TooManySamples(self.samples_per_axis));
+        }
+        if self.tracer.max_depth > MAX_DEPTH_LIMIT {
+            return Err(RenderError::DepthTooLarge(self.tracer.max_depth));
+        }
+        Ok(())
+    }
+}
+
+/// Hooks for whoever waits on a render: progress, and a way to stop early.
+pub trait RenderObserver: Sync {
+    /// Called after each tile, from the worker that finished it.
+    fn tile_finished(&self, _finished: usize, _total: usize) {}
+    /// Polled before each tile starts; once true, remaining tiles are skipped.
+    fn should_stop(&self) -> bool {
+        false
+    }
+}
+
+/// An observer that watches nothing.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Unobserved;
+
+impl RenderObserver for Unobserved {}
+
+/// A finished (or stopped) render.
+#[derive(Clone, Debug)]
+pub struct RenderOutput {
+    pub film: Film,
+    pub stats: RenderStats,
+    /// Whether the observer stopped it before every tile was done (those tiles are black).
+    pub stopped: bool,
+}
+
+/// Everything a pixel's samples need, prepared once per render.
+#[derive(Clone, Copy, Debug)]
+pub struct PixelRenderer<'scene> {
+    tracer: Tracer<'scene>,
+    rays: FilmRays,
+    camera_media: MediaStack,
+    samples_per_axis: u32,
+}
+
+impl<'scene> PixelRenderer<'scene> {
+    pub fn new(scene: &'scene Scene, settings: &RenderSettings) -> Self {
+        let tracer = Tracer::new(scene, settings.tracer);
+        Self {
+            tracer,
+            rays: scene.camera().film_rays(settings.width, settings.height),
+            camera_media: tracer.camera_media(),
+            samples_per_axis: settings.samples_per_axis,
+        }
+    }
+
+    /// The colour of pixel `(x, y)`: the mean of its samples. The one function both a
+    /// render and anything explaining a pixel call.
+    pub fn pixel(&self, x: u32, y: u32, counters: &mut RayCounters) -> Color {
+        let count = self.samples_per_axis * self.samples_per_axis;
+        let mut sum = Color::BLACK;
+        for index in 0..count {
+            sum += self.sample(x, y, index, counters);
+        }
+        sum / count as f32
+    }
+
+    /// One sample of pixel `(x, y)`.
+    pub fn sample(&self, x: u32, y: u32, index: u32, counters: &mut RayCounters) -> Color {
+        let (dx, dy) = sample_offset(x, y, index, self.samples_per_axis);
+        let ray = self.rays.ray(x as f32 + dx, y as f32 + dy);
+        counters.camera += 1;
+        let color = self.tracer.trace(&ray, 0, &self.camera_media, counters);
+        if color.is_finite() {
+            color
+        } else {
+            counters.non_finite_samples += 1;
+            Color::BLACK
+        }
+    }
+
+    fn tile(&self, tile: &Tile, counters: &mut RayCounters) -> Vec<Color> {
+        let mut pixels = Vec::with_capacity(tile.pixel_count());
+        for y in tile.y0..tile.y1 {
+            for x in tile.x0..tile.x1 {
+                pixels.push(self.pixel(x, y, counters));
+            }
+        }
+        pixels
+    }
+}
+
+/// Renders `scene` with `settings`, reporting to `observer`.
+pub fn render(
+    scene: &Scene,
+    settings: &RenderSettings,
+    observer: &dyn RenderObserver,
+) -> Result<RenderOutput, RenderError> {
+    settings.validate()?;
+    match settings.threads {
+        None => Ok(render_in_current_pool(scene, settings, observer)),
+        Some(threads) => {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .map_err(|error| RenderError::ThreadPool { threads, reason: error.to_string() })?;
+            Ok(pool.install(|| render_in_current_pool(scene, settings, observer)))
+        }
+    }
+}
+
+fn render_in_current_pool(scene: &Scene, settings: &RenderSettings, observer: &dyn RenderObserver) -> RenderOutput {
+    let start = Instant::now();
+    let renderer = PixelRenderer::new(scene, settings);
+    let tiles = tiles(settings.width, settings.height, settings.tile_size);
+    let finished = AtomicUsize::new(0);
+    let results: Vec<Option<(Vec<Color>, RayCounters)>> = tiles
+        .par_iter()
+        .map(|tile| {
+            if observer.should_stop() {
+                return None;
+            }
+            let mut counters = RayCounters::default();
+            let pixels = renderer.tile(tile, &mut counters);
+            let done = finished.fetch_add(1, Ordering::Relaxed) + 1;
+            observer.tile_finished(done, tiles.len());
+            Some((pixels, counters))
+        })
+        .collect();
+
+    let mut film = Film::new(settings.width, settings.height);
+    let mut rays = RayCounters::default();
+    let mut stopped = false;
+    for (tile, result) in tiles.iter().zip(&results) {
+        match result {
+            Some((pixels, counters)) => {
+                film.write_tile(tile, pixels);
+                rays.merge(counters);
+            }
+            None => stopped = true,
+        }
+    }
+    let stats = RenderStats {
+        rays,
+        width: settings.width,
+        height: settings.height,
+        samples_per_pixel: settings.samples_per_axis * settings.samples_per_axis,
+        threads: rayon::current_num_threads(),
+        tiles: tiles.len(),
+        elapsed: start.elapsed(),
+    };
+    RenderOutput { film, stats, stopped }
+}

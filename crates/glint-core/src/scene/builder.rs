@@ -1,0 +1,112 @@
+use super::{Environment, Interior, MaterialId, ObjectId, Scene, SceneObject};
+use crate::accel::Aggregate;
+use crate::camera::Camera;
+use crate::geometry::{Primitive, Shape};
+use crate::light::Light;
+use crate::material::Material;
+use crate::math::Transform;
+
+/// A mistake in building a scene through the library API. Scene files are validated before
+/// they get here, so a user sees these only from code.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SceneError {
+    #[error("object `{object}` uses material #{material}, but the scene has {count} materials")]
+    UnknownMaterial { object: String, material: u32, count: usize },
+    #[error("the scene has more than {} objects", u32::MAX)]
+    TooManyObjects,
+}
+
+/// Collects the parts of a scene, then freezes them into a [`Scene`].
+#[derive(Debug)]
+pub struct SceneBuilder {
+    camera: Camera,
+    environment: Environment,
+    materials: Vec<Material>,
+    primitives: Vec<Primitive>,
+    objects: Vec<SceneObject>,
+    lights: Vec<Light>,
+}
+
+impl SceneBuilder {
+    pub fn new(camera: Camera) -> Self {
+        Self {
+            camera,
+            environment: Environment::default(),
+            materials: Vec::new(),
+            primitives: Vec::new(),
+            objects: Vec::new(),
+            lights: Vec::new(),
+        }
+    }
+
+    pub fn environment(&mut self, environment: Environment) -> &mut Self {
+        self.environment = environment;
+        self
+    }
+
+    pub fn add_material(&mut self, material: Material) -> MaterialId {
+        self.materials.push(material);
+        MaterialId((self.materials.len() - 1) as u32)
+    }
+
+    pub fn add_light(&mut self, light: Light) -> &mut Self {
+        self.lights.push(light);
+        self
+    }
+
+    /// Adds a shape placed by `world_from_object`, made of `material`.
+    pub fn add_object(
+        &mut self,
+        name: impl Into<String>,
+        shape: Shape,
+        world_from_object: Transform,
+        material: MaterialId,
+        casts_shadow: bool,
+    ) -> Result<ObjectId, SceneError> {
+        let name = name.into();
+        if material.0 as usize >= self.materials.len() {
+            return Err(SceneError::UnknownMaterial {
+                object: name,
+                material: material.0,
+                count: self.materials.len(),
+            });
+        }
+        let index = u32::try_from(self.objects.len()).map_err(|_| SceneError::TooManyObjects)?;
+        self.primitives.push(Primitive::new(shape, world_from_object));
+        self.objects.push(SceneObject { name, material, casts_shadow });
+        Ok(ObjectId(index))
+    }
+
+    pub fn build(self) -> Scene {
+        let interiors: Vec<Option<Interior>> = self
+            .objects
+            .iter()
+            .zip(&self.primitives)
+            .enumerate()
+            .map(|(index, (object, primitive))| {
+                let material = &self.materials[object.material.0 as usize];
+                (primitive.is_closed() && material.is_transparent()).then_some(Interior {
+                    object: ObjectId(index as u32),
+                    ior: material.ior,
+                    priority: material.priority,
+                })
+            })
+            .collect();
+        let mut prioritized_interiors: Vec<Interior> = interiors.iter().flatten().copied().collect();
+        let first_priority = prioritized_interiors.first().map(|interior| interior.priority);
+        if prioritized_interiors.iter().all(|interior| Some(interior.priority) == first_priority) {
+            prioritized_interiors.clear();
+        }
+        prioritized_interiors.sort_by_key(|interior| std::cmp::Reverse(interior.priority));
+        Scene {
+            aggregate: Aggregate::new(self.primitives),
+            objects: self.objects,
+            interiors,
+            materials: self.materials,
+            lights: self.lights,
+            camera: self.camera,
+            environment: self.environment,
+            prioritized_interiors,
+        }
+    }
+}

@@ -1,0 +1,128 @@
+//! A scene ready to render: primitives with their materials, lights, camera and the
+//! environment, and the three ray queries of DESIGN.md principle 4.
+
+mod builder;
+mod queries;
+
+pub use builder::{SceneBuilder, SceneError};
+
+use crate::accel::Aggregate;
+use crate::camera::Camera;
+use crate::geometry::Primitive;
+use crate::light::Light;
+use crate::material::Material;
+use crate::math::Color;
+
+/// Index of a material in its scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct MaterialId(pub u32);
+
+/// Index of an object (and of its primitive) in its scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ObjectId(pub u32);
+
+/// What an object is besides its geometry.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneObject {
+    pub name: String,
+    pub material: MaterialId,
+    /// Whether shadow feelers see it; camera and secondary rays always do.
+    pub casts_shadow: bool,
+}
+
+/// What surrounds everything.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Environment {
+    /// What a ray that hits nothing returns.
+    pub background: Color,
+    /// The global ambient light (the seed's ambient term), times each material's ambient.
+    pub ambient: Color,
+    /// Refractive index of the space between objects.
+    pub outside_ior: f32,
+}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Self { background: Color::BLACK, ambient: Color::WHITE, outside_ior: 1.0 }
+    }
+}
+
+/// The inside of a closed transparent object: a medium a ray can be in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interior {
+    pub object: ObjectId,
+    pub ior: f32,
+    pub priority: i32,
+}
+
+/// An immutable scene. Built by [`SceneBuilder`].
+#[derive(Clone, Debug)]
+pub struct Scene {
+    aggregate: Aggregate,
+    objects: Vec<SceneObject>,
+    interiors: Vec<Option<Interior>>,
+    materials: Vec<Material>,
+    lights: Vec<Light>,
+    camera: Camera,
+    environment: Environment,
+    /// Interiors, highest priority first, when their priorities differ; empty otherwise, so a
+    /// scene without priorities pays nothing for them.
+    prioritized_interiors: Vec<Interior>,
+}
+
+impl Scene {
+    pub fn camera(&self) -> &Camera {
+        &self.camera
+    }
+
+    pub fn environment(&self) -> &Environment {
+        &self.environment
+    }
+
+    pub fn lights(&self) -> &[Light] {
+        &self.lights
+    }
+
+    pub fn objects(&self) -> &[SceneObject] {
+        &self.objects
+    }
+
+    pub fn primitives(&self) -> &[Primitive] {
+        self.aggregate.primitives()
+    }
+
+    pub fn materials(&self) -> &[Material] {
+        &self.materials
+    }
+
+    /// The object of a hit's primitive index.
+    #[inline]
+    pub fn object(&self, object: ObjectId) -> &SceneObject {
+        &self.objects[object.0 as usize]
+    }
+
+    #[inline]
+    pub fn material_of(&self, object: ObjectId) -> &Material {
+        &self.materials[self.object(object).material.0 as usize]
+    }
+
+    /// The medium inside an object, if it is closed and transparent.
+    #[inline]
+    pub fn interior_of(&self, object: ObjectId) -> Option<Interior> {
+        self.interiors[object.0 as usize]
+    }
+
+    /// The media that contain `point`, lowest priority first and in object order among
+    /// equals: the stack a ray starting there is in (a camera under water).
+    pub fn interiors_containing(&self, point: crate::math::Vec3A) -> Vec<Interior> {
+        let mut containing: Vec<Interior> = self
+            .interiors
+            .iter()
+            .flatten()
+            .filter(|interior| self.primitives()[interior.object.0 as usize].contains(point))
+            .copied()
+            .collect();
+        containing.sort_by_key(|interior| (interior.priority, interior.object.0));
+        containing
+    }
+}

@@ -1,0 +1,61 @@
+//! The three ray queries (DESIGN.md principle 4).
+
+use super::{Interior, ObjectId, Scene};
+use crate::geometry::SurfaceHit;
+use crate::math::{Color, Ray, Vec3A};
+use std::ops::ControlFlow;
+
+impl Scene {
+    /// The nearest hit with `0 < t < t_max`: for camera, reflected and refracted rays.
+    #[inline]
+    pub fn closest_hit(&self, ray: &Ray, t_max: f32) -> Option<SurfaceHit> {
+        self.aggregate.closest_hit(ray, t_max)
+    }
+
+    /// What fraction of light gets through along a shadow feeler, `0 < t < t_max`.
+    ///
+    /// Seed: the feeler never spawns rays and never needs the closest hit. An opaque
+    /// occluder blocks the light (the answer is black, and the search stops at the first
+    /// one found); each crossing of a partially transparent surface multiplies the
+    /// transparency of its material, so a solid glass ball counts twice, entering and
+    /// leaving. Multiplication does not care about order, so no sorting is needed.
+    ///
+    /// Where transparent objects overlap, the surface of the lower-priority one inside the
+    /// higher-priority one is no interface at all (Schmidt and Budge 2002) and is not
+    /// counted; it is recognised by testing the point against the higher-priority volumes.
+    pub fn transmittance(&self, ray: &Ray, t_max: f32) -> Color {
+        let mut through = Color::WHITE;
+        let _ = self.aggregate.for_each_hit(ray, t_max, |primitive, t| {
+            let object = self.object(ObjectId(primitive));
+            if !object.casts_shadow {
+                return ControlFlow::Continue(());
+            }
+            let material = &self.materials[object.material.0 as usize];
+            if !material.is_transparent() {
+                through = Color::BLACK;
+                return ControlFlow::Break(());
+            }
+            if let Some(interior) = self.interior_of(ObjectId(primitive)) {
+                if self.is_inside_higher_priority(ray.at(t), &interior) {
+                    return ControlFlow::Continue(());
+                }
+            }
+            through *= material.transparency;
+            if through.is_black() { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
+        });
+        through
+    }
+
+    /// Whether anything that casts shadows is hit with `0 < t < t_max`, stopping at the
+    /// first hit found (pure any-hit).
+    pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        self.aggregate.any_hit(ray, t_max, |primitive| self.object(ObjectId(primitive)).casts_shadow)
+    }
+
+    fn is_inside_higher_priority(&self, point: Vec3A, interior: &Interior) -> bool {
+        self.prioritized_interiors
+            .iter()
+            .take_while(|other| other.priority > interior.priority)
+            .any(|other| self.primitives()[other.object.0 as usize].contains(point))
+    }
+}

@@ -1,0 +1,82 @@
+//! Surface colour: a solid colour or a procedural pattern.
+//!
+//! Patterns are evaluated in pattern space, `pattern_from_object` applied to either the
+//! surface coordinates `(u, v, 0)` of the hit ([`PatternSpace::Surface`]) or its
+//! object-space point ([`PatternSpace::Solid`]).
+
+mod checker;
+mod stripes;
+
+pub use checker::Checker;
+pub use stripes::Stripes;
+
+use crate::math::{Color, Transform, Vec2, Vec3A};
+
+/// What a texture is evaluated at.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TextureContext {
+    pub object_point: Vec3A,
+    pub uv: Vec2,
+}
+
+/// Which coordinates a pattern reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PatternSpace {
+    /// The hit's surface coordinates `(u, v)`: follows the surface, no acne on planes.
+    Surface,
+    /// The hit's object-space point: the pattern is carved through the solid.
+    Solid,
+}
+
+/// Coordinates and placement shared by every pattern.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PatternFrame {
+    pub space: PatternSpace,
+    pub pattern_from_object: Transform,
+}
+
+impl PatternFrame {
+    #[inline]
+    fn point(&self, context: &TextureContext) -> Vec3A {
+        let source = match self.space {
+            PatternSpace::Surface => Vec3A::new(context.uv.x, context.uv.y, 0.0),
+            PatternSpace::Solid => context.object_point,
+        };
+        self.pattern_from_object.point(source)
+    }
+}
+
+/// Every texture glint knows.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Texture {
+    Solid(Color),
+    Checker(Checker),
+    Stripes(Stripes),
+}
+
+impl Texture {
+    #[inline]
+    pub fn evaluate(&self, context: &TextureContext) -> Color {
+        match self {
+            Texture::Solid(color) => *color,
+            Texture::Checker(checker) => checker.evaluate(context),
+            Texture::Stripes(stripes) => stripes.evaluate(context),
+        }
+    }
+
+    /// Whether any evaluation can give a non-black colour.
+    pub fn is_black(&self) -> bool {
+        match self {
+            Texture::Solid(color) => color.is_black(),
+            Texture::Checker(Checker { colors, .. }) | Texture::Stripes(Stripes { colors, .. }) => {
+                colors.iter().all(|color| color.is_black())
+            }
+        }
+    }
+}
+
+/// `floor` as an integer, saturating far from the origin instead of overflowing.
+#[inline]
+fn cell(coordinate: f32) -> i64 {
+    coordinate.floor() as i64
+}

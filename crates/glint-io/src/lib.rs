@@ -1,0 +1,76 @@
+//! Formats others defined, for glint: images out (PNG, OpenEXR, PPM), images in for
+//! comparison, and image metrics.
+//!
+//! Every writer encodes into memory first and then [`atomic::write_atomically`] puts the
+//! bytes in place, so a failed or interrupted write never leaves a half-written image under
+//! the requested name.
+
+pub mod atomic;
+mod exr_file;
+pub mod metrics;
+mod png_file;
+mod ppm_file;
+pub mod srgb;
+
+pub use png_file::{Rgb8Image, read_png};
+
+use glint_core::film::Film;
+use std::path::{Path, PathBuf};
+
+/// The image formats glint writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ImageFormat {
+    /// 8-bit sRGB, for viewing.
+    Png,
+    /// 32-bit float linear RGB, for compositing and measuring.
+    Exr,
+    /// Binary 8-bit sRGB PPM (P6), for the classic course tools.
+    Ppm,
+}
+
+impl ImageFormat {
+    pub const ALL: [ImageFormat; 3] = [ImageFormat::Png, ImageFormat::Exr, ImageFormat::Ppm];
+
+    pub fn extension(self) -> &'static str {
+        match self {
+            ImageFormat::Png => "png",
+            ImageFormat::Exr => "exr",
+            ImageFormat::Ppm => "ppm",
+        }
+    }
+
+    /// The format named by a path's extension, ignoring case.
+    pub fn from_path(path: &Path) -> Option<ImageFormat> {
+        let extension = path.extension()?.to_str()?.to_ascii_lowercase();
+        ImageFormat::ALL.into_iter().find(|format| format.extension() == extension)
+    }
+}
+
+/// Why an image could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum WriteError {
+    #[error("cannot tell the image format of `{}`: use a .png, .exr or .ppm name", path.display())]
+    UnknownFormat { path: PathBuf },
+    #[error("cannot encode {format:?}: {reason}")]
+    Encode { format: ImageFormat, reason: String },
+    #[error("cannot write `{}`: {source}", path.display())]
+    Io { path: PathBuf, source: std::io::Error },
+}
+
+/// The encoded bytes of `film` in `format`.
+pub fn encode(film: &Film, format: ImageFormat) -> Result<Vec<u8>, WriteError> {
+    let encoded = match format {
+        ImageFormat::Png => png_file::encode(film),
+        ImageFormat::Exr => exr_file::encode(film),
+        ImageFormat::Ppm => Ok(ppm_file::encode(film)),
+    };
+    encoded.map_err(|reason| WriteError::Encode { format, reason })
+}
+
+/// Writes `film` to `path` in the format its extension names.
+pub fn write_image(path: &Path, film: &Film) -> Result<ImageFormat, WriteError> {
+    let format = ImageFormat::from_path(path).ok_or_else(|| WriteError::UnknownFormat { path: path.to_path_buf() })?;
+    let bytes = encode(film, format)?;
+    atomic::write_atomically(path, &bytes).map_err(|source| WriteError::Io { path: path.to_path_buf(), source })?;
+    Ok(format)
+}

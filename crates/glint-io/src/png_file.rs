@@ -1,0 +1,38 @@
+use crate::srgb::srgb8_from_linear;
+use glint_core::film::Film;
+use image::ImageEncoder;
+use image::codecs::png::PngEncoder;
+use std::path::Path;
+
+/// An 8-bit RGB image as read from a file, row by row from the top-left.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Rgb8Image {
+    pub width: u32,
+    pub height: u32,
+    pub pixels: Vec<[u8; 3]>,
+}
+
+impl Rgb8Image {
+    /// The film as 8-bit sRGB codes.
+    pub fn from_film(film: &Film) -> Self {
+        let pixels = film.pixels().iter().map(|color| color.to_array().map(srgb8_from_linear)).collect();
+        Self { width: film.width(), height: film.height(), pixels }
+    }
+}
+
+pub(crate) fn encode(film: &Film) -> Result<Vec<u8>, String> {
+    let image = Rgb8Image::from_film(film);
+    let bytes: Vec<u8> = image.pixels.iter().flatten().copied().collect();
+    let mut out = Vec::new();
+    PngEncoder::new(&mut out)
+        .write_image(&bytes, image.width, image.height, image::ExtendedColorType::Rgb8)
+        .map_err(|error| error.to_string())?;
+    Ok(out)
+}
+
+/// Reads a PNG as 8-bit RGB (dropping alpha, expanding grey).
+pub fn read_png(path: &Path) -> Result<Rgb8Image, String> {
+    let decoded = image::open(path).map_err(|error| format!("cannot read `{}`: {error}", path.display()))?;
+    let rgb = decoded.to_rgb8();
+    Ok(Rgb8Image { width: rgb.width(), height: rgb.height(), pixels: rgb.pixels().map(|pixel| pixel.0).collect() })
+}

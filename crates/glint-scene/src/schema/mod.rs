@@ -1,0 +1,117 @@
+//! The scene schema: what each section of a scene file may hold, decoded from the document
+//! tree into values the builder can use. Every section's keys, types, defaults and ranges are
+//! here and in `docs/scene-format.md`; the two must agree.
+
+mod camera;
+mod light;
+mod material;
+mod object;
+mod render;
+mod texture;
+mod transform;
+
+pub use camera::CameraDto;
+pub use material::{MaterialBase, MaterialDto};
+pub use object::{MaterialRef, ObjectDto};
+pub use render::RenderDto;
+
+use crate::decode::Fields;
+use crate::diagnostic::{Diagnostics, Span};
+use crate::document::{Node, Value};
+use glint_core::light::Light;
+
+/// A `[materials.NAME]` section.
+#[derive(Clone, Debug)]
+pub struct MaterialDefinition {
+    pub name: String,
+    pub name_span: Span,
+    pub material: MaterialDto,
+}
+
+/// A whole scene file, decoded but not yet built.
+#[derive(Clone, Debug)]
+pub struct SceneDto {
+    pub render: RenderDto,
+    pub camera: Option<CameraDto>,
+    pub materials: Vec<MaterialDefinition>,
+    pub lights: Vec<Light>,
+    pub objects: Vec<ObjectDto>,
+}
+
+/// Decodes the top level. Every error is recorded; what could be decoded is returned.
+pub fn decode_scene(root: &Node, diagnostics: &mut Diagnostics) -> SceneDto {
+    let mut scene = SceneDto {
+        render: RenderDto::default(),
+        camera: None,
+        materials: Vec::new(),
+        lights: Vec::new(),
+        objects: Vec::new(),
+    };
+    let Some(mut fields) = Fields::of(root, "the scene", diagnostics) else { return scene };
+    if let Some(node) = fields.optional("render") {
+        scene.render = render::decode(node, diagnostics);
+    }
+    match fields.optional("camera") {
+        Some(node) => scene.camera = camera::decode(node, diagnostics),
+        None => {
+            diagnostics
+                .error(0..0, "the scene has no camera")
+                .set_help("add a [camera] section with `position` and `look_at`");
+        }
+    }
+    if let Some(node) = fields.optional("materials") {
+        scene.materials = decode_materials(node, diagnostics);
+    }
+    if let Some(node) = fields.optional("light") {
+        for (index, item) in each_table(node, "light", diagnostics).into_iter().enumerate() {
+            scene.lights.extend(light::decode(item, index, diagnostics));
+        }
+    }
+    if let Some(node) = fields.optional("object") {
+        for (index, item) in each_table(node, "object", diagnostics).into_iter().enumerate() {
+            scene.objects.extend(object::decode(item, index, diagnostics));
+        }
+    }
+    fields.finish(diagnostics);
+    scene
+}
+
+fn decode_materials(node: &Node, diagnostics: &mut Diagnostics) -> Vec<MaterialDefinition> {
+    let Value::Table(entries) = &node.value else {
+        diagnostics.error(
+            node.span.clone(),
+            format!("`materials` must be a table of named materials, not {}", node.value.kind()),
+        );
+        return Vec::new();
+    };
+    let mut definitions: Vec<MaterialDefinition> = Vec::new();
+    for entry in entries {
+        if definitions.iter().any(|existing| existing.name == entry.key) {
+            diagnostics.error(entry.key_span.clone(), format!("material `{}` is defined twice", entry.key));
+            continue;
+        }
+        let context = format!("[materials.{}]", entry.key);
+        if let Some(material) = material::decode(&entry.value, &context, diagnostics) {
+            definitions.push(MaterialDefinition {
+                name: entry.key.clone(),
+                name_span: entry.key_span.clone(),
+                material,
+            });
+        }
+    }
+    definitions
+}
+
+/// The tables of an array of tables (`[[object]]`); a single table counts as one.
+fn each_table<'doc>(node: &'doc Node, key: &str, diagnostics: &mut Diagnostics) -> Vec<&'doc Node> {
+    match &node.value {
+        Value::Array(items) => items.iter().collect(),
+        Value::Table(_) => vec![node],
+        other => {
+            diagnostics
+                .error(node.span.clone(), format!("`{key}` must be a list of tables, not {}", other.kind()))
+                .set_help(format!("write each one under its own [[{key}]] header"));
+            Vec::new()
+        }
+    }
+}

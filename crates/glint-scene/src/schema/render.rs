@@ -1,0 +1,65 @@
+use crate::decode::Fields;
+use crate::decode::values::{boolean, choice, color, integer_in, ior};
+use crate::diagnostic::Diagnostics;
+use crate::document::Node;
+use glint_core::integrator::{MAX_DEPTH_LIMIT, TirMode};
+use glint_core::math::Color;
+use glint_core::render::{MAX_IMAGE_SIDE, MAX_SAMPLES_PER_AXIS, RenderSettings};
+use glint_core::scene::Environment;
+
+/// `[render]`: image size, sampling, recursion and the environment.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RenderDto {
+    pub settings: RenderSettings,
+    pub environment: Environment,
+}
+
+impl Default for RenderDto {
+    fn default() -> Self {
+        Self {
+            settings: RenderSettings::default(),
+            environment: Environment { background: Color::BLACK, ambient: Color::WHITE, outside_ior: 1.0 },
+        }
+    }
+}
+
+pub fn decode(node: &Node, diagnostics: &mut Diagnostics) -> RenderDto {
+    let mut render = RenderDto::default();
+    let Some(mut fields) = Fields::of(node, "[render]", diagnostics) else { return render };
+    let settings = &mut render.settings;
+    let side = i64::from(MAX_IMAGE_SIDE);
+    if let Some(value) = fields.optional("width").and_then(|n| integer_in(n, 1, side, diagnostics)) {
+        settings.width = value as u32;
+    }
+    if let Some(value) = fields.optional("height").and_then(|n| integer_in(n, 1, side, diagnostics)) {
+        settings.height = value as u32;
+    }
+    let samples =
+        fields.optional("samples").and_then(|n| integer_in(n, 1, i64::from(MAX_SAMPLES_PER_AXIS), diagnostics));
+    if let Some(value) = samples {
+        settings.samples_per_axis = value as u32;
+    }
+    let depth = fields.optional("max_depth").and_then(|n| integer_in(n, 0, i64::from(MAX_DEPTH_LIMIT), diagnostics));
+    if let Some(value) = depth {
+        settings.tracer.max_depth = value as u32;
+    }
+    let tir_modes = [("reflect", TirMode::Reflect), ("drop", TirMode::Drop)];
+    if let Some(value) = fields.optional("tir").and_then(|n| choice(n, &tir_modes, diagnostics)) {
+        settings.tracer.tir = value;
+    }
+    if let Some(value) = fields.optional("shade_inside").and_then(|n| boolean(n, diagnostics)) {
+        settings.tracer.shade_inside = value;
+    }
+    let environment = &mut render.environment;
+    if let Some(value) = fields.optional("background").and_then(|n| color(n, diagnostics)) {
+        environment.background = value;
+    }
+    if let Some(value) = fields.optional("ambient").and_then(|n| color(n, diagnostics)) {
+        environment.ambient = value;
+    }
+    if let Some(value) = fields.optional("outside_ior").and_then(|n| ior(n, diagnostics)) {
+        environment.outside_ior = value;
+    }
+    fields.finish(diagnostics);
+    render
+}
