@@ -8,6 +8,9 @@ pub struct Primitive {
     pub shape: Shape,
     world_from_object: Transform,
     object_from_world: Transform,
+    /// The shape's coordinates are already world coordinates (a triangle moved at build
+    /// time); the transform only maps hit points back for solid patterns.
+    shape_in_world: bool,
     world_bounds: Bounds3,
 }
 
@@ -39,17 +42,26 @@ impl SurfaceHit {
 }
 
 impl Primitive {
+    /// Places `shape` by `world_from_object`. Triangles are moved into world space here,
+    /// as pbrt-v4 stores meshes: intersecting in object space would add the rounding of the
+    /// ray's map to object space, which near grazing incidence exceeds the spawn offset.
     pub fn new(shape: Shape, world_from_object: Transform) -> Self {
+        let (shape, shape_in_world) = match shape {
+            Shape::Triangle(triangle) if !world_from_object.is_identity() => {
+                (Shape::Triangle(triangle.transformed(&world_from_object)), true)
+            }
+            other => (other, world_from_object.is_identity()),
+        };
         let object_bounds = shape.bounds();
-        let world_bounds = if object_bounds.is_finite() {
+        let world_bounds = if shape_in_world || !object_bounds.is_finite() {
+            object_bounds
+        } else {
             object_bounds
                 .corners()
                 .into_iter()
                 .fold(Bounds3::EMPTY, |bounds, corner| bounds.include(world_from_object.point(corner)))
-        } else {
-            Bounds3::INFINITE
         };
-        Self { shape, world_from_object, object_from_world: world_from_object.inverse(), world_bounds }
+        Self { shape, world_from_object, object_from_world: world_from_object.inverse(), shape_in_world, world_bounds }
     }
 
     pub fn world_from_object(&self) -> &Transform {
@@ -60,9 +72,19 @@ impl Primitive {
         self.world_bounds
     }
 
+    /// The ray in the shape's coordinates, and the parameter shift that took (see
+    /// [`Transform::ray_past_error`]).
+    #[inline]
+    fn shape_ray(&self, ray: &Ray) -> (Ray, f32) {
+        if self.shape_in_world { (*ray, 0.0) } else { self.object_from_world.ray_past_error(ray) }
+    }
+
+    /// The nearest hit with `0 < t < t_max`; `t` is a parameter of the world ray.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
-        self.shape.intersect(&self.object_from_world.ray(ray), t_max)
+        let (shape_ray, shift) = self.shape_ray(ray);
+        let candidate = self.shape.intersect(&shape_ray, t_max - shift)?;
+        Some(Candidate { t: candidate.t + shift, ..candidate })
     }
 
     #[inline]
@@ -70,12 +92,16 @@ impl Primitive {
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
-        self.shape.for_each_hit(&self.object_from_world.ray(ray), t_max, visit)
+        let (shape_ray, shift) = self.shape_ray(ray);
+        self.shape.for_each_hit(&shape_ray, t_max - shift, &mut |candidate| {
+            visit(Candidate { t: candidate.t + shift, ..candidate })
+        })
     }
 
     /// Whether a world-space point is inside the volume this primitive encloses.
     pub fn contains(&self, point: Vec3A) -> bool {
-        self.shape.contains(self.object_from_world.point(point))
+        let point = if self.shape_in_world { point } else { self.object_from_world.point(point) };
+        self.shape.contains(point)
     }
 
     pub fn is_closed(&self) -> bool {
@@ -84,16 +110,27 @@ impl Primitive {
 
     /// The world-space surface record of a candidate returned for `ray`.
     pub fn surface_hit(&self, ray: &Ray, candidate: &Candidate, primitive: u32) -> SurfaceHit {
-        let local = self.shape.surface(&self.object_from_world.ray(ray), candidate);
+        let (shape_ray, shift) = self.shape_ray(ray);
+        let local = self.shape.surface(&shape_ray, &Candidate { t: candidate.t - shift, ..*candidate });
+        if self.shape_in_world {
+            return SurfaceHit {
+                t: candidate.t,
+                point: local.point,
+                point_error: local.point_error,
+                geometric_normal: local.normal.normalize(),
+                shading_normal: local.shading_normal.normalize(),
+                uv: local.uv,
+                object_point: self.object_from_world.point(local.point),
+                primitive,
+            };
+        }
         let (point, point_error) = self.world_from_object.point_with_error(local.point, local.point_error);
-        let geometric_normal = self.world_from_object.normal(local.normal).normalize();
-        let shading_normal = self.world_from_object.normal(local.shading_normal).normalize();
         SurfaceHit {
             t: candidate.t,
             point,
             point_error,
-            geometric_normal,
-            shading_normal,
+            geometric_normal: self.world_from_object.normal(local.normal).normalize(),
+            shading_normal: self.world_from_object.normal(local.shading_normal).normalize(),
             uv: local.uv,
             object_point: local.point,
             primitive,

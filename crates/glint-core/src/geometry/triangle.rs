@@ -1,6 +1,6 @@
 use super::{Candidate, Intersect, LocalHit};
 use crate::math::float::gamma;
-use crate::math::{Bounds3, Ray, Vec2, Vec3A};
+use crate::math::{Bounds3, Ray, Transform, Vec2, Vec3A};
 use std::ops::ControlFlow;
 
 /// A single triangle. Counter-clockwise vertices (seen from the front) give the geometric
@@ -20,6 +20,15 @@ impl Triangle {
         Self { vertices, normals: None, uvs: None }
     }
 
+    /// The same triangle mapped by `transform` (normals by its inverse transpose).
+    pub fn transformed(&self, transform: &Transform) -> Triangle {
+        Triangle {
+            vertices: self.vertices.map(|vertex| transform.point(vertex)),
+            normals: self.normals.map(|normals| normals.map(|normal| transform.normal(normal).normalize())),
+            uvs: self.uvs,
+        }
+    }
+
     /// Twice the area; zero for a degenerate triangle.
     pub fn doubled_area(&self) -> f32 {
         let [v0, v1, v2] = self.vertices;
@@ -28,30 +37,72 @@ impl Triangle {
 }
 
 impl Intersect for Triangle {
-    /// Moller and Trumbore 1997, "Fast, Minimum Storage Ray/Triangle Intersection".
+    /// The watertight test of Woop, Benthin and Wald, "Watertight Ray/Triangle
+    /// Intersection" (JCGT 2(1), 2013): shear the triangle into a space where the ray is the
+    /// +z axis, then evaluate 2D edge functions, so that rays through a shared edge hit one of
+    /// its two triangles and never slip between them. The hit must also be conservatively in
+    /// front of the origin, by pbrt-v4's bound on the error of `t` (section 6.8.7), which is
+    /// what keeps a spawned ray off the triangle it leaves, even a thin sliver.
     #[inline]
     fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
-        let [v0, v1, v2] = self.vertices;
-        let edge1 = v1 - v0;
-        let edge2 = v2 - v0;
-        let p = ray.direction.cross(edge2);
-        let determinant = edge1.dot(p);
-        if determinant == 0.0 || !determinant.is_finite() {
+        let d = ray.direction;
+        let kz = d.abs().max_position();
+        let kx = (kz + 1) % 3;
+        let ky = (kx + 1) % 3;
+        let permute = |v: Vec3A| Vec3A::new(v[kx], v[ky], v[kz]);
+        let d = permute(d);
+        let [mut p0, mut p1, mut p2] = self.vertices.map(|vertex| permute(vertex - ray.origin));
+        let shear_x = -d.x / d.z;
+        let shear_y = -d.y / d.z;
+        let shear_z = 1.0 / d.z;
+        for p in [&mut p0, &mut p1, &mut p2] {
+            p.x += shear_x * p.z;
+            p.y += shear_y * p.z;
+        }
+        let mut e0 = p1.x * p2.y - p1.y * p2.x;
+        let mut e1 = p2.x * p0.y - p2.y * p0.x;
+        let mut e2 = p0.x * p1.y - p0.y * p1.x;
+        // Exactly on an edge in f32: decide in f64, so a shared edge is never missed by both.
+        if e0 == 0.0 || e1 == 0.0 || e2 == 0.0 {
+            let product =
+                |a: f32, b: f32, c: f32, e: f32| (f64::from(a) * f64::from(b) - f64::from(c) * f64::from(e)) as f32;
+            e0 = product(p1.x, p2.y, p1.y, p2.x);
+            e1 = product(p2.x, p0.y, p2.y, p0.x);
+            e2 = product(p0.x, p1.y, p0.y, p1.x);
+        }
+        if (e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0) {
+            return None;
+        }
+        let determinant = e0 + e1 + e2;
+        if determinant == 0.0 {
+            return None;
+        }
+        p0.z *= shear_z;
+        p1.z *= shear_z;
+        p2.z *= shear_z;
+        let t_scaled = e0 * p0.z + e1 * p1.z + e2 * p2.z;
+        if determinant < 0.0 && (t_scaled >= 0.0 || t_scaled < t_max * determinant) {
+            return None;
+        }
+        if determinant > 0.0 && (t_scaled <= 0.0 || t_scaled > t_max * determinant) {
             return None;
         }
         let inverse = 1.0 / determinant;
-        let to_origin = ray.origin - v0;
-        let u = to_origin.dot(p) * inverse;
-        if !(0.0..=1.0).contains(&u) {
+        let t = t_scaled * inverse;
+        // pbrt-v4: bound the error of t, and accept only hits beyond it.
+        let max_z = Vec3A::new(p0.z, p1.z, p2.z).abs().max_element();
+        let max_x = Vec3A::new(p0.x, p1.x, p2.x).abs().max_element();
+        let max_y = Vec3A::new(p0.y, p1.y, p2.y).abs().max_element();
+        let delta_z = gamma(3) * max_z;
+        let delta_x = gamma(5) * (max_x + max_z);
+        let delta_y = gamma(5) * (max_y + max_z);
+        let delta_e = 2.0 * (gamma(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
+        let max_e = Vec3A::new(e0, e1, e2).abs().max_element();
+        let delta_t = 3.0 * (gamma(3) * max_e * max_z + delta_e * max_z + delta_z * max_e) * inverse.abs();
+        if t <= delta_t || t >= t_max {
             return None;
         }
-        let q = to_origin.cross(edge1);
-        let v = ray.direction.dot(q) * inverse;
-        if v < 0.0 || u + v > 1.0 {
-            return None;
-        }
-        let t = edge2.dot(q) * inverse;
-        (t > 0.0 && t < t_max).then_some(Candidate { t, part: 0, u, v })
+        Some(Candidate { t, part: 0, u: e1 * inverse, v: e2 * inverse })
     }
 
     fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>

@@ -137,6 +137,26 @@ impl Transform {
         if self.is_identity { *ray } else { Ray::new(self.point(ray.origin), self.vector(ray.direction)) }
     }
 
+    /// Maps a ray, then moves its origin forward past the rounding error of that map
+    /// (pbrt-v3, section 3.9.4): a spawned ray's origin, safely off its surface in world
+    /// space, could otherwise land back on the surface in object space. Returns the ray and
+    /// the parameter `shift` it was advanced by: a parameter `t` of the returned ray is
+    /// `t + shift` of the original.
+    #[inline]
+    pub fn ray_past_error(&self, ray: &Ray) -> (Ray, f32) {
+        if self.is_identity {
+            return (*ray, 0.0);
+        }
+        let (origin, error) = self.point_with_error(ray.origin, Vec3A::ZERO);
+        let direction = self.vector(ray.direction);
+        let length_squared = direction.length_squared();
+        if length_squared == 0.0 {
+            return (Ray::new(origin, direction), 0.0);
+        }
+        let shift = direction.abs().dot(error) / length_squared;
+        (Ray::new(origin + direction * shift, direction), shift)
+    }
+
     /// Maps a point known to within `error` per axis, returning the mapped point and a
     /// conservative bound on its error (pbrt-v4, section 6.8.5, equation 6.32).
     pub fn point_with_error(&self, point: Vec3A, error: Vec3A) -> (Vec3A, Vec3A) {
