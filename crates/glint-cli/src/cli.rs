@@ -22,6 +22,20 @@ pub enum Command {
     Check(CheckArgs),
     /// List the ready materials and the named refractive indices.
     Presets,
+    /// Compare two PNG images: PSNR, largest difference, share of pixels that differ.
+    Diff(DiffArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct DiffArgs {
+    pub first: PathBuf,
+    pub second: PathBuf,
+    /// Count pixels with a channel differing by more than this many 8-bit codes.
+    #[arg(long, default_value_t = 2)]
+    pub threshold: u8,
+    /// Exit with status 1 when the PSNR is below this many dB.
+    #[arg(long, value_name = "DB")]
+    pub min_psnr: Option<f64>,
 }
 
 #[derive(Debug, Args, Default)]
@@ -50,6 +64,11 @@ pub struct RenderArgs {
     /// Deepest recursion level (reflected and refracted bounces).
     #[arg(short = 'd', long, value_name = "N")]
     pub max_depth: Option<u32>,
+
+    /// Skip reflected and refracted rays whose weight falls below this (0 traces every
+    /// branch to the depth limit) [default: the scene's, else 0.001].
+    #[arg(long, value_name = "WEIGHT")]
+    pub min_weight: Option<f32>,
 
     /// Worker threads [default: one per core].
     #[arg(short, long, value_name = "N")]

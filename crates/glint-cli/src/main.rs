@@ -3,6 +3,7 @@
 mod builtin;
 mod check_command;
 mod cli;
+mod diff_command;
 mod presets_command;
 mod progress;
 mod render_command;
@@ -27,6 +28,7 @@ fn main() -> ExitCode {
         None => render_command::run(&cli::RenderArgs::default()),
         Some(Command::Render(args)) => render_command::run(&args),
         Some(Command::Check(args)) => check_command::run(&args),
+        Some(Command::Diff(args)) => diff_command::run(&args),
         Some(Command::Presets) => {
             presets_command::run();
             Ok(())

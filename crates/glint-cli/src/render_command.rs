@@ -39,6 +39,9 @@ fn render_and_write(loaded: &LoadedScene, args: &RenderArgs, output: &Path) -> R
     if let Some(depth) = args.max_depth {
         settings.tracer.max_depth = depth;
     }
+    if let Some(weight) = args.min_weight {
+        settings.tracer.min_weight = weight;
+    }
     if let Some(threads) = args.threads {
         if threads == 0 {
             return Err(Failure::Input("glint: error: --threads must be at least 1".to_string()));

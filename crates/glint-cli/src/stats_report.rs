@@ -43,6 +43,7 @@ pub fn table(stats: &RenderStats, format: SceneFormat) -> String {
         let bar = "#".repeat(((count as f64 / widest as f64) * 30.0).round() as usize);
         let _ = writeln!(out, "  {depth:>2}  {:>14}  {bar}", group(count));
     }
+    let _ = writeln!(out, "rays pruned by min_weight   {}", group(rays.pruned));
     let _ = writeln!(out, "total internal reflections  {}", group(rays.total_internal_reflections));
     let _ = writeln!(out, "deepest level reached       {}", rays.deepest);
     if rays.media_overflows > 0 {
@@ -75,6 +76,7 @@ pub fn json(stats: &RenderStats, format: SceneFormat) -> String {
             "total": rays.total(),
         },
         "rays_by_depth": by_depth,
+        "pruned": rays.pruned,
         "total_internal_reflections": rays.total_internal_reflections,
         "deepest_level": rays.deepest,
         "media_stack_overflows": rays.media_overflows,

@@ -11,6 +11,8 @@ pub struct RayCounters {
     pub shadow: u64,
     /// Rays continued past a false hit (a surface inside a higher-priority medium).
     pub continued: u64,
+    /// Reflected and refracted rays not traced because their weight fell below the cutoff.
+    pub pruned: u64,
     /// Camera, reflected and refracted rays by the tree depth they start at (camera = 0).
     pub by_depth: [u64; MAX_DEPTH_LIMIT as usize + 1],
     pub total_internal_reflections: u64,
@@ -30,6 +32,7 @@ impl Default for RayCounters {
             refracted: 0,
             shadow: 0,
             continued: 0,
+            pruned: 0,
             by_depth: [0; MAX_DEPTH_LIMIT as usize + 1],
             total_internal_reflections: 0,
             deepest: 0,
@@ -51,6 +54,7 @@ impl RayCounters {
         self.refracted += other.refracted;
         self.shadow += other.shadow;
         self.continued += other.continued;
+        self.pruned += other.pruned;
         for (mine, theirs) in self.by_depth.iter_mut().zip(other.by_depth.iter()) {
             *mine += theirs;
         }

@@ -29,7 +29,7 @@ pub enum TirMode {
 }
 
 /// Choices that change what the tracer computes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TracerOptions {
     /// The seed's maxRecursion: a hit at this depth spawns no reflected or refracted rays.
     pub max_depth: u32,
@@ -37,11 +37,38 @@ pub struct TracerOptions {
     /// Add local colour at hits reached from inside a transparent object (the seed says
     /// normally not to).
     pub shade_inside: bool,
+    /// A reflected or refracted ray whose weight (the product of the coefficients on its
+    /// way from the camera, largest channel) is below this is not traced: adaptive tree
+    /// depth (Hall and Greenberg 1983; POV-Ray's `adc_bailout`). Zero traces every branch
+    /// to `max_depth`, as the seed does.
+    pub min_weight: f32,
 }
+
+/// The default [`TracerOptions::min_weight`]: a quarter of one 8-bit output step.
+pub const DEFAULT_MIN_WEIGHT: f32 = 0.001;
 
 impl Default for TracerOptions {
     fn default() -> Self {
-        Self { max_depth: 8, tir: TirMode::Reflect, shade_inside: false }
+        Self { max_depth: 8, tir: TirMode::Reflect, shade_inside: false, min_weight: DEFAULT_MIN_WEIGHT }
+    }
+}
+
+/// What a ray carries down the ray tree.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RayState {
+    /// Depth in the tree: camera rays are 0, their children 1, and so on.
+    pub depth: u32,
+    /// The product of the reflective and transparency coefficients on the way here: how
+    /// much of what this ray finds reaches the pixel.
+    pub weight: Color,
+    /// The media the ray is inside.
+    pub media: MediaStack,
+}
+
+impl RayState {
+    /// A camera ray starting inside `media`.
+    pub fn camera(media: MediaStack) -> Self {
+        Self { depth: 0, weight: Color::WHITE, media }
     }
 }
 
@@ -81,14 +108,15 @@ impl<'scene> Tracer<'scene> {
         MediaStack::from_interiors(&self.scene.interiors_containing(self.scene.camera().position()))
     }
 
-    /// The colour seen along `ray`, which starts at tree depth `depth` inside `media`.
-    pub fn trace(&self, ray: &Ray, depth: u32, media: &MediaStack, counters: &mut RayCounters) -> Color {
+    /// The colour seen along `ray`.
+    pub fn trace(&self, ray: &Ray, state: &RayState, counters: &mut RayCounters) -> Color {
+        let depth = state.depth;
         counters.tree_ray(depth);
         let environment = self.scene.environment();
 
         // "Get the nearest positive intersection - populate hitInfo."
         // "Halt ... when the ray intersects no objects in the scene": the background.
-        let Some(found) = self.nearest_hit(ray, media, counters) else {
+        let Some(found) = self.nearest_hit(ray, &state.media, counters) else {
             return environment.background;
         };
         let hit = &found.hit;
@@ -134,21 +162,44 @@ impl<'scene> Tracer<'scene> {
 
         // "if (material is reflective): reflectedRay = build reflected ray;
         //  color += material reflective coefficient * TraceRay(reflectedRay)"
-        if !reflected_weight.is_black() {
+        if let Some(child) = self.child(state, reflected_weight, found.media, counters) {
             let direction = reflect(ray.direction, at.shading_normal).normalize();
             let reflected = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
             counters.reflected += 1;
-            color += reflected_weight * self.trace(&reflected, depth + 1, &found.media, counters);
+            color += reflected_weight * self.trace(&reflected, &child, counters);
         }
 
         // "if (material is transparent) if (not total internal reflection):
         //  refractedRay = build refracted ray;
         //  color += material transparency coefficient * TraceRay(refractedRay)"
         if let Transmission::Refracted { ray: refracted, media } = transmission {
-            counters.refracted += 1;
-            color += material.transparency * self.trace(&refracted, depth + 1, &media, counters);
+            if let Some(child) = self.child(state, material.transparency, media, counters) {
+                counters.refracted += 1;
+                color += material.transparency * self.trace(&refracted, &child, counters);
+            }
         }
         color
+    }
+
+    /// The state of a child ray weighted by `coefficient`, or `None` when it could add
+    /// nothing visible: the coefficient is zero, or the weight has fallen below the cutoff.
+    #[inline]
+    fn child(
+        &self,
+        parent: &RayState,
+        coefficient: Color,
+        media: MediaStack,
+        counters: &mut RayCounters,
+    ) -> Option<RayState> {
+        if coefficient.is_black() {
+            return None;
+        }
+        let weight = parent.weight * coefficient;
+        if weight.max_channel() < self.options.min_weight {
+            counters.pruned += 1;
+            return None;
+        }
+        Some(RayState { depth: parent.depth + 1, weight, media })
     }
 
     /// The nearest hit that is a real surface. Surfaces of a medium inside a higher-priority

@@ -12,7 +12,7 @@ pub use stats::RenderStats;
 
 use crate::camera::FilmRays;
 use crate::film::{Film, Tile, tiles};
-use crate::integrator::{MAX_DEPTH_LIMIT, MediaStack, RayCounters, Tracer, TracerOptions};
+use crate::integrator::{MAX_DEPTH_LIMIT, MediaStack, RayCounters, RayState, Tracer, TracerOptions};
 use crate::math::Color;
 use crate::scene::Scene;
 use rayon::prelude::*;
@@ -25,7 +25,7 @@ pub const MAX_IMAGE_SIDE: u32 = 16_384;
 pub const MAX_SAMPLES_PER_AXIS: u32 = 64;
 
 /// How to render.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct RenderSettings {
     pub width: u32,
     pub height: u32,
@@ -52,7 +52,7 @@ impl Default for RenderSettings {
 }
 
 /// Settings that cannot be rendered.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum RenderError {
     #[error("the image size {width}x{height} has no pixels")]
     EmptyImage { width: u32, height: u32 },
@@ -64,6 +64,8 @@ pub enum RenderError {
     NoSamples,
     #[error("max depth {0} exceeds the limit of {MAX_DEPTH_LIMIT}")]
     DepthTooLarge(u32),
+    #[error("the minimum ray weight must be a number from 0 to 1, not {0}")]
+    MinWeight(f32),
     #[error("cannot start {threads} render threads: {reason}")]
     ThreadPool { threads: usize, reason: String },
 }
@@ -85,6 +87,9 @@ impl RenderSettings {
         }
         if self.tracer.max_depth > MAX_DEPTH_LIMIT {
             return Err(RenderError::DepthTooLarge(self.tracer.max_depth));
+        }
+        if !(0.0..=1.0).contains(&self.tracer.min_weight) {
+            return Err(RenderError::MinWeight(self.tracer.min_weight));
         }
         Ok(())
     }
@@ -151,7 +156,7 @@ impl<'scene> PixelRenderer<'scene> {
         let (dx, dy) = sample_offset(x, y, index, self.samples_per_axis);
         let ray = self.rays.ray(x as f32 + dx, y as f32 + dy);
         counters.camera += 1;
-        let color = self.tracer.trace(&ray, 0, &self.camera_media, counters);
+        let color = self.tracer.trace(&ray, &RayState::camera(self.camera_media), counters);
         if color.is_finite() {
             color
         } else {

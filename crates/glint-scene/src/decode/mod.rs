@@ -10,6 +10,9 @@ use crate::diagnostic::{Diagnostics, Span};
 use crate::document::{Entry, Node, Value};
 use crate::suggest;
 
+/// The top-level sections of a scene file.
+pub const SECTIONS: [&str; 5] = ["render", "camera", "materials", "light", "object"];
+
 /// The keys of one table, as the schema reads them.
 pub struct Fields<'doc> {
     entries: &'doc [Entry],
@@ -79,7 +82,15 @@ impl<'doc> Fields<'doc> {
             if *taken {
                 continue;
             }
-            let help = suggest::hint(&entry.key, &self.known);
+            let help = if SECTIONS.contains(&entry.key.as_str()) && self.context != "the scene" {
+                // The classic TOML trap: a top-level key written after a [table] header.
+                format!(
+                    "in TOML a key after a [table] header belongs to that table: move `{}` above the first [header] of the file",
+                    entry.key
+                )
+            } else {
+                suggest::hint(&entry.key, &self.known)
+            };
             diagnostics
                 .error(entry.key_span.clone(), format!("unknown key `{}` in {}", entry.key, self.context))
                 .set_help(help);

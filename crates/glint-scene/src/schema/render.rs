@@ -1,5 +1,5 @@
 use crate::decode::Fields;
-use crate::decode::values::{boolean, choice, color, integer_in, ior};
+use crate::decode::values::{Bound, boolean, choice, color, integer_in, ior, number_in};
 use crate::diagnostic::Diagnostics;
 use crate::document::Node;
 use glint_core::integrator::{MAX_DEPTH_LIMIT, TirMode};
@@ -49,6 +49,12 @@ pub fn decode(node: &Node, diagnostics: &mut Diagnostics) -> RenderDto {
     }
     if let Some(value) = fields.optional("shade_inside").and_then(|n| boolean(n, diagnostics)) {
         settings.tracer.shade_inside = value;
+    }
+    let weight = fields
+        .optional("min_weight")
+        .and_then(|n| number_in(n, Bound::Inclusive(0.0), Bound::Inclusive(1.0), diagnostics));
+    if let Some(value) = weight {
+        settings.tracer.min_weight = value;
     }
     let environment = &mut render.environment;
     if let Some(value) = fields.optional("background").and_then(|n| color(n, diagnostics)) {
