@@ -7,7 +7,7 @@ use glam::{Affine3A, Mat3A, Vec3A};
 pub enum TransformError {
     #[error("the matrix has non-finite entries")]
     NotFinite,
-    #[error("the matrix is singular (determinant {determinant:e}); a scale of zero flattens the object")]
+    #[error("the transform is singular (determinant {determinant}): a scale of zero flattens the object")]
     Singular { determinant: f32 },
 }
 

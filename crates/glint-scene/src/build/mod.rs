@@ -41,14 +41,10 @@ pub fn build(dto: &SceneDto, diagnostics: &mut Diagnostics) -> Option<BuiltScene
                 materials.inline(dto, diagnostics).map(|material| builder.add_material(material))
             }
         };
-        let Some(material) = material else { continue };
-        if let Err(error) = builder.add_object(
-            object.name.clone(),
-            object.shape.clone(),
-            object.world_from_object,
-            material,
-            object.casts_shadow,
-        ) {
+        let (Some(material), Some((shape, world_from_object))) = (material, &object.geometry) else { continue };
+        if let Err(error) =
+            builder.add_object(object.name.clone(), shape.clone(), *world_from_object, material, object.casts_shadow)
+        {
             diagnostics.error_without_span(error.to_string());
         }
     }

@@ -28,7 +28,13 @@ pub fn parse_json(text: &str, diagnostics: &mut Diagnostics) -> Option<Node> {
         },
         Err(error) => {
             let range = error.range();
-            diagnostics.error(range.start..range.end, format!("invalid JSON: {}", error.kind()));
+            let message = error.kind().to_string();
+            let mut characters = message.chars();
+            let message: String = match characters.next() {
+                Some(first) => first.to_lowercase().chain(characters).collect(),
+                None => message,
+            };
+            diagnostics.error(range.start..range.end, format!("invalid JSON: {message}"));
             None
         }
     }

@@ -55,7 +55,7 @@ pub fn decode_scene(root: &Node, diagnostics: &mut Diagnostics) -> SceneDto {
         Some(node) => scene.camera = camera::decode(node, diagnostics),
         None => {
             diagnostics
-                .error(0..0, "the scene has no camera")
+                .error_without_span("the scene has no camera")
                 .set_help("add a [camera] section with `position` and `look_at`");
         }
     }

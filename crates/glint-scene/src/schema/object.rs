@@ -22,10 +22,10 @@ pub enum MaterialRef {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ObjectDto {
     pub name: String,
-    pub shape: Shape,
-    /// Placement of the shape in the world: its own placement (a plane's normal and point),
-    /// then the `transform` steps.
-    pub world_from_object: Transform,
+    /// The shape and its placement in the world (its own placement, such as a plane's
+    /// normal and point, then the `transform` steps); `None` when they had errors, in which
+    /// case the material is still checked.
+    pub geometry: Option<(Shape, Transform)>,
     pub material: MaterialRef,
     pub casts_shadow: bool,
 }
@@ -88,22 +88,22 @@ pub fn decode(node: &Node, index: usize, diagnostics: &mut Diagnostics) -> Optio
     let user_transform =
         fields.optional("transform").map_or(Some(Transform::IDENTITY), |n| transform::decode(n, diagnostics));
 
-    let Some(kind) = kind else {
-        fields.ignore(&SHAPE_KEYS);
-        fields.finish(diagnostics);
-        return None;
+    let geometry = match kind {
+        Some(kind) => {
+            let shape = decode_shape(kind, &mut fields, diagnostics);
+            report_foreign_keys(&mut fields, kind, node, diagnostics);
+            shape.zip(user_transform).map(|((shape, placement), user)| (shape, placement.then(&user)))
+        }
+        None => {
+            fields.ignore(&SHAPE_KEYS);
+            None
+        }
     };
-    let kind_name = kind.name();
-    let shape = decode_shape(kind, &mut fields, diagnostics);
-    report_foreign_keys(&mut fields, kind, node, diagnostics);
     fields.finish(diagnostics);
-
-    let (shape, placement) = shape?;
-    let world_from_object = placement.then(&user_transform?);
+    let kind_name = kind.map_or("object", Kind::name);
     Some(ObjectDto {
         name: name.unwrap_or_else(|| format!("{kind_name} {}", index + 1)),
-        shape,
-        world_from_object,
+        geometry,
         material: material?,
         casts_shadow: casts_shadow?,
     })

@@ -1,0 +1,184 @@
+//! The `glint` command as a user runs it: exit statuses, messages, and the files it writes
+//! (or, on failure, does not write).
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn glint(directory: &Path, arguments: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_glint")).args(arguments).current_dir(directory).output().unwrap()
+}
+
+fn examples() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples").canonicalize().unwrap()
+}
+
+fn example(name: &str) -> String {
+    examples().join(name).to_string_lossy().into_owned()
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+fn files_in(directory: &Path) -> Vec<String> {
+    let mut names: Vec<String> =
+        std::fs::read_dir(directory).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn help_reads_like_a_unix_tool() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = glint(dir.path(), &["--help"]);
+    assert!(output.status.success());
+    let text = String::from_utf8_lossy(&output.stdout);
+    for command in ["render", "check", "presets", "diff"] {
+        assert!(text.contains(command), "--help lists `{command}`:\n{text}");
+    }
+    let render_help = String::from_utf8_lossy(&glint(dir.path(), &["render", "--help"]).stdout).into_owned();
+    for option in ["--output", "--width", "--height", "--samples", "--max-depth", "--threads", "--quiet", "--stats"] {
+        assert!(render_help.contains(option), "render --help lists `{option}`");
+    }
+}
+
+#[test]
+fn without_arguments_it_renders_the_built_in_scene_to_glint_png() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = glint(dir.path(), &[]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(stderr(&output).contains("wrote glint.png"), "{}", stderr(&output));
+    let image = glint_io::read_png(&dir.path().join("glint.png")).unwrap();
+    assert_eq!((image.width, image.height), (800, 600));
+    assert_eq!(files_in(dir.path()), ["glint.png"]);
+}
+
+#[test]
+fn a_scene_renders_to_png_exr_and_ppm_named_after_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = glint(dir.path(), &["render", &example("diamond.toml"), "-W", "32", "-H", "20", "-q"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(output.stderr.is_empty(), "--quiet prints nothing: {}", stderr(&output));
+    let png = glint_io::read_png(&dir.path().join("diamond.png")).unwrap();
+    assert_eq!((png.width, png.height), (32, 20));
+
+    for (name, magic) in [("out.exr", &[0x76u8, 0x2f, 0x31, 0x01][..]), ("out.ppm", b"P6\n32 20\n255\n")] {
+        let output = glint(dir.path(), &["render", &example("diamond.toml"), "-W", "32", "-H", "20", "-o", name]);
+        assert!(output.status.success(), "{}", stderr(&output));
+        let bytes = std::fs::read(dir.path().join(name)).unwrap();
+        assert!(bytes.starts_with(magic), "{name} starts with its format's signature");
+    }
+    let ppm = std::fs::read(dir.path().join("out.ppm")).unwrap();
+    assert_eq!(ppm.len(), b"P6\n32 20\n255\n".len() + 32 * 20 * 3);
+}
+
+#[test]
+fn stats_as_json_count_one_camera_ray_per_sample() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = glint(
+        dir.path(),
+        &["render", &example("whitted.toml"), "-W", "40", "-H", "30", "-s", "2", "-q", "--stats=json"],
+    );
+    assert!(output.status.success(), "{}", stderr(&output));
+    let stats: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(stats["rays"]["camera"], 40 * 30 * 4);
+    assert_eq!(stats["samples_per_pixel"], 4);
+    assert!(stats["rays"]["shadow"].as_u64().unwrap() > 0);
+    assert!(stats["rays"]["reflected"].as_u64().unwrap() > 0);
+    assert!(stats["rays"]["refracted"].as_u64().unwrap() > 0);
+    let table = glint(dir.path(), &["render", &example("whitted.toml"), "-W", "40", "-H", "30", "-q", "--stats"]);
+    let text = String::from_utf8_lossy(&table.stdout);
+    assert!(text.contains("shadow feelers (L)") && text.contains("Mrays/s"), "{text}");
+}
+
+#[test]
+fn a_broken_scene_exits_2_with_the_place_of_each_error_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("broken.toml");
+    std::fs::write(
+        &scene,
+        "[camera]\nposition = [0, 1, -5]\nlook_at = [0, 1, 0]\n\n[[object]]\ntype = \"sphere\"\nmaterial = \"glas\"\nradius = -2\n",
+    )
+    .unwrap();
+    let output = glint(dir.path(), &["render", "broken.toml", "-o", "out.png"]);
+    assert_eq!(output.status.code(), Some(2));
+    let message = stderr(&output);
+    assert!(message.contains("broken.toml:7:12"), "{message}");
+    assert!(message.contains("broken.toml:8:10"), "{message}");
+    assert!(message.contains("did you mean `glass`?"), "{message}");
+    assert!(message.contains("^^^^^^"), "{message}");
+    assert_eq!(files_in(dir.path()), ["broken.toml"], "no image, no temporary file");
+
+    let check = glint(dir.path(), &["check", "broken.toml"]);
+    assert_eq!(check.status.code(), Some(2));
+    assert!(stderr(&check).contains("has 2 errors"), "{}", stderr(&check));
+}
+
+#[test]
+fn check_accepts_every_example() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut arguments = vec!["check".to_string()];
+    for entry in std::fs::read_dir(examples()).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            arguments.push(path.to_string_lossy().into_owned());
+        }
+    }
+    let arguments: Vec<&str> = arguments.iter().map(String::as_str).collect();
+    let output = glint(dir.path(), &arguments);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert_eq!(String::from_utf8_lossy(&output.stdout).matches(": ok (").count(), arguments.len() - 1);
+}
+
+#[test]
+fn bad_options_and_bad_paths_fail_cleanly() {
+    let dir = tempfile::tempdir().unwrap();
+    let whitted = example("whitted.toml");
+    let cases: [(&[&str], i32, &str); 7] = [
+        (&["render", &whitted, "-o", "out.jpg"], 2, "cannot tell the image format"),
+        (&["render", &whitted, "--threads", "0"], 2, "--threads must be at least 1"),
+        (&["render", &whitted, "-W", "100000"], 2, "exceeds the limit"),
+        (&["render", &whitted, "-d", "1000000"], 2, "max depth 1000000 exceeds the limit"),
+        (&["render", "no-such-scene.toml"], 2, "cannot read `no-such-scene.toml`"),
+        (&["render", "."], 2, "it is a directory"),
+        (&["render", &whitted, "-W", "16", "-H", "16", "-o", "missing-dir/out.png"], 1, "cannot write"),
+    ];
+    for (arguments, status, message) in cases {
+        let output = glint(dir.path(), arguments);
+        assert_eq!(output.status.code(), Some(status), "{arguments:?}: {}", stderr(&output));
+        assert!(stderr(&output).contains(message), "{arguments:?}: {}", stderr(&output));
+    }
+    std::fs::write(dir.path().join("binary.toml"), [0u8, 159, 146, 150, 255]).unwrap();
+    let binary = glint(dir.path(), &["render", "binary.toml"]);
+    assert_eq!(binary.status.code(), Some(2));
+    assert!(stderr(&binary).contains("not a text file"), "{}", stderr(&binary));
+    assert_eq!(files_in(dir.path()), ["binary.toml"]);
+}
+
+#[test]
+fn diff_reports_psnr_and_fails_below_a_floor() {
+    let dir = tempfile::tempdir().unwrap();
+    let render = |name: &str, samples: &str| {
+        let output =
+            glint(dir.path(), &["render", &example("whitted.toml"), "-W", "32", "-H", "24", "-s", samples, "-o", name]);
+        assert!(output.status.success(), "{}", stderr(&output));
+    };
+    render("a.png", "1");
+    render("b.png", "1");
+    render("c.png", "3");
+    let same = glint(dir.path(), &["diff", "a.png", "b.png"]);
+    assert!(String::from_utf8_lossy(&same.stdout).starts_with("psnr inf dB"), "same scene, same image, bit for bit");
+    let different = glint(dir.path(), &["diff", "a.png", "c.png", "--min-psnr", "60"]);
+    assert_eq!(different.status.code(), Some(1));
+}
+
+#[test]
+fn presets_lists_the_seeds_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = String::from_utf8_lossy(&glint(dir.path(), &["presets"]).stdout).into_owned();
+    assert!(text.contains("diamond        2.417"), "{text}");
+    assert!(text.contains("dense_glass    1.66"), "{text}");
+    assert!(text.contains("glass      clear glass"), "{text}");
+}

@@ -1,0 +1,130 @@
+//! The exact message of every kind of scene-file error (DESIGN.md: "every diagnostic has a
+//! snapshot test"). Re-bless after an intended change with
+//! `INSTA_UPDATE=always cargo test -p glint-scene --test diagnostics` and review the diff.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
+
+use glint_scene::{LoadError, SceneFormat, SourceFile, load_str};
+
+const CAMERA: &str = "[camera]\nposition = [0, 1, -5]\nlook_at = [0, 1, 0]\n";
+
+/// The report for a file that must fail to load.
+fn report(name: &str, format: SceneFormat, text: &str) -> String {
+    match load_str(SourceFile::new(name, text), format) {
+        Ok(_) => panic!("{name} loaded, but it has an error"),
+        Err(LoadError::Invalid(report)) => report.to_string(),
+        Err(other) => panic!("{name}: {other}"),
+    }
+}
+
+fn toml(name: &str, text: &str) -> String {
+    report(&format!("{name}.toml"), SceneFormat::Toml, text)
+}
+
+/// A TOML case with a valid camera added at the end.
+fn with_camera(name: &str, text: &str) -> String {
+    toml(name, &format!("{text}\n{CAMERA}"))
+}
+
+macro_rules! case {
+    ($name:ident, $report:expr) => {
+        #[test]
+        fn $name() {
+            insta::assert_snapshot!(stringify!($name), $report);
+        }
+    };
+}
+
+case!(toml_syntax, toml("toml_syntax", "[camera\nposition = [0, 1, -5]\n"));
+case!(unknown_section, with_camera("unknown_section", "[[lights]]\nposition = [0, 5, 0]\n"));
+case!(unknown_key_with_suggestion, toml("unknown_key", "[camera]\npositon = [0, 1, -5]\nlook_at = [0, 1, 0]\n"));
+case!(wrong_type, with_camera("wrong_type", "[render]\nwidth = \"800\"\n"));
+case!(zero_size_image, with_camera("zero_size_image", "[render]\nwidth = 0\n"));
+case!(huge_image, with_camera("huge_image", "[render]\nwidth = 100000\nheight = 100000\n"));
+case!(huge_depth, with_camera("huge_depth", "[render]\nmax_depth = 1000000\n"));
+case!(too_many_samples, with_camera("too_many_samples", "[render]\nsamples = 500\n"));
+case!(unknown_tir_mode, with_camera("unknown_tir_mode", "[render]\ntir = \"reflct\"\n"));
+case!(negative_radius, with_camera("negative_radius", "[[object]]\ntype = \"sphere\"\nradius = -1\n"));
+case!(not_a_number, with_camera("not_a_number", "[[object]]\ntype = \"sphere\"\nradius = nan\n"));
+case!(ior_below_one, with_camera("ior_below_one", "[materials.odd]\nior = 0.5\n"));
+case!(unknown_medium, with_camera("unknown_medium", "[materials.gem]\nior = \"diamnod\"\n"));
+case!(unknown_material, with_camera("unknown_material", "[[object]]\ntype = \"sphere\"\nmaterial = \"glas\"\n"));
+case!(unknown_preset, with_camera("unknown_preset", "[materials.clear]\npreset = \"glas\"\n"));
+case!(
+    extends_cycle,
+    with_camera("extends_cycle", "[materials.a]\nextends = \"b\"\n\n[materials.b]\nextends = \"a\"\n")
+);
+case!(extends_unknown, with_camera("extends_unknown", "[materials.a]\nextends = \"glass\"\n"));
+case!(
+    preset_and_extends,
+    with_camera("preset_and_extends", "[materials.a]\npreset = \"glass\"\nextends = \"b\"\n\n[materials.b]\n")
+);
+case!(missing_camera, toml("missing_camera", "[render]\nwidth = 64\n"));
+case!(missing_required_key, toml("missing_required_key", "[camera]\nposition = [0, 1, -5]\n"));
+case!(camera_looks_at_itself, toml("camera_looks_at_itself", "[camera]\nposition = [1, 1, 1]\nlook_at = [1, 1, 1]\n"));
+case!(camera_is_a_number, toml("camera_is_a_number", "camera = 5\n"));
+case!(bad_hex_colour, with_camera("bad_hex_colour", "[render]\nbackground = \"#12345\"\n"));
+case!(negative_colour, with_camera("negative_colour", "[render]\nbackground = [0.5, -0.1, 0]\n"));
+case!(vector_of_two, with_camera("vector_of_two", "[[light]]\nposition = [0, 5]\n"));
+case!(unknown_shape, with_camera("unknown_shape", "[[object]]\ntype = \"cylnder\"\n"));
+case!(key_of_another_shape, with_camera("key_of_another_shape", "[[object]]\ntype = \"plane\"\nradius = 2\n"));
+case!(box_inside_out, with_camera("box_inside_out", "[[object]]\ntype = \"box\"\nmin = [0, 0, 0]\nmax = [1, -1, 1]\n"));
+case!(
+    degenerate_triangle,
+    with_camera(
+        "degenerate_triangle",
+        "[[object]]\ntype = \"triangle\"\nvertices = [[0, 0, 0], [1, 1, 1], [2, 2, 2]]\n"
+    )
+);
+case!(
+    transform_step_with_two_keys,
+    with_camera("two_keys", "[[object]]\ntype = \"sphere\"\ntransform = [{ scale = 2, translate = [0, 1, 0] }]\n")
+);
+case!(
+    unknown_transform_step,
+    with_camera("unknown_step", "[[object]]\ntype = \"sphere\"\ntransform = [{ rotate_q = 3 }]\n")
+);
+case!(zero_scale, with_camera("zero_scale", "[[object]]\ntype = \"sphere\"\ntransform = [{ scale = [1, 0, 1] }]\n"));
+case!(
+    projective_matrix,
+    with_camera(
+        "projective_matrix",
+        "[[object]]\ntype = \"sphere\"\ntransform = [{ matrix = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 1, 1]] }]\n"
+    )
+);
+case!(
+    spot_cone_inside_out,
+    with_camera(
+        "spot_cone",
+        "[[light]]\ntype = \"spot\"\nposition = [0, 5, 0]\nlook_at = [0, 0, 0]\ninner_angle = 40\nouter_angle = 20\n"
+    )
+);
+case!(
+    key_after_table_header,
+    with_camera("key_after_table_header", "[[light]]\nposition = [0, 5, 0]\nobject = [{ type = \"sphere\" }]\n")
+);
+case!(
+    every_error_in_the_file,
+    toml(
+        "every_error",
+        "[render]\nwidth = -3\nsamples = 0\n\n[camera]\nposition = [0, 1]\nlook_at = [0, 0, 0]\nfov = 200\n\n\
+         [[object]]\ntype = \"sphere\"\nradius = 0\nmaterial = \"mirorr\"\n\n[[light]]\ntype = \"spot\"\n"
+    )
+);
+case!(json_syntax, report("json_syntax.json", SceneFormat::Json, "{\n  \"camera\": { \"position\": [0, 1, -5] \n}\n"));
+case!(
+    json_unknown_key,
+    report(
+        "json_unknown_key.json",
+        SceneFormat::Json,
+        "{\n  \"camera\": { \"position\": [0, 1, -5], \"look_at\": [0, 1, 0], \"fvo\": 40 }\n}\n"
+    )
+);
+case!(
+    json_duplicate_material,
+    report(
+        "json_duplicate_material.json",
+        SceneFormat::Json,
+        "{\n  \"camera\": { \"position\": [0, 1, -5], \"look_at\": [0, 1, 0] },\n  \"materials\": { \"a\": {}, \"a\": {} }\n}\n"
+    )
+);

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Renders the gallery images from examples/, 480 pixels wide. Run from the repository root:
+#   bash docs/gallery/render.sh
+set -euo pipefail
+cargo build --release --quiet
+for scene in whitted refractive-indices water-glass diamond coloured-shadows many-spheres; do
+  ./target/release/glint render "examples/$scene.toml" -W 480 -H "$(
+    awk -F' *= *' '/^width/ { w = $2 } /^height/ { h = $2 } END { printf "%d", 480 * h / w }' "examples/$scene.toml"
+  )" -o "docs/gallery/$scene.png"
+done
