@@ -123,7 +123,6 @@ impl<'scene> Tracer<'scene> {
 
         // "Get the material definition for hit."
         let material = self.scene.material_of(ObjectId(hit.primitive));
-        let surface_color = material.color.evaluate(&TextureContext { object_point: hit.object_point, uv: hit.uv });
 
         // Seed: "when the ray is inside the object, reverse the sign of the normal".
         let inside = !hit.is_front_face(ray.direction);
@@ -139,6 +138,7 @@ impl<'scene> Tracer<'scene> {
         // Seed: "normally do not add any local color contribution" at a hit from inside.
         let mut color = Color::BLACK;
         if !(inside && material.is_transparent() && !self.options.shade_inside) {
+            let surface_color = material.color.evaluate(&TextureContext { object_point: hit.object_point, uv: hit.uv });
             // "Add emissive and ambient component to color."
             color += self.emissive_and_ambient(material, surface_color);
             // "For each light source ... add ambient (due to light source), reflected and

@@ -78,14 +78,14 @@ pub fn decode(node: &Node, context: &str, diagnostics: &mut Diagnostics) -> Opti
         },
         (None, None) => MaterialBase::Default,
     };
-    let unit = |fields: &mut Fields, key, diagnostics: &mut Diagnostics| {
+    let non_negative = |fields: &mut Fields, key, diagnostics: &mut Diagnostics| {
         fields.optional(key).and_then(|n| number_in(n, Bound::Inclusive(0.0), Bound::None, diagnostics))
     };
     let dto = MaterialDto {
         base,
         color: fields.optional("color").and_then(|n| texture::decode(n, context, diagnostics)),
         ambient: fields.optional("ambient").and_then(|n| color(n, diagnostics)),
-        diffuse: unit(&mut fields, "diffuse", diagnostics),
+        diffuse: non_negative(&mut fields, "diffuse", diagnostics),
         specular: fields.optional("specular").and_then(|n| color(n, diagnostics)),
         shininess: fields
             .optional("shininess")
