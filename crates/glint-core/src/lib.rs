@@ -5,12 +5,13 @@
 //! refraction by the seed's formulas, total internal reflection, and media tracked through
 //! interpenetrating transparent objects. [`integrator::Tracer::trace`] is that pseudo code.
 //!
-//! Modules are ordered `math -> geometry -> accel -> {texture -> material, light, camera} ->
-//! scene -> integrator -> film -> render`; each uses only modules to its left. This crate
+//! Modules are ordered `math -> bvh -> geometry -> accel -> texture -> material -> {light,
+//! camera} -> scene -> integrator -> film -> render`; each uses only modules to its left. This crate
 //! reads no files and writes to no terminal: scenes come in as values, images go out as a
 //! [`film::Film`].
 
 pub mod accel;
+pub mod bvh;
 pub mod camera;
 pub mod film;
 pub mod geometry;

@@ -3,7 +3,9 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
-use glint_core::geometry::{AxisBox, Plane, Primitive, Shape, Sphere, SurfaceHit, Triangle};
+use glint_core::geometry::{
+    AxisBox, Capsule, Cone, Cylinder, Disk, Plane, Primitive, Quad, Shape, Sphere, SurfaceHit, Torus, Triangle,
+};
 use glint_core::math::{Ray, Transform, Vec3A, spawn_ray};
 use proptest::prelude::*;
 
@@ -26,18 +28,46 @@ fn shape() -> impl Strategy<Value = Shape> {
             .prop_map(|(a, b, c)| Triangle::new([a, b, c]))
             .prop_filter("a triangle with area", |t| t.doubled_area() > 1e-2)
             .prop_map(Shape::Triangle),
+        (0.05f32..3.0, 0.05f32..5.0, any::<bool>()).prop_map(|(radius, height, capped)| Shape::Cylinder(Cylinder {
+            radius,
+            height,
+            capped
+        })),
+        (0.0f32..3.0, 0.0f32..3.0, 0.05f32..5.0, any::<bool>())
+            .prop_filter("a cone with some radius", |(a, b, _, _)| a.max(*b) > 0.05)
+            .prop_map(|(bottom_radius, top_radius, height, capped)| Shape::Cone(Cone {
+                bottom_radius,
+                top_radius,
+                height,
+                capped
+            })),
+        (0.05f32..3.0, 0.0f32..0.9)
+            .prop_map(|(radius, hole)| Shape::Disk(Disk { radius, inner_radius: radius * hole })),
+        (vector(2.0), vector(3.0), vector(3.0))
+            .prop_filter("a quad with area", |(_, u, v)| u.cross(*v).length() > 1e-2)
+            .prop_map(|(corner, edge_u, edge_v)| Shape::Quad(Quad { corner, edge_u, edge_v })),
+        (0.05f32..2.0, 0.0f32..4.0).prop_map(|(radius, length)| Shape::Capsule(Capsule { radius, length })),
     ]
 }
 
+fn torus() -> impl Strategy<Value = Shape> {
+    (0.2f32..4.0, 0.05f32..0.95)
+        .prop_map(|(major, ratio)| Shape::Torus(Torus { major_radius: major, minor_radius: major * ratio }))
+}
+
+/// Random rotation, scale and translation up to 1000 away. Scales differ by at most 25:1
+/// between axes: stretched further, a ray that leaves a curved surface at a moderate angle in
+/// world space leaves it almost exactly tangentially in object space, where no f32 quadric
+/// solver (pbrt's included) can tell which side it is on.
 fn transform() -> impl Strategy<Value = Transform> {
-    (unit_vector(), -3.2f32..3.2, (0.05f32..20.0, 0.05f32..20.0, 0.05f32..20.0), vector(1000.0)).prop_map(
-        |(axis, angle, (sx, sy, sz), offset)| {
+    (unit_vector(), -3.2f32..3.2, (0.05f32..20.0, 0.05f32..20.0, 0.05f32..20.0), vector(1000.0))
+        .prop_filter("anisotropy of at most 25:1", |(_, _, (x, y, z), _)| x.max(*y).max(*z) <= 25.0 * x.min(*y).min(*z))
+        .prop_map(|(axis, angle, (sx, sy, sz), offset)| {
             Transform::scale(Vec3A::new(sx, sy, sz))
                 .expect("positive factors")
                 .then(&Transform::rotation_axis(axis, angle))
                 .then(&Transform::translation(offset))
-        },
-    )
+        })
 }
 
 /// A point on the shape's surface in object space, chosen by `aim` in [-1, 1]^3.
@@ -57,6 +87,32 @@ fn surface_point(shape: &Shape, aim: Vec3A) -> Vec3A {
             let [a, b, c] = triangle.vertices;
             a + (b - a) * u + (c - a) * v
         }
+        Shape::Cylinder(cylinder) => {
+            let angle = aim.x * std::f32::consts::PI;
+            Vec3A::new(
+                cylinder.radius * angle.cos(),
+                (aim.y * 0.5 + 0.5) * cylinder.height,
+                cylinder.radius * angle.sin(),
+            )
+        }
+        Shape::Cone(cone) => {
+            let y = (aim.y * 0.5 + 0.5) * cone.height;
+            let radius = cone.bottom_radius + (cone.top_radius - cone.bottom_radius) * y / cone.height;
+            let angle = aim.x * std::f32::consts::PI;
+            Vec3A::new(radius * angle.cos(), y, radius * angle.sin())
+        }
+        Shape::Disk(disk) => Vec3A::new(aim.x, 0.0, aim.z) * disk.radius * 0.7,
+        Shape::Quad(quad) => quad.corner + quad.edge_u * (aim.x * 0.5 + 0.5) + quad.edge_v * (aim.y * 0.5 + 0.5),
+        Shape::Capsule(capsule) => {
+            Vec3A::new(0.0, (aim.y * 0.5 + 0.5) * capsule.length, 0.0)
+                + aim.try_normalize().unwrap_or(Vec3A::X) * capsule.radius
+        }
+        Shape::Torus(torus) => {
+            let (around, tube) = (aim.x * std::f32::consts::PI, aim.y * std::f32::consts::PI);
+            let ring = torus.major_radius + torus.minor_radius * tube.cos();
+            Vec3A::new(ring * around.cos(), torus.minor_radius * tube.sin(), ring * around.sin())
+        }
+        Shape::Mesh(_) => Vec3A::ZERO,
     }
 }
 
@@ -93,12 +149,43 @@ proptest! {
         // The same goes for the ray arriving: at grazing incidence the side it came from is
         // within rounding of the tangent plane.
         prop_assume!(hit.geometric_normal.dot(ray.direction).abs() > 0.02);
+        // Inside an open tube the far wall is fair game: only rays from outside count there.
+        let open_tube = matches!(&primitive.shape,
+            Shape::Cylinder(Cylinder { capped: false, .. }) | Shape::Cone(Cone { capped: false, .. }));
+        prop_assume!(!open_tube || hit.is_front_face(ray.direction));
         let facing = if hit.geometric_normal.dot(ray.direction) < 0.0 { hit.geometric_normal } else { -hit.geometric_normal };
         let direction = if out.dot(facing) > 0.02 { out } else { (out + facing * 2.0).normalize() };
         prop_assume!(direction.dot(facing) > 0.02);
         let leaving = spawn_ray(hit.point, hit.point_error, hit.geometric_normal, direction);
         let again = primitive.intersect(&leaving, f32::INFINITY);
         prop_assert!(again.is_none(), "re-hit at t = {:?} from {:?}", again.map(|c| c.t), hit.point);
+    }
+
+    #[test]
+    fn rays_leaving_a_torus_never_re_hit_where_they_left(
+        shape in torus(),
+        world_from_object in transform(),
+        from in unit_vector(),
+        aim in vector(1.0),
+        out in unit_vector(),
+    ) {
+        // Not convex: a ray may legitimately meet the torus again further on, but never
+        // within a small fraction of the tube's size (that would be the surface it left).
+        let Shape::Torus(torus) = &shape else { unreachable!() };
+        let minor = torus.minor_radius;
+        let primitive = Primitive::new(shape.clone(), world_from_object);
+        let ray = aimed_ray(&primitive, from, aim);
+        let Some(hit) = first_hit(&primitive, &ray) else { return Ok(()) };
+        prop_assume!(hit.geometric_normal.dot(ray.direction).abs() > 0.02);
+        let facing = if hit.geometric_normal.dot(ray.direction) < 0.0 { hit.geometric_normal } else { -hit.geometric_normal };
+        let direction = if out.dot(facing) > 0.02 { out } else { (out + facing * 2.0).normalize() };
+        prop_assume!(direction.dot(facing) > 0.02);
+        let leaving = spawn_ray(hit.point, hit.point_error, hit.geometric_normal, direction);
+        if let Some(again) = primitive.intersect(&leaving, f32::INFINITY) {
+            let travelled = (leaving.at(again.t) - leaving.origin).length();
+            let smallest_scale = minor * 0.05;
+            prop_assert!(travelled > 1e-3 * smallest_scale, "re-hit {travelled} from {:?}", hit.point);
+        }
     }
 
     #[test]

@@ -1,33 +1,25 @@
-//! Finding what a ray hits among all primitives of a scene.
+//! Finding what a ray hits among all objects of a scene: the top level of a two-level
+//! hierarchy (meshes carry their own, see [`crate::geometry::TriangleMesh`]).
 //!
 //! The three traversals DESIGN.md principle 4 asks for: the nearest hit (camera, reflected and
 //! refracted rays), every hit (shadow feelers that multiply transparencies) and any hit (pure
-//! occlusion). Bounded primitives sit in a bounding volume hierarchy (binned SAH, see
-//! [`build`]); unbounded ones (planes) are few and are tested on every ray.
+//! occlusion). Bounded primitives sit in a [`Bvh`]; unbounded ones (planes) are few and are
+//! tested on every ray.
 
-mod build;
-mod node;
-
-pub use node::BvhNode;
-
+use crate::bvh::{BuildItem, BuildOptions, Bvh};
 use crate::geometry::{Candidate, Primitive, SurfaceHit};
 use crate::math::Ray;
-use build::BuildItem;
-use node::RayBoxTest;
 use std::ops::ControlFlow;
 
-/// Room for the far children of one root-to-leaf path: more than the builder's depth bound
-/// of `MEDIAN_DEPTH + 32`.
-const STACK_DEPTH: usize = 64;
-const _: () = assert!(build::MEDIAN_DEPTH + 32 < STACK_DEPTH);
+/// Objects are costly to test (a transform, maybe a whole mesh), so the top level splits
+/// down to single objects where the area heuristic allows.
+const TOP_LEVEL: BuildOptions = BuildOptions { traversal_cost: 0.5, max_leaf_size: 4 };
 
 /// All primitives of a scene, searchable.
 #[derive(Clone, Debug, Default)]
 pub struct Aggregate {
     primitives: Vec<Primitive>,
-    nodes: Vec<BvhNode>,
-    /// Primitive indices in the order the leaves refer to them.
-    order: Vec<u32>,
+    bvh: Bvh,
     /// Primitives with infinite bounds, outside the hierarchy.
     unbounded: Vec<u32>,
 }
@@ -44,17 +36,16 @@ impl Aggregate {
                 unbounded.push(index as u32);
             }
         }
-        let (nodes, order) = build::build(items);
-        Self { primitives, nodes, order, unbounded }
+        Self { primitives, bvh: Bvh::build(items, TOP_LEVEL), unbounded }
     }
 
     pub fn primitives(&self) -> &[Primitive] {
         &self.primitives
     }
 
-    /// The hierarchy's nodes, depth first (for statistics and tests).
-    pub fn nodes(&self) -> &[BvhNode] {
-        &self.nodes
+    /// The top-level hierarchy (for statistics and tests).
+    pub fn bvh(&self) -> &Bvh {
+        &self.bvh
     }
 
     /// The nearest hit with `0 < t < t_max`.
@@ -71,7 +62,7 @@ impl Aggregate {
         for &index in &self.unbounded {
             let _ = test(index, &mut t_nearest);
         }
-        let _ = self.traverse(ray, &mut t_nearest, true, &mut test);
+        let _ = self.bvh.traverse(ray, &mut t_nearest, true, &mut test);
         nearest.map(|(index, candidate)| self.primitives[index as usize].surface_hit(ray, &candidate, index))
     }
 
@@ -88,7 +79,7 @@ impl Aggregate {
         for &index in &self.unbounded {
             test(index, &mut limit)?;
         }
-        self.traverse(ray, &mut limit, false, &mut test)
+        self.bvh.traverse(ray, &mut limit, false, &mut test)
     }
 
     /// Whether any primitive that `counts` accepts is hit with `0 < t < t_max`; stops at
@@ -98,7 +89,7 @@ impl Aggregate {
         F: Fn(u32) -> bool,
     {
         let mut test = |index: u32, t_limit: &mut f32| {
-            if counts(index) && self.primitives[index as usize].intersect(ray, *t_limit).is_some() {
+            if counts(index) && self.primitives[index as usize].occluded(ray, *t_limit) {
                 ControlFlow::Break(())
             } else {
                 ControlFlow::Continue(())
@@ -110,54 +101,9 @@ impl Aggregate {
                 return true;
             }
         }
-        self.traverse(ray, &mut limit, false, &mut test).is_break()
-    }
-
-    /// Visits the primitives of every leaf whose box the ray enters before `t_max`, which
-    /// `visit` may lower as it finds hits. `near_first` orders children by the ray's
-    /// direction, which lets the closest-hit search cull more.
-    #[inline]
-    fn traverse<F>(&self, ray: &Ray, t_max: &mut f32, near_first: bool, visit: &mut F) -> ControlFlow<()>
-    where
-        F: FnMut(u32, &mut f32) -> ControlFlow<()>,
-    {
-        if self.nodes.is_empty() {
-            return ControlFlow::Continue(());
-        }
-        let test = RayBoxTest::new(ray);
-        let mut stack = [0u32; STACK_DEPTH];
-        let mut depth = 0usize;
-        let mut current = 0u32;
-        loop {
-            let node = &self.nodes[current as usize];
-            if node.hit_by(&test, *t_max) {
-                if node.is_leaf() {
-                    let first = node.offset() as usize;
-                    for &index in &self.order[first..first + node.count() as usize] {
-                        visit(index, t_max)?;
-                    }
-                } else {
-                    let (first, second) = (current + 1, node.offset());
-                    let (near, far) =
-                        if near_first && test.negative[node.axis()] { (second, first) } else { (first, second) };
-                    // Always true: the builder bounds the tree's depth below STACK_DEPTH.
-                    if depth < STACK_DEPTH {
-                        stack[depth] = far;
-                        depth += 1;
-                    }
-                    current = near;
-                    continue;
-                }
-            }
-            if depth == 0 {
-                return ControlFlow::Continue(());
-            }
-            depth -= 1;
-            current = stack[depth];
-        }
+        self.bvh.traverse(ray, &mut limit, false, &mut test).is_break()
     }
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -186,7 +132,7 @@ mod tests {
     #[test]
     fn the_hierarchy_finds_what_brute_force_finds() {
         let aggregate = scene();
-        assert!(aggregate.nodes().len() > 50);
+        assert!(aggregate.bvh().nodes().len() > 50);
         for step in 0..2000 {
             let angle = step as f32 * 0.0137;
             let origin = Vec3A::new(10.0 + 14.0 * angle.cos(), 3.0 + (step % 7) as f32, 10.0 + 14.0 * angle.sin());

@@ -10,19 +10,38 @@
 //! and one line in the `dispatch!` macro below.
 
 mod axis_box;
+mod capsule;
+mod cone;
+mod cylinder;
+mod disk;
+mod mesh;
+mod mesh_data;
 mod plane;
 mod primitive;
+mod quad;
 mod sphere;
+mod torus;
 mod triangle;
+mod watertight;
 
 pub use axis_box::AxisBox;
+pub use capsule::Capsule;
+pub use cone::Cone;
+pub use cylinder::Cylinder;
+pub use disk::Disk;
+pub use mesh::TriangleMesh;
+pub use mesh_data::{MeshData, MeshError, MeshReport};
 pub use plane::Plane;
 pub use primitive::{Primitive, SurfaceHit};
+pub use quad::Quad;
 pub use sphere::Sphere;
+pub use torus::Torus;
 pub use triangle::Triangle;
+pub use watertight::WatertightRay;
 
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::ops::ControlFlow;
+use std::sync::Arc;
 
 /// Where a ray meets a shape, before the surface record is built. `part` and `(u, v)` carry
 /// what the shape needs to finish the record (a box face, barycentric coordinates).
@@ -66,6 +85,11 @@ pub trait Intersect {
     where
         F: FnMut(Candidate) -> ControlFlow<()>;
 
+    /// Whether anything is hit with `0 < t < t_max` (any hit, not the nearest).
+    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        self.intersect(ray, t_max).is_some()
+    }
+
     /// The surface record of a candidate this shape returned for `ray`.
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit;
 
@@ -86,6 +110,13 @@ pub enum Shape {
     Plane(Plane),
     Box(AxisBox),
     Triangle(Triangle),
+    Mesh(Arc<TriangleMesh>),
+    Cylinder(Cylinder),
+    Cone(Cone),
+    Disk(Disk),
+    Quad(Quad),
+    Capsule(Capsule),
+    Torus(Torus),
 }
 
 /// Forwards a method to the variant: the one match that lists every shape.
@@ -96,6 +127,13 @@ macro_rules! dispatch {
             Shape::Plane($shape) => $call,
             Shape::Box($shape) => $call,
             Shape::Triangle($shape) => $call,
+            Shape::Mesh($shape) => $call,
+            Shape::Cylinder($shape) => $call,
+            Shape::Cone($shape) => $call,
+            Shape::Disk($shape) => $call,
+            Shape::Quad($shape) => $call,
+            Shape::Capsule($shape) => $call,
+            Shape::Torus($shape) => $call,
         }
     };
 }
@@ -108,6 +146,13 @@ impl Shape {
             Shape::Plane(_) => "plane",
             Shape::Box(_) => "box",
             Shape::Triangle(_) => "triangle",
+            Shape::Mesh(_) => "mesh",
+            Shape::Cylinder(_) => "cylinder",
+            Shape::Cone(_) => "cone",
+            Shape::Disk(_) => "disk",
+            Shape::Quad(_) => "quad",
+            Shape::Capsule(_) => "capsule",
+            Shape::Torus(_) => "torus",
         }
     }
 }
@@ -124,6 +169,11 @@ impl Intersect for Shape {
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
         dispatch!(self, shape => shape.for_each_hit(ray, t_max, visit))
+    }
+
+    #[inline]
+    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        dispatch!(self, shape => shape.occluded(ray, t_max))
     }
 
     #[inline]

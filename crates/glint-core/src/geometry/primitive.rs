@@ -7,7 +7,6 @@ use std::ops::ControlFlow;
 pub struct Primitive {
     pub shape: Shape,
     world_from_object: Transform,
-    object_from_world: Transform,
     /// The shape's coordinates are already world coordinates (a triangle moved at build
     /// time); the transform only maps hit points back for solid patterns.
     shape_in_world: bool,
@@ -61,7 +60,7 @@ impl Primitive {
                 .into_iter()
                 .fold(Bounds3::EMPTY, |bounds, corner| bounds.include(world_from_object.point(corner)))
         };
-        Self { shape, world_from_object, object_from_world: world_from_object.inverse(), shape_in_world, world_bounds }
+        Self { shape, world_from_object, shape_in_world, world_bounds }
     }
 
     pub fn world_from_object(&self) -> &Transform {
@@ -73,10 +72,10 @@ impl Primitive {
     }
 
     /// The ray in the shape's coordinates, and the parameter shift that took (see
-    /// [`Transform::ray_past_error`]).
+    /// [`Transform::inverse_ray_past_error`]).
     #[inline]
     fn shape_ray(&self, ray: &Ray) -> (Ray, f32) {
-        if self.shape_in_world { (*ray, 0.0) } else { self.object_from_world.ray_past_error(ray) }
+        if self.shape_in_world { (*ray, 0.0) } else { self.world_from_object.inverse_ray_past_error(ray) }
     }
 
     /// The nearest hit with `0 < t < t_max`; `t` is a parameter of the world ray.
@@ -85,6 +84,13 @@ impl Primitive {
         let (shape_ray, shift) = self.shape_ray(ray);
         let candidate = self.shape.intersect(&shape_ray, t_max - shift)?;
         Some(Candidate { t: candidate.t + shift, ..candidate })
+    }
+
+    /// Whether anything is hit with `0 < t < t_max`.
+    #[inline]
+    pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        let (shape_ray, shift) = self.shape_ray(ray);
+        self.shape.occluded(&shape_ray, t_max - shift)
     }
 
     #[inline]
@@ -100,7 +106,7 @@ impl Primitive {
 
     /// Whether a world-space point is inside the volume this primitive encloses.
     pub fn contains(&self, point: Vec3A) -> bool {
-        let point = if self.shape_in_world { point } else { self.object_from_world.point(point) };
+        let point = if self.shape_in_world { point } else { self.world_from_object.inverse_point(point) };
         self.shape.contains(point)
     }
 
@@ -120,7 +126,7 @@ impl Primitive {
                 geometric_normal: local.normal.normalize(),
                 shading_normal: local.shading_normal.normalize(),
                 uv: local.uv,
-                object_point: self.object_from_world.point(local.point),
+                object_point: self.world_from_object.inverse_point(local.point),
                 primitive,
             };
         }

@@ -1,3 +1,4 @@
+use super::watertight::WatertightRay;
 use super::{Candidate, Intersect, LocalHit};
 use crate::math::float::gamma;
 use crate::math::{Bounds3, Ray, Transform, Vec2, Vec3A};
@@ -37,72 +38,12 @@ impl Triangle {
 }
 
 impl Intersect for Triangle {
-    /// The watertight test of Woop, Benthin and Wald, "Watertight Ray/Triangle
-    /// Intersection" (JCGT 2(1), 2013): shear the triangle into a space where the ray is the
-    /// +z axis, then evaluate 2D edge functions, so that rays through a shared edge hit one of
-    /// its two triangles and never slip between them. The hit must also be conservatively in
-    /// front of the origin, by pbrt-v4's bound on the error of `t` (section 6.8.7), which is
-    /// what keeps a spawned ray off the triangle it leaves, even a thin sliver.
+    /// The watertight test (see [`WatertightRay`]).
     #[inline]
     fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
-        let d = ray.direction;
-        let kz = d.abs().max_position();
-        let kx = (kz + 1) % 3;
-        let ky = (kx + 1) % 3;
-        let permute = |v: Vec3A| Vec3A::new(v[kx], v[ky], v[kz]);
-        let d = permute(d);
-        let [mut p0, mut p1, mut p2] = self.vertices.map(|vertex| permute(vertex - ray.origin));
-        let shear_x = -d.x / d.z;
-        let shear_y = -d.y / d.z;
-        let shear_z = 1.0 / d.z;
-        for p in [&mut p0, &mut p1, &mut p2] {
-            p.x += shear_x * p.z;
-            p.y += shear_y * p.z;
-        }
-        let mut e0 = p1.x * p2.y - p1.y * p2.x;
-        let mut e1 = p2.x * p0.y - p2.y * p0.x;
-        let mut e2 = p0.x * p1.y - p0.y * p1.x;
-        // Exactly on an edge in f32: decide in f64, so a shared edge is never missed by both.
-        if e0 == 0.0 || e1 == 0.0 || e2 == 0.0 {
-            let product =
-                |a: f32, b: f32, c: f32, e: f32| (f64::from(a) * f64::from(b) - f64::from(c) * f64::from(e)) as f32;
-            e0 = product(p1.x, p2.y, p1.y, p2.x);
-            e1 = product(p2.x, p0.y, p2.y, p0.x);
-            e2 = product(p0.x, p1.y, p0.y, p1.x);
-        }
-        if (e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0) {
-            return None;
-        }
-        let determinant = e0 + e1 + e2;
-        if determinant == 0.0 {
-            return None;
-        }
-        p0.z *= shear_z;
-        p1.z *= shear_z;
-        p2.z *= shear_z;
-        let t_scaled = e0 * p0.z + e1 * p1.z + e2 * p2.z;
-        if determinant < 0.0 && (t_scaled >= 0.0 || t_scaled < t_max * determinant) {
-            return None;
-        }
-        if determinant > 0.0 && (t_scaled <= 0.0 || t_scaled > t_max * determinant) {
-            return None;
-        }
-        let inverse = 1.0 / determinant;
-        let t = t_scaled * inverse;
-        // pbrt-v4: bound the error of t, and accept only hits beyond it.
-        let max_z = Vec3A::new(p0.z, p1.z, p2.z).abs().max_element();
-        let max_x = Vec3A::new(p0.x, p1.x, p2.x).abs().max_element();
-        let max_y = Vec3A::new(p0.y, p1.y, p2.y).abs().max_element();
-        let delta_z = gamma(3) * max_z;
-        let delta_x = gamma(5) * (max_x + max_z);
-        let delta_y = gamma(5) * (max_y + max_z);
-        let delta_e = 2.0 * (gamma(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
-        let max_e = Vec3A::new(e0, e1, e2).abs().max_element();
-        let delta_t = 3.0 * (gamma(3) * max_e * max_z + delta_e * max_z + delta_z * max_e) * inverse.abs();
-        if t <= delta_t || t >= t_max {
-            return None;
-        }
-        Some(Candidate { t, part: 0, u: e1 * inverse, v: e2 * inverse })
+        let [p0, p1, p2] = self.vertices;
+        let (t, u, v) = WatertightRay::new(ray).intersect(p0, p1, p2, t_max)?;
+        Some(Candidate { t, part: 0, u, v })
     }
 
     fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>
@@ -116,26 +57,7 @@ impl Intersect for Triangle {
     }
 
     fn surface(&self, _ray: &Ray, candidate: &Candidate) -> LocalHit {
-        let [v0, v1, v2] = self.vertices;
-        let (b1, b2) = (candidate.u, candidate.v);
-        let b0 = 1.0 - b1 - b2;
-        // The point from barycentrics, and its bound (pbrt-v4, section 6.8.4, eq. 6.31).
-        let (w0, w1, w2) = (b0 * v0, b1 * v1, b2 * v2);
-        let point = w0 + w1 + w2;
-        let point_error = gamma(7) * (w0.abs() + w1.abs() + w2.abs());
-        let normal = (v1 - v0).cross(v2 - v0);
-        let shading_normal = match self.normals {
-            Some([n0, n1, n2]) => {
-                let interpolated = b0 * n0 + b1 * n1 + b2 * n2;
-                if interpolated.dot(normal) < 0.0 { -interpolated } else { interpolated }
-            }
-            None => normal,
-        };
-        let uv = match self.uvs {
-            Some([t0, t1, t2]) => b0 * t0 + b1 * t1 + b2 * t2,
-            None => Vec2::new(b1, b2),
-        };
-        LocalHit { point, point_error, normal, shading_normal, uv }
+        barycentric_surface(self.vertices, self.normals, self.uvs, candidate.u, candidate.v)
     }
 
     fn bounds(&self) -> Bounds3 {
@@ -150,6 +72,36 @@ impl Intersect for Triangle {
     fn contains(&self, _point: Vec3A) -> bool {
         false
     }
+}
+
+/// The surface at barycentric `(b1, b2)` of a triangle: the point with its error bound
+/// (pbrt-v4, section 6.8.4, eq. 6.31), the geometric normal, the interpolated shading normal
+/// kept on the geometric side, and interpolated texture coordinates (or `(b1, b2)`).
+#[inline]
+pub(super) fn barycentric_surface(
+    [v0, v1, v2]: [Vec3A; 3],
+    normals: Option<[Vec3A; 3]>,
+    uvs: Option<[Vec2; 3]>,
+    b1: f32,
+    b2: f32,
+) -> LocalHit {
+    let b0 = 1.0 - b1 - b2;
+    let (w0, w1, w2) = (b0 * v0, b1 * v1, b2 * v2);
+    let point = w0 + w1 + w2;
+    let point_error = gamma(7) * (w0.abs() + w1.abs() + w2.abs());
+    let normal = (v1 - v0).cross(v2 - v0);
+    let shading_normal = match normals {
+        Some([n0, n1, n2]) => {
+            let interpolated = b0 * n0 + b1 * n1 + b2 * n2;
+            if interpolated.dot(normal) < 0.0 { -interpolated } else { interpolated }
+        }
+        None => normal,
+    };
+    let uv = match uvs {
+        Some([t0, t1, t2]) => b0 * t0 + b1 * t1 + b2 * t2,
+        None => Vec2::new(b1, b2),
+    };
+    LocalHit { point, point_error, normal, shading_normal, uv }
 }
 
 #[cfg(test)]

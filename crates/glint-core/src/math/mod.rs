@@ -8,6 +8,7 @@ mod color;
 pub mod float;
 pub mod optics;
 mod ray;
+pub mod roots;
 mod spawn;
 mod transform;
 

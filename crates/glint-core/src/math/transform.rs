@@ -137,18 +137,31 @@ impl Transform {
         if self.is_identity { *ray } else { Ray::new(self.point(ray.origin), self.vector(ray.direction)) }
     }
 
-    /// Maps a ray, then moves its origin forward past the rounding error of that map
-    /// (pbrt-v3, section 3.9.4): a spawned ray's origin, safely off its surface in world
-    /// space, could otherwise land back on the surface in object space. Returns the ray and
-    /// the parameter `shift` it was advanced by: a parameter `t` of the returned ray is
+    /// Maps a point by the inverse as `M^-1 (p - t)`: subtracting the translation first is
+    /// exact-ish near the object, where `p - t` is small, whereas `M^-1 p + (-M^-1 t)` adds
+    /// two large terms that cancel, for objects far from the origin.
+    #[inline]
+    pub fn inverse_point(&self, point: Vec3A) -> Vec3A {
+        if self.is_identity { point } else { self.inverse.matrix3 * (point - self.forward.translation) }
+    }
+
+    /// Maps a ray by the inverse (as [`Transform::inverse_point`] maps points), then moves
+    /// its origin forward past the rounding error of that map (pbrt-v3, section 3.9.4), so
+    /// that a spawned ray cannot land back on its surface in object space. Returns the ray
+    /// and the parameter `shift` it was advanced by: a parameter `t` of the returned ray is
     /// `t + shift` of the original.
     #[inline]
-    pub fn ray_past_error(&self, ray: &Ray) -> (Ray, f32) {
+    pub fn inverse_ray_past_error(&self, ray: &Ray) -> (Ray, f32) {
         if self.is_identity {
             return (*ray, 0.0);
         }
-        let (origin, error) = self.point_with_error(ray.origin, Vec3A::ZERO);
-        let direction = self.vector(ray.direction);
+        let m = self.inverse.matrix3;
+        let abs_m = Mat3A::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
+        let relative = ray.origin - self.forward.translation;
+        let origin = m * relative;
+        // One rounding in the subtraction, carried through the product, plus the product's.
+        let error = (gamma(3) + (gamma(3) + 1.0) * gamma(1)) * (abs_m * relative.abs());
+        let direction = m * ray.direction;
         let length_squared = direction.length_squared();
         if length_squared == 0.0 {
             return (Ray::new(origin, direction), 0.0);

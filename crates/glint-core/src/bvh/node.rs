@@ -32,6 +32,10 @@ impl BvhNode {
         self.offset = index;
     }
 
+    pub fn bounds(&self) -> Bounds3 {
+        Bounds3 { min: Vec3A::from_array(self.min), max: Vec3A::from_array(self.max) }
+    }
+
     #[inline]
     pub fn is_leaf(&self) -> bool {
         self.count > 0

@@ -10,11 +10,16 @@ use super::node::BvhNode;
 use crate::math::{Bounds3, Vec3A};
 
 const BINS: usize = 16;
-/// Cost of visiting a node, relative to intersecting one primitive.
-const TRAVERSAL_COST: f32 = 1.0;
-/// Leaves never hold more than this, even when a split does not pay.
-pub const MAX_LEAF_SIZE: usize = 8;
 const PARALLEL_THRESHOLD: usize = 4096;
+
+/// How a hierarchy trades depth for leaf size.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BuildOptions {
+    /// Cost of visiting a node, relative to intersecting one primitive.
+    pub traversal_cost: f32,
+    /// Leaves never hold more than this, even when a split does not pay (at most 65535).
+    pub max_leaf_size: usize,
+}
 /// Below this depth the SAH decides; from it on, splits are at the median, which bounds the
 /// depth by `MEDIAN_DEPTH + log2(N) <= 56` for any `u32` count of primitives: within the
 /// traversal stack whatever the distribution (exponentially spaced centroids would
@@ -35,11 +40,12 @@ enum BuildNode {
 }
 
 /// Builds the nodes and the primitive order their leaves refer to.
-pub fn build(mut items: Vec<BuildItem>) -> (Vec<BvhNode>, Vec<u32>) {
+pub fn build(mut items: Vec<BuildItem>, options: BuildOptions) -> (Vec<BvhNode>, Vec<u32>) {
     if items.is_empty() {
         return (Vec::new(), Vec::new());
     }
-    let tree = build_node(&mut items, 0);
+    let options = BuildOptions { max_leaf_size: options.max_leaf_size.clamp(1, usize::from(u16::MAX)), ..options };
+    let tree = build_node(&mut items, 0, &options);
     let mut nodes = Vec::with_capacity(2 * items.len());
     let mut order = Vec::with_capacity(items.len());
     flatten(tree, &mut nodes, &mut order);
@@ -73,44 +79,51 @@ fn leaf(items: &[BuildItem], bounds: Bounds3) -> BuildNode {
     BuildNode::Leaf { bounds, items: items.iter().map(|item| item.index).collect() }
 }
 
-fn build_node(items: &mut [BuildItem], depth: usize) -> BuildNode {
+fn build_node(items: &mut [BuildItem], depth: usize, options: &BuildOptions) -> BuildNode {
     let bounds = items.iter().fold(Bounds3::EMPTY, |bounds, item| bounds.union(item.bounds));
     if items.len() == 1 {
         return leaf(items, bounds);
     }
     let centroid_bounds = items.iter().fold(Bounds3::EMPTY, |bounds, item| bounds.include(item.centroid));
     if depth >= MEDIAN_DEPTH {
-        if items.len() <= MAX_LEAF_SIZE {
+        if items.len() <= options.max_leaf_size {
             return leaf(items, bounds);
         }
         let axis = (centroid_bounds.max - centroid_bounds.min).max_position();
         let middle = items.len() / 2;
         items.select_nth_unstable_by(middle, |a, b| a.centroid[axis].total_cmp(&b.centroid[axis]));
-        return interior(items, bounds, axis, middle, depth);
+        return interior(items, bounds, axis, middle, depth, options);
     }
-    let split = best_split(items, &bounds, &centroid_bounds);
+    let split = best_split(items, &bounds, &centroid_bounds, options.traversal_cost);
     let (axis, middle) = match split {
         Some(Split { cost, axis, bin }) => {
             let leaf_cost = items.len() as f32;
-            if cost >= leaf_cost && items.len() <= MAX_LEAF_SIZE {
+            if cost >= leaf_cost && items.len() <= options.max_leaf_size {
                 return leaf(items, bounds);
             }
             let middle = partition(items, |item| bin_of(item.centroid, &centroid_bounds, axis) <= bin);
             (axis, middle)
         }
         // Every centroid in one place: no plane separates them.
-        None if items.len() <= MAX_LEAF_SIZE => return leaf(items, bounds),
+        None if items.len() <= options.max_leaf_size => return leaf(items, bounds),
         None => (0, items.len() / 2),
     };
-    interior(items, bounds, axis, middle, depth)
+    interior(items, bounds, axis, middle, depth, options)
 }
 
-fn interior(items: &mut [BuildItem], bounds: Bounds3, axis: usize, middle: usize, depth: usize) -> BuildNode {
+fn interior(
+    items: &mut [BuildItem],
+    bounds: Bounds3,
+    axis: usize,
+    middle: usize,
+    depth: usize,
+    options: &BuildOptions,
+) -> BuildNode {
     let (left, right) = items.split_at_mut(middle);
     let (first, second) = if left.len() + right.len() > PARALLEL_THRESHOLD {
-        rayon::join(|| build_node(left, depth + 1), || build_node(right, depth + 1))
+        rayon::join(|| build_node(left, depth + 1, options), || build_node(right, depth + 1, options))
     } else {
-        (build_node(left, depth + 1), build_node(right, depth + 1))
+        (build_node(left, depth + 1, options), build_node(right, depth + 1, options))
     };
     BuildNode::Interior { bounds, axis, children: Box::new((first, second)) }
 }
@@ -129,7 +142,7 @@ fn bin_of(centroid: Vec3A, centroid_bounds: &Bounds3, axis: usize) -> usize {
     ((relative * BINS as f32) as usize).min(BINS - 1)
 }
 
-fn best_split(items: &[BuildItem], bounds: &Bounds3, centroid_bounds: &Bounds3) -> Option<Split> {
+fn best_split(items: &[BuildItem], bounds: &Bounds3, centroid_bounds: &Bounds3, traversal_cost: f32) -> Option<Split> {
     let parent_area = surface_area(bounds);
     let mut best: Option<Split> = None;
     for axis in 0..3 {
@@ -160,7 +173,7 @@ fn best_split(items: &[BuildItem], bounds: &Bounds3, centroid_bounds: &Bounds3) 
             if count == 0 || right_count[bin + 1] == 0 {
                 continue;
             }
-            let cost = TRAVERSAL_COST
+            let cost = traversal_cost
                 + (surface_area(&accumulated) * count as f32 + right_area[bin + 1] * right_count[bin + 1] as f32)
                     / parent_area.max(f32::MIN_POSITIVE);
             if best.as_ref().is_none_or(|best| cost < best.cost) {
@@ -203,7 +216,7 @@ mod tests {
                 BuildItem { bounds, centroid: Vec3A::splat(x), index: k as u32 }
             })
             .collect();
-        let (nodes, order) = build(items);
+        let (nodes, order) = build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 8 });
         assert_eq!(order.len(), 120);
         let mut sorted = order.clone();
         sorted.sort();

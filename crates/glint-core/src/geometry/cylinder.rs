@@ -1,0 +1,173 @@
+use super::{Candidate, Intersect, LocalHit};
+use crate::math::float::gamma;
+use crate::math::roots::quadratic;
+use crate::math::{Bounds3, Ray, Vec2, Vec3A};
+use std::f32::consts::TAU;
+use std::ops::ControlFlow;
+
+/// A finite cylinder around the object-space y axis, from `y = 0` to `y = height`; a
+/// transform places it (the scene gives its start and end points). Capped, it is closed;
+/// open, it is a tube.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cylinder {
+    pub radius: f32,
+    pub height: f32,
+    pub capped: bool,
+}
+
+/// Candidate parts.
+const SIDE: u32 = 0;
+const BOTTOM: u32 = 1;
+const TOP: u32 = 2;
+
+impl Cylinder {
+    /// Every hit, in no order: up to two on the side, and on the caps when capped.
+    #[inline]
+    fn hits(&self, ray: &Ray) -> [Option<Candidate>; 4] {
+        let (o, d) = (ray.origin, ray.direction);
+        let mut found = [None; 4];
+        let a = d.x * d.x + d.z * d.z;
+        if a > 0.0 {
+            // The 2D circle test with the precise discriminant of the sphere's (see
+            // sphere.rs): r^2 minus the squared distance of the line from the axis.
+            let half_b = o.x * d.x + o.z * d.z;
+            let (px, pz) = (o.x - half_b / a * d.x, o.z - half_b / a * d.z);
+            let discriminant_over_a = self.radius * self.radius - (px * px + pz * pz);
+            if discriminant_over_a >= 0.0 {
+                let c = o.x * o.x + o.z * o.z - self.radius * self.radius;
+                if let Some((t0, t1)) = quadratic(a, half_b, c) {
+                    for (slot, t) in [t0, t1].into_iter().enumerate() {
+                        let y = o.y + t * d.y;
+                        if (0.0..=self.height).contains(&y) {
+                            found[slot] = Some(Candidate { t, part: SIDE, u: 0.0, v: 0.0 });
+                        }
+                    }
+                }
+            }
+        }
+        if self.capped && d.y != 0.0 {
+            for (slot, (part, y)) in [(BOTTOM, 0.0), (TOP, self.height)].into_iter().enumerate() {
+                let t = (y - o.y) / d.y;
+                let (x, z) = (o.x + t * d.x, o.z + t * d.z);
+                if x * x + z * z <= self.radius * self.radius {
+                    found[2 + slot] = Some(Candidate { t, part, u: 0.0, v: 0.0 });
+                }
+            }
+        }
+        found
+    }
+}
+
+impl Intersect for Cylinder {
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
+        nearest(self.hits(ray), t_max)
+    }
+
+    fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate) -> ControlFlow<()>,
+    {
+        visit_all(self.hits(ray), t_max, visit)
+    }
+
+    fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        let travel = ray.direction * candidate.t;
+        let mut point = ray.origin + travel;
+        let mut point_error = gamma(3) * (ray.origin.abs() + travel.abs());
+        if candidate.part == SIDE {
+            // Project back onto the side: exact radius, error of the projection only.
+            let radial = Vec2::new(point.x, point.z);
+            let length = radial.length();
+            let scale = if length > 0.0 { self.radius / length } else { 1.0 };
+            point.x *= scale;
+            point.z *= scale;
+            point_error.x = gamma(5) * point.x.abs();
+            point_error.z = gamma(5) * point.z.abs();
+            let normal = Vec3A::new(point.x, 0.0, point.z) / self.radius;
+            let u = point.z.atan2(point.x) / TAU + 0.5;
+            return LocalHit {
+                point,
+                point_error,
+                normal,
+                shading_normal: normal,
+                uv: Vec2::new(u, point.y / self.height),
+            };
+        }
+        let (y, normal) = if candidate.part == BOTTOM { (0.0, -Vec3A::Y) } else { (self.height, Vec3A::Y) };
+        point.y = y;
+        point_error.y = 0.0;
+        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::new(point.x, point.z) }
+    }
+
+    fn bounds(&self) -> Bounds3 {
+        Bounds3::new(Vec3A::new(-self.radius, 0.0, -self.radius), Vec3A::new(self.radius, self.height, self.radius))
+    }
+
+    fn is_closed(&self) -> bool {
+        self.capped
+    }
+
+    fn contains(&self, p: Vec3A) -> bool {
+        self.capped && p.y > 0.0 && p.y < self.height && p.x * p.x + p.z * p.z < self.radius * self.radius
+    }
+}
+
+/// The nearest of a shape's hits with `0 < t < t_max`.
+#[inline]
+pub(super) fn nearest<const N: usize>(hits: [Option<Candidate>; N], t_max: f32) -> Option<Candidate> {
+    hits.into_iter().flatten().filter(|c| c.t > 0.0 && c.t < t_max).min_by(|a, b| a.t.total_cmp(&b.t))
+}
+
+/// Visits a shape's hits with `0 < t < t_max`.
+#[inline]
+pub(super) fn visit_all<const N: usize, F>(hits: [Option<Candidate>; N], t_max: f32, visit: &mut F) -> ControlFlow<()>
+where
+    F: FnMut(Candidate) -> ControlFlow<()>,
+{
+    for candidate in hits.into_iter().flatten() {
+        if candidate.t > 0.0 && candidate.t < t_max {
+            visit(candidate)?;
+        }
+    }
+    ControlFlow::Continue(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit(capped: bool) -> Cylinder {
+        Cylinder { radius: 1.0, height: 2.0, capped }
+    }
+
+    #[test]
+    fn side_hits_and_cap_hits() {
+        let across = Ray::new(Vec3A::new(-5.0, 1.0, 0.0), Vec3A::X);
+        let hit = unit(true).intersect(&across, f32::INFINITY).unwrap();
+        assert_eq!((hit.t, hit.part), (4.0, SIDE));
+        assert_eq!(unit(true).surface(&across, &hit).normal, -Vec3A::X);
+        let down = Ray::new(Vec3A::new(0.5, 5.0, 0.0), -Vec3A::Y);
+        let top = unit(true).intersect(&down, f32::INFINITY).unwrap();
+        assert_eq!((top.t, top.part), (3.0, TOP));
+        // Open, the ray goes down the tube and meets nothing.
+        assert!(unit(false).intersect(&down, f32::INFINITY).is_none());
+        // Above the top, beside the cylinder: nothing.
+        assert!(unit(true).intersect(&Ray::new(Vec3A::new(-5.0, 2.5, 0.0), Vec3A::X), f32::INFINITY).is_none());
+    }
+
+    #[test]
+    fn inside_the_closed_cylinder_one_hit_leaves() {
+        let cylinder = unit(true);
+        assert!(cylinder.contains(Vec3A::new(0.0, 1.0, 0.0)));
+        let mut count = 0;
+        let _ = cylinder.for_each_hit(
+            &Ray::new(Vec3A::new(0.0, 1.0, 0.0), Vec3A::new(1.0, 1.0, 0.3)),
+            f32::INFINITY,
+            &mut |_| {
+                count += 1;
+                ControlFlow::Continue(())
+            },
+        );
+        assert_eq!(count, 1);
+    }
+}

@@ -1,0 +1,231 @@
+//! A triangle mesh with its own hierarchy: the bottom level of the two-level BVH. Many
+//! objects may share one mesh (instancing): each is a [`super::Primitive`] with its own
+//! transform over the same `Arc<TriangleMesh>`.
+
+use super::mesh_data::{MeshData, MeshError, MeshReport};
+use super::triangle::barycentric_surface;
+use super::watertight::WatertightRay;
+use super::{Candidate, Intersect, LocalHit};
+use crate::bvh::{BuildItem, BuildOptions, Bvh};
+use crate::math::{Bounds3, Ray, Vec2, Vec3A};
+use std::ops::ControlFlow;
+
+/// Triangles cost about as much as a node test, so leaves stay small.
+const MESH_BUILD: BuildOptions = BuildOptions { traversal_cost: 1.0, max_leaf_size: 4 };
+
+/// The direction of the parity ray for [`TriangleMesh::contains`]: irrational-looking so it
+/// is parallel to no face or edge of a modelled mesh.
+const PARITY_DIRECTION: Vec3A = Vec3A::new(0.534_5, 0.618_3, 0.576_1);
+
+/// A mesh ready to render: triangles stored in the order of its hierarchy's leaves.
+#[derive(Debug)]
+pub struct TriangleMesh {
+    positions: Vec<[f32; 3]>,
+    normals: Option<Vec<[f32; 3]>>,
+    uvs: Option<Vec<[f32; 2]>>,
+    triangles: Vec<[u32; 3]>,
+    face_slots: Option<Vec<u16>>,
+    bvh: Bvh,
+    report: MeshReport,
+}
+
+impl TriangleMesh {
+    /// Prepares `data` (see [`MeshData::prepare`]) and builds its hierarchy.
+    pub fn new(mut data: MeshData, smooth: bool) -> Result<Self, MeshError> {
+        let report = data.prepare(smooth)?;
+        let items: Vec<BuildItem> = data
+            .triangles
+            .iter()
+            .enumerate()
+            .map(|(index, &[a, b, c])| {
+                let vertex = |i: u32| Vec3A::from_array(data.positions[i as usize]);
+                let bounds = Bounds3::new(vertex(a), vertex(b)).include(vertex(c));
+                BuildItem { bounds, centroid: (bounds.min + bounds.max) * 0.5, index: index as u32 }
+            })
+            .collect();
+        let mut bvh = Bvh::build(items, MESH_BUILD);
+        // Store the triangles in leaf order, so a leaf's triangles are contiguous and the
+        // hierarchy needs no index list.
+        let triangles = bvh.order().iter().map(|&index| data.triangles[index as usize]).collect();
+        let face_slots =
+            data.face_slots.as_ref().map(|slots| bvh.order().iter().map(|&index| slots[index as usize]).collect());
+        bvh.adopt_leaf_order();
+        Ok(Self { positions: data.positions, normals: data.normals, uvs: data.uvs, triangles, face_slots, bvh, report })
+    }
+
+    pub fn report(&self) -> MeshReport {
+        self.report
+    }
+
+    pub fn triangle_count(&self) -> usize {
+        self.triangles.len()
+    }
+
+    /// The number of material slots its faces use (1 without per-face materials).
+    pub fn slot_count(&self) -> usize {
+        self.face_slots.as_ref().and_then(|slots| slots.iter().max()).map_or(1, |max| usize::from(*max) + 1)
+    }
+
+    /// The material slot of triangle `part`.
+    #[inline]
+    pub fn slot(&self, part: u32) -> u16 {
+        self.face_slots.as_ref().map_or(0, |slots| slots[part as usize])
+    }
+
+    pub fn bvh(&self) -> &Bvh {
+        &self.bvh
+    }
+
+    /// Bytes of vertex, triangle and hierarchy data.
+    pub fn memory_bytes(&self) -> usize {
+        use std::mem::size_of;
+        self.positions.len() * size_of::<[f32; 3]>()
+            + self.normals.as_ref().map_or(0, |n| n.len() * size_of::<[f32; 3]>())
+            + self.uvs.as_ref().map_or(0, |u| u.len() * size_of::<[f32; 2]>())
+            + self.triangles.len() * size_of::<[u32; 3]>()
+            + self.face_slots.as_ref().map_or(0, |s| s.len() * size_of::<u16>())
+            + self.bvh.memory_bytes()
+    }
+
+    #[inline]
+    fn corners(&self, triangle: u32) -> [Vec3A; 3] {
+        self.triangles[triangle as usize].map(|index| Vec3A::from_array(self.positions[index as usize]))
+    }
+}
+
+impl PartialEq for TriangleMesh {
+    /// Meshes are compared by identity: two loads of one file are different meshes.
+    fn eq(&self, other: &Self) -> bool {
+        std::ptr::eq(self, other)
+    }
+}
+
+impl Intersect for TriangleMesh {
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
+        let prepared = WatertightRay::new(ray);
+        let mut nearest = None;
+        let mut limit = t_max;
+        let _ = self.bvh.traverse(ray, &mut limit, true, &mut |triangle, limit: &mut f32| {
+            let [p0, p1, p2] = self.corners(triangle);
+            if let Some((t, u, v)) = prepared.intersect(p0, p1, p2, *limit) {
+                *limit = t;
+                nearest = Some(Candidate { t, part: triangle, u, v });
+            }
+            ControlFlow::Continue(())
+        });
+        nearest
+    }
+
+    fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate) -> ControlFlow<()>,
+    {
+        let prepared = WatertightRay::new(ray);
+        let mut limit = t_max;
+        self.bvh.traverse(ray, &mut limit, false, &mut |triangle, limit: &mut f32| {
+            let [p0, p1, p2] = self.corners(triangle);
+            match prepared.intersect(p0, p1, p2, *limit) {
+                Some((t, u, v)) => visit(Candidate { t, part: triangle, u, v }),
+                None => ControlFlow::Continue(()),
+            }
+        })
+    }
+
+    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        let prepared = WatertightRay::new(ray);
+        let mut limit = t_max;
+        self.bvh
+            .traverse(ray, &mut limit, false, &mut |triangle, limit: &mut f32| {
+                let [p0, p1, p2] = self.corners(triangle);
+                if prepared.intersect(p0, p1, p2, *limit).is_some() {
+                    ControlFlow::Break(())
+                } else {
+                    ControlFlow::Continue(())
+                }
+            })
+            .is_break()
+    }
+
+    fn surface(&self, _ray: &Ray, candidate: &Candidate) -> LocalHit {
+        let indices = self.triangles[candidate.part as usize];
+        let normals =
+            self.normals.as_ref().map(|normals| indices.map(|index| Vec3A::from_array(normals[index as usize])));
+        let uvs = self.uvs.as_ref().map(|uvs| indices.map(|index| Vec2::from_array(uvs[index as usize])));
+        barycentric_surface(self.corners(candidate.part), normals, uvs, candidate.u, candidate.v)
+    }
+
+    fn bounds(&self) -> Bounds3 {
+        self.bvh.bounds()
+    }
+
+    fn is_closed(&self) -> bool {
+        self.report.closed
+    }
+
+    /// Inside a closed mesh: an odd number of crossings along a ray from the point.
+    fn contains(&self, point: Vec3A) -> bool {
+        if !self.report.closed {
+            return false;
+        }
+        let mut crossings = 0u32;
+        let _ = self.for_each_hit(&Ray::new(point, PARITY_DIRECTION), f32::INFINITY, &mut |_| {
+            crossings += 1;
+            ControlFlow::Continue(())
+        });
+        crossings % 2 == 1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sphere_mesh(subdivisions: u32) -> MeshData {
+        // A UV sphere of radius 1: rings of latitude by sectors of longitude, poles shared.
+        let (rings, sectors) = (subdivisions, 2 * subdivisions);
+        let mut positions = vec![[0.0, 1.0, 0.0]];
+        for ring in 1..rings {
+            let theta = std::f32::consts::PI * ring as f32 / rings as f32;
+            for sector in 0..sectors {
+                let phi = std::f32::consts::TAU * sector as f32 / sectors as f32;
+                positions.push([theta.sin() * phi.cos(), theta.cos(), theta.sin() * phi.sin()]);
+            }
+        }
+        positions.push([0.0, -1.0, 0.0]);
+        let south = (positions.len() - 1) as u32;
+        let at = |ring: u32, sector: u32| 1 + (ring - 1) * sectors + sector % sectors;
+        let mut triangles = Vec::new();
+        for sector in 0..sectors {
+            triangles.push([0, at(1, sector + 1), at(1, sector)]);
+            triangles.push([south, at(rings - 1, sector), at(rings - 1, sector + 1)]);
+        }
+        for ring in 1..rings - 1 {
+            for sector in 0..sectors {
+                let (a, b, c, d) =
+                    (at(ring, sector), at(ring, sector + 1), at(ring + 1, sector), at(ring + 1, sector + 1));
+                triangles.push([a, b, d]);
+                triangles.push([a, d, c]);
+            }
+        }
+        MeshData { positions, triangles, ..MeshData::default() }
+    }
+
+    #[test]
+    fn a_closed_sphere_mesh_is_hit_like_a_sphere_and_contains_its_centre() {
+        let mesh = TriangleMesh::new(sphere_mesh(24), true).unwrap();
+        assert!(mesh.report().closed, "{:?}", mesh.report());
+        let ray = Ray::new(Vec3A::new(0.0, 0.0, -5.0), Vec3A::Z);
+        let hit = mesh.intersect(&ray, f32::INFINITY).unwrap();
+        assert!((hit.t - 4.0).abs() < 0.01, "{}", hit.t);
+        let surface = mesh.surface(&ray, &hit);
+        assert!(surface.shading_normal.normalize().z < -0.99);
+        let mut hits = 0;
+        let _ = mesh.for_each_hit(&ray, f32::INFINITY, &mut |_| {
+            hits += 1;
+            ControlFlow::Continue(())
+        });
+        assert_eq!(hits, 2);
+        assert!(mesh.contains(Vec3A::ZERO) && !mesh.contains(Vec3A::splat(2.0)));
+        assert!(mesh.occluded(&ray, f32::INFINITY) && !mesh.occluded(&ray, 3.9));
+    }
+}
