@@ -24,6 +24,33 @@ pub enum Command {
     Presets,
     /// Compare two PNG images: PSNR, largest difference, share of pixels that differ.
     Diff(DiffArgs),
+    /// Measure hierarchy build and ray traversal on a mesh (default: the Stanford dragon).
+    Bench(BenchArgs),
+}
+
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// Mesh to measure (.ply or .obj) [default: bench/.cache/models/dragon.ply, fetched by
+    /// bench/fetch-models.sh]
+    #[arg(long, value_name = "FILE")]
+    pub mesh: Option<PathBuf>,
+    /// Incoherent rays: random origins inside the mesh's bounds, random directions.
+    #[arg(long, default_value_t = 1_000_000)]
+    pub rays: usize,
+    /// Primary rays: one per pixel of a WIDTH x HEIGHT view framing the mesh.
+    #[arg(long, default_value_t = 1920)]
+    pub width: u32,
+    #[arg(long, default_value_t = 1080)]
+    pub height: u32,
+    /// Runs of each measurement; the best is reported.
+    #[arg(long, default_value_t = 3)]
+    pub repeat: usize,
+    /// Also write the rays to this directory, for bench/embree/ to trace the same ones.
+    #[arg(long, value_name = "DIR")]
+    pub export_rays: Option<PathBuf>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, Args)]

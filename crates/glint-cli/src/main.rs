@@ -1,5 +1,6 @@
 //! The `glint` command.
 
+mod bench_command;
 mod builtin;
 mod check_command;
 mod cli;
@@ -29,6 +30,7 @@ fn main() -> ExitCode {
         Some(Command::Render(args)) => render_command::run(&args),
         Some(Command::Check(args)) => check_command::run(&args),
         Some(Command::Diff(args)) => diff_command::run(&args),
+        Some(Command::Bench(args)) => bench_command::run(&args),
         Some(Command::Presets) => {
             presets_command::run();
             Ok(())

@@ -112,7 +112,7 @@ fn surface_point(shape: &Shape, aim: Vec3A) -> Vec3A {
             let ring = torus.major_radius + torus.minor_radius * tube.cos();
             Vec3A::new(ring * around.cos(), torus.minor_radius * tube.sin(), ring * around.sin())
         }
-        Shape::Mesh(_) => Vec3A::ZERO,
+        Shape::Mesh(_) | Shape::Csg(_) => Vec3A::ZERO,
     }
 }
 

@@ -1,5 +1,5 @@
-//! Formats others defined, for glint: images out (PNG, OpenEXR, PPM), images in for
-//! comparison, and image metrics.
+//! Formats others defined, for glint: images out (PNG, OpenEXR, PPM), meshes in (OBJ with
+//! MTL, PLY), images in for comparison, and image metrics.
 //!
 //! Every writer encodes into memory first and then [`atomic::write_atomically`] puts the
 //! bytes in place, so a failed or interrupted write never leaves a half-written image under
@@ -7,6 +7,7 @@
 
 pub mod atomic;
 mod exr_file;
+pub mod mesh;
 pub mod metrics;
 mod png_file;
 mod ppm_file;

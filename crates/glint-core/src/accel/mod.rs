@@ -31,7 +31,7 @@ impl Aggregate {
         for (index, primitive) in primitives.iter().enumerate() {
             let bounds = primitive.world_bounds();
             if bounds.is_finite() {
-                items.push(BuildItem { bounds, centroid: (bounds.min + bounds.max) * 0.5, index: index as u32 });
+                items.push(BuildItem { bounds, index: index as u32 });
             } else {
                 unbounded.push(index as u32);
             }
@@ -66,14 +66,14 @@ impl Aggregate {
         nearest.map(|(index, candidate)| self.primitives[index as usize].surface_hit(ray, &candidate, index))
     }
 
-    /// Calls `visit(primitive, t)` for every hit with `0 < t < t_max`, in no particular
-    /// order, until it breaks.
+    /// Calls `visit(primitive, candidate)` for every hit with `0 < t < t_max`, in no
+    /// particular order, until it breaks.
     pub fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, mut visit: F) -> ControlFlow<()>
     where
-        F: FnMut(u32, f32) -> ControlFlow<()>,
+        F: FnMut(u32, &Candidate) -> ControlFlow<()>,
     {
         let mut test = |index: u32, t_limit: &mut f32| {
-            self.primitives[index as usize].for_each_hit(ray, *t_limit, &mut |candidate| visit(index, candidate.t))
+            self.primitives[index as usize].for_each_hit(ray, *t_limit, &mut |candidate| visit(index, &candidate))
         };
         let mut limit = t_max;
         for &index in &self.unbounded {

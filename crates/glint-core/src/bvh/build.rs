@@ -1,131 +1,231 @@
 //! Building the hierarchy: binned surface area heuristic (Wald, "On fast Construction of
 //! SAH-based Bounding Volume Hierarchies", IEEE Symposium on Interactive Ray Tracing 2007).
 //!
-//! At each node, the primitives' centroids are sorted into 16 bins per axis, and the split
+//! At each node, the items' centroids are sorted into 16 bins per axis, and the split
 //! between bins that minimises `C_trav + (A_left N_left + A_right N_right) / A_node` wins,
-//! unless a leaf is cheaper. Subtrees of more than `PARALLEL_THRESHOLD` primitives are built
-//! in parallel (rayon::join); the result does not depend on the thread count.
+//! unless a leaf is cheaper. Each node costs two passes over its items: one bins them on all
+//! three axes at once, the other partitions them and gathers both children's bounds and
+//! centroid bounds on the way, so no child pass is spent on bounds. Subtrees of more than
+//! `PARALLEL_THRESHOLD` items are built in parallel (rayon::join); the result does not
+//! depend on the thread count.
 
 use super::node::BvhNode;
 use crate::math::{Bounds3, Vec3A};
 
+/// Bins per axis for large nodes; small nodes use fewer (one per item, at least 4), since
+/// 16 bins for 6 items cost more to clear and sweep than they can gain.
 const BINS: usize = 16;
+const MIN_BINS: usize = 4;
 const PARALLEL_THRESHOLD: usize = 4096;
+/// Below this depth the SAH decides; from it on, splits are at the median, which bounds the
+/// depth by `MEDIAN_DEPTH + log2(N) <= 56` for any `u32` count of items: within the
+/// traversal stack whatever the distribution (exponentially spaced centroids would
+/// otherwise make one level per item).
+pub const MEDIAN_DEPTH: usize = 24;
 
 /// How a hierarchy trades depth for leaf size.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BuildOptions {
-    /// Cost of visiting a node, relative to intersecting one primitive.
+    /// Cost of visiting a node, relative to intersecting one item.
     pub traversal_cost: f32,
     /// Leaves never hold more than this, even when a split does not pay (at most 65535).
     pub max_leaf_size: usize,
 }
-/// Below this depth the SAH decides; from it on, splits are at the median, which bounds the
-/// depth by `MEDIAN_DEPTH + log2(N) <= 56` for any `u32` count of primitives: within the
-/// traversal stack whatever the distribution (exponentially spaced centroids would
-/// otherwise make one level per primitive).
-pub const MEDIAN_DEPTH: usize = 24;
 
-/// What the builder needs of each primitive.
+/// What the builder needs of each item: its bounds (the centroid is their centre).
 #[derive(Clone, Copy, Debug)]
 pub struct BuildItem {
     pub bounds: Bounds3,
-    pub centroid: Vec3A,
     pub index: u32,
 }
 
+impl BuildItem {
+    #[inline]
+    fn centroid(&self) -> Vec3A {
+        (self.bounds.min + self.bounds.max) * 0.5
+    }
+}
+
+/// The top of the tree while it is built in parallel; below the parallel levels, subtrees
+/// are built straight into node arrays (`Chunk`). Second-child offsets are relative to their
+/// node, so a chunk keeps its meaning wherever it lands in the final array.
 enum BuildNode {
-    Leaf { bounds: Bounds3, items: Vec<u32> },
+    Chunk(Vec<BvhNode>),
     Interior { bounds: Bounds3, axis: usize, children: Box<(BuildNode, BuildNode)> },
 }
 
-/// Builds the nodes and the primitive order their leaves refer to.
+/// A set of items with their bounds and their centroids' bounds.
+#[derive(Clone, Copy)]
+struct Extent {
+    bounds: Bounds3,
+    centroids: Bounds3,
+}
+
+impl Extent {
+    const EMPTY: Self = Self { bounds: Bounds3::EMPTY, centroids: Bounds3::EMPTY };
+
+    #[inline]
+    fn include(&mut self, item: &BuildItem) {
+        self.bounds = self.bounds.union(item.bounds);
+        self.centroids = self.centroids.include(item.centroid());
+    }
+
+    fn of(items: &[BuildItem]) -> Self {
+        let mut extent = Self::EMPTY;
+        for item in items {
+            extent.include(item);
+        }
+        extent
+    }
+}
+
+/// Builds the nodes and the item order their leaves refer to. Leaves are ranges of the
+/// items as the build leaves them partitioned, so the order is read off at the end.
 pub fn build(mut items: Vec<BuildItem>, options: BuildOptions) -> (Vec<BvhNode>, Vec<u32>) {
     if items.is_empty() {
         return (Vec::new(), Vec::new());
     }
     let options = BuildOptions { max_leaf_size: options.max_leaf_size.clamp(1, usize::from(u16::MAX)), ..options };
-    let tree = build_node(&mut items, 0, &options);
-    let mut nodes = Vec::with_capacity(2 * items.len());
-    let mut order = Vec::with_capacity(items.len());
-    flatten(tree, &mut nodes, &mut order);
-    (nodes, order)
+    let extent = Extent::of(&items);
+    let tree = build_top(&mut items, 0, extent, 0, &options);
+    let mut nodes = Vec::with_capacity(2 * items.len() / options.max_leaf_size.max(1) + 1);
+    flatten(tree, &mut nodes);
+    (nodes, items.iter().map(|item| item.index).collect())
 }
 
-fn flatten(node: BuildNode, nodes: &mut Vec<BvhNode>, order: &mut Vec<u32>) {
+fn flatten(node: BuildNode, nodes: &mut Vec<BvhNode>) {
     match node {
-        BuildNode::Leaf { bounds, items } => {
-            nodes.push(BvhNode::leaf(bounds, order.len() as u32, items.len() as u16));
-            order.extend(items);
-        }
+        BuildNode::Chunk(chunk) => nodes.extend(chunk),
         BuildNode::Interior { bounds, axis, children } => {
             let here = nodes.len();
             nodes.push(BvhNode::interior(bounds, axis));
             let (first, second) = *children;
-            flatten(first, nodes, order);
-            let second_index = nodes.len() as u32;
-            nodes[here].set_second_child(second_index);
-            flatten(second, nodes, order);
+            flatten(first, nodes);
+            let offset = (nodes.len() - here) as u32;
+            nodes[here].set_second_child(offset);
+            flatten(second, nodes);
         }
     }
 }
 
+#[inline]
 fn surface_area(bounds: &Bounds3) -> f32 {
     let extent = (bounds.max - bounds.min).max(Vec3A::ZERO);
     2.0 * (extent.x * extent.y + extent.y * extent.z + extent.z * extent.x)
 }
 
-fn leaf(items: &[BuildItem], bounds: Bounds3) -> BuildNode {
-    BuildNode::Leaf { bounds, items: items.iter().map(|item| item.index).collect() }
+/// Maps centroids to bins along each axis of a node's centroid bounds.
+struct Binning {
+    origin: Vec3A,
+    /// `count / extent` per axis; zero on an axis where all centroids coincide.
+    scale: Vec3A,
+    count: usize,
 }
 
-fn build_node(items: &mut [BuildItem], depth: usize, options: &BuildOptions) -> BuildNode {
-    let bounds = items.iter().fold(Bounds3::EMPTY, |bounds, item| bounds.union(item.bounds));
-    if items.len() == 1 {
-        return leaf(items, bounds);
+impl Binning {
+    fn new(centroids: &Bounds3, items: usize) -> Self {
+        let count = items.clamp(MIN_BINS, BINS);
+        let extent = centroids.max - centroids.min;
+        let scale = Vec3A::select(extent.cmpgt(Vec3A::ZERO), Vec3A::splat(count as f32) / extent, Vec3A::ZERO);
+        Self { origin: centroids.min, scale, count }
     }
-    let centroid_bounds = items.iter().fold(Bounds3::EMPTY, |bounds, item| bounds.include(item.centroid));
+
+    /// The bin of `centroid` on every axis.
+    #[inline]
+    fn bins(&self, centroid: Vec3A) -> [usize; 3] {
+        let relative = ((centroid - self.origin) * self.scale).to_array();
+        relative.map(|x| (x as usize).min(self.count - 1))
+    }
+}
+
+/// How a node's items are split: a leaf, or an axis and how many go to the first child
+/// with both children's extents.
+enum Decision {
+    Leaf,
+    Split { axis: usize, middle: usize, extents: [Extent; 2] },
+}
+
+fn decide(items: &mut [BuildItem], extent: &Extent, depth: usize, options: &BuildOptions) -> Decision {
+    let Extent { bounds, centroids } = *extent;
+    if items.len() == 1 {
+        return Decision::Leaf;
+    }
     if depth >= MEDIAN_DEPTH {
         if items.len() <= options.max_leaf_size {
-            return leaf(items, bounds);
+            return Decision::Leaf;
         }
-        let axis = (centroid_bounds.max - centroid_bounds.min).max_position();
+        let axis = (centroids.max - centroids.min).max_position();
         let middle = items.len() / 2;
-        items.select_nth_unstable_by(middle, |a, b| a.centroid[axis].total_cmp(&b.centroid[axis]));
-        return interior(items, bounds, axis, middle, depth, options);
+        items.select_nth_unstable_by(middle, |a, b| a.centroid()[axis].total_cmp(&b.centroid()[axis]));
+        let (left, right) = items.split_at(middle);
+        return Decision::Split { axis, middle, extents: [Extent::of(left), Extent::of(right)] };
     }
-    let split = best_split(items, &bounds, &centroid_bounds, options.traversal_cost);
-    let (axis, middle) = match split {
-        Some(Split { cost, axis, bin }) => {
-            let leaf_cost = items.len() as f32;
-            if cost >= leaf_cost && items.len() <= options.max_leaf_size {
-                return leaf(items, bounds);
-            }
-            let middle = partition(items, |item| bin_of(item.centroid, &centroid_bounds, axis) <= bin);
-            (axis, middle)
+    let binning = Binning::new(&centroids, items.len());
+    match best_split(items, &bounds, &binning, options.traversal_cost) {
+        Some(Split { cost, .. }) if cost >= items.len() as f32 && items.len() <= options.max_leaf_size => {
+            Decision::Leaf
+        }
+        Some(Split { axis, bin, .. }) => {
+            let (middle, extents) = partition(items, |item| binning.bins(item.centroid())[axis] <= bin);
+            Decision::Split { axis, middle, extents }
         }
         // Every centroid in one place: no plane separates them.
-        None if items.len() <= options.max_leaf_size => return leaf(items, bounds),
-        None => (0, items.len() / 2),
-    };
-    interior(items, bounds, axis, middle, depth, options)
+        None if items.len() <= options.max_leaf_size => Decision::Leaf,
+        None => {
+            let middle = items.len() / 2;
+            let (left, right) = items.split_at(middle);
+            Decision::Split { axis: 0, middle, extents: [Extent::of(left), Extent::of(right)] }
+        }
+    }
 }
 
-fn interior(
+/// The parallel top of the tree. `offset` is where `items` starts in the whole item list.
+fn build_top(
     items: &mut [BuildItem],
-    bounds: Bounds3,
-    axis: usize,
-    middle: usize,
+    offset: usize,
+    extent: Extent,
     depth: usize,
     options: &BuildOptions,
 ) -> BuildNode {
-    let (left, right) = items.split_at_mut(middle);
-    let (first, second) = if left.len() + right.len() > PARALLEL_THRESHOLD {
-        rayon::join(|| build_node(left, depth + 1, options), || build_node(right, depth + 1, options))
-    } else {
-        (build_node(left, depth + 1, options), build_node(right, depth + 1, options))
-    };
-    BuildNode::Interior { bounds, axis, children: Box::new((first, second)) }
+    if items.len() <= PARALLEL_THRESHOLD {
+        let mut chunk = Vec::with_capacity(2 * items.len() / options.max_leaf_size + 1);
+        build_into(items, offset, extent, depth, options, &mut chunk);
+        return BuildNode::Chunk(chunk);
+    }
+    match decide(items, &extent, depth, options) {
+        Decision::Leaf => BuildNode::Chunk(vec![BvhNode::leaf(extent.bounds, offset as u32, items.len() as u16)]),
+        Decision::Split { axis, middle, extents: [left_extent, right_extent] } => {
+            let (left, right) = items.split_at_mut(middle);
+            let (first, second) = rayon::join(
+                || build_top(left, offset, left_extent, depth + 1, options),
+                || build_top(right, offset + middle, right_extent, depth + 1, options),
+            );
+            BuildNode::Interior { bounds: extent.bounds, axis, children: Box::new((first, second)) }
+        }
+    }
+}
+
+/// A subtree built sequentially, depth first, onto the end of `nodes`.
+fn build_into(
+    items: &mut [BuildItem],
+    offset: usize,
+    extent: Extent,
+    depth: usize,
+    options: &BuildOptions,
+    nodes: &mut Vec<BvhNode>,
+) {
+    match decide(items, &extent, depth, options) {
+        Decision::Leaf => nodes.push(BvhNode::leaf(extent.bounds, offset as u32, items.len() as u16)),
+        Decision::Split { axis, middle, extents: [left_extent, right_extent] } => {
+            let here = nodes.len();
+            nodes.push(BvhNode::interior(extent.bounds, axis));
+            let (left, right) = items.split_at_mut(middle);
+            build_into(left, offset, left_extent, depth + 1, options, nodes);
+            let second = (nodes.len() - here) as u32;
+            nodes[here].set_second_child(second);
+            build_into(right, offset + middle, right_extent, depth + 1, options, nodes);
+        }
+    }
 }
 
 struct Split {
@@ -135,39 +235,37 @@ struct Split {
     bin: usize,
 }
 
-#[inline]
-fn bin_of(centroid: Vec3A, centroid_bounds: &Bounds3, axis: usize) -> usize {
-    let extent = centroid_bounds.max[axis] - centroid_bounds.min[axis];
-    let relative = (centroid[axis] - centroid_bounds.min[axis]) / extent;
-    ((relative * BINS as f32) as usize).min(BINS - 1)
-}
-
-fn best_split(items: &[BuildItem], bounds: &Bounds3, centroid_bounds: &Bounds3, traversal_cost: f32) -> Option<Split> {
-    let parent_area = surface_area(bounds);
+/// The cheapest split over all three axes, from one pass that bins every item on each.
+fn best_split(items: &[BuildItem], bounds: &Bounds3, binning: &Binning, traversal_cost: f32) -> Option<Split> {
+    let bins = binning.count;
+    let mut bin_bounds = [[Bounds3::EMPTY; BINS]; 3];
+    let mut bin_counts = [[0u32; BINS]; 3];
+    for item in items {
+        let bin = binning.bins(item.centroid());
+        for axis in 0..3 {
+            bin_bounds[axis][bin[axis]] = bin_bounds[axis][bin[axis]].union(item.bounds);
+            bin_counts[axis][bin[axis]] += 1;
+        }
+    }
+    let parent_area = surface_area(bounds).max(f32::MIN_POSITIVE);
     let mut best: Option<Split> = None;
     for axis in 0..3 {
-        if centroid_bounds.max[axis] <= centroid_bounds.min[axis] {
+        if binning.scale[axis] == 0.0 {
             continue;
         }
-        let mut bin_bounds = [Bounds3::EMPTY; BINS];
-        let mut bin_counts = [0usize; BINS];
-        for item in items {
-            let bin = bin_of(item.centroid, centroid_bounds, axis);
-            bin_bounds[bin] = bin_bounds[bin].union(item.bounds);
-            bin_counts[bin] += 1;
-        }
+        let (bin_bounds, bin_counts) = (&bin_bounds[axis], &bin_counts[axis]);
         // Sweep from the right: the area and count of everything right of each split.
         let mut right_area = [0.0f32; BINS];
-        let mut right_count = [0usize; BINS];
+        let mut right_count = [0u32; BINS];
         let (mut accumulated, mut count) = (Bounds3::EMPTY, 0);
-        for bin in (1..BINS).rev() {
+        for bin in (1..bins).rev() {
             accumulated = accumulated.union(bin_bounds[bin]);
             count += bin_counts[bin];
             right_area[bin] = surface_area(&accumulated);
             right_count[bin] = count;
         }
         let (mut accumulated, mut count) = (Bounds3::EMPTY, 0);
-        for bin in 0..BINS - 1 {
+        for bin in 0..bins - 1 {
             accumulated = accumulated.union(bin_bounds[bin]);
             count += bin_counts[bin];
             if count == 0 || right_count[bin + 1] == 0 {
@@ -175,7 +273,7 @@ fn best_split(items: &[BuildItem], bounds: &Bounds3, centroid_bounds: &Bounds3, 
             }
             let cost = traversal_cost
                 + (surface_area(&accumulated) * count as f32 + right_area[bin + 1] * right_count[bin + 1] as f32)
-                    / parent_area.max(f32::MIN_POSITIVE);
+                    / parent_area;
             if best.as_ref().is_none_or(|best| cost < best.cost) {
                 best = Some(Split { cost, axis, bin });
             }
@@ -184,16 +282,21 @@ fn best_split(items: &[BuildItem], bounds: &Bounds3, centroid_bounds: &Bounds3, 
     best
 }
 
-/// Moves the items that satisfy `goes_first` to the front; returns how many there are.
-fn partition(items: &mut [BuildItem], goes_first: impl Fn(&BuildItem) -> bool) -> usize {
+/// Moves the items that satisfy `goes_first` to the front, gathering both sides' extents;
+/// returns how many go first.
+fn partition(items: &mut [BuildItem], goes_first: impl Fn(&BuildItem) -> bool) -> (usize, [Extent; 2]) {
     let mut first = 0;
+    let (mut left, mut right) = (Extent::EMPTY, Extent::EMPTY);
     for index in 0..items.len() {
         if goes_first(&items[index]) {
+            left.include(&items[index]);
             items.swap(first, index);
             first += 1;
+        } else {
+            right.include(&items[index]);
         }
     }
-    first
+    (first, [left, right])
 }
 
 #[cfg(test)]
@@ -202,7 +305,7 @@ mod tests {
 
     fn depth(nodes: &[BvhNode], index: usize) -> usize {
         let node = &nodes[index];
-        if node.is_leaf() { 1 } else { 1 + depth(nodes, index + 1).max(depth(nodes, node.offset() as usize)) }
+        if node.is_leaf() { 1 } else { 1 + depth(nodes, index + 1).max(depth(nodes, index + node.offset() as usize)) }
     }
 
     #[test]
@@ -213,7 +316,7 @@ mod tests {
             .map(|k| {
                 let x = 0.5f32.powi(k);
                 let bounds = Bounds3::new(Vec3A::splat(x), Vec3A::splat(x * 1.0001));
-                BuildItem { bounds, centroid: Vec3A::splat(x), index: k as u32 }
+                BuildItem { bounds, index: k as u32 }
             })
             .collect();
         let (nodes, order) = build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 8 });

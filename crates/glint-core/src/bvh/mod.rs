@@ -82,7 +82,7 @@ impl Bvh {
                         visit(item, t_max)?;
                     }
                 } else {
-                    let (first, second) = (current + 1, node.offset());
+                    let (first, second) = (current + 1, current + node.offset());
                     let (near, far) =
                         if near_first && test.negative[node.axis()] { (second, first) } else { (first, second) };
                     // Always true: the builder bounds the tree's depth below STACK_DEPTH.

@@ -2,11 +2,12 @@ use crate::math::{Bounds3, Ray, Vec3A};
 
 /// One node of the hierarchy, 32 bytes so two fit a cache line (DESIGN.md principle 5).
 ///
-/// Nodes are stored depth first: an interior node's first child is the next node, and
-/// `offset` is the index of its second child. A leaf's `offset` is the first of its
-/// `count` entries in the primitive index list.
+/// Nodes are stored depth first: an interior node's first child is the next node, and its
+/// second child is `offset` nodes after it (relative, so that subtrees built apart can be
+/// joined without renumbering). A leaf's `offset` is the first of its `count` entries in the
+/// item order.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[repr(C)]
+#[repr(C, align(32))]
 pub struct BvhNode {
     min: [f32; 3],
     offset: u32,
@@ -18,6 +19,7 @@ pub struct BvhNode {
 }
 
 const _: () = assert!(std::mem::size_of::<BvhNode>() == 32);
+const _: () = assert!(std::mem::align_of::<BvhNode>() == 32);
 
 impl BvhNode {
     pub fn leaf(bounds: Bounds3, first: u32, count: u16) -> Self {
@@ -28,8 +30,9 @@ impl BvhNode {
         Self { min: bounds.min.to_array(), offset: 0, max: bounds.max.to_array(), count: 0, axis: axis as u16 }
     }
 
-    pub fn set_second_child(&mut self, index: u32) {
-        self.offset = index;
+    /// Sets the second child to be `distance` nodes after this one.
+    pub fn set_second_child(&mut self, distance: u32) {
+        self.offset = distance;
     }
 
     pub fn bounds(&self) -> Bounds3 {
@@ -58,31 +61,22 @@ impl BvhNode {
 
     /// Whether the ray enters the box before `t_max` (and after 0).
     ///
-    /// The slab test of Kay and Kajiya 1986 with the ray's reciprocal direction. An axis
-    /// where `(min - o) * inv_d` is NaN (the origin on a slab plane of a ray parallel to it)
-    /// constrains nothing, because NaN fails every comparison below (pbrt-v4, section 6.1.2);
-    /// the far distance is widened by `1 + 2 gamma(3)` so rounding never culls a box the ray
-    /// touches (pbrt-v4, section 6.8.2).
+    /// The slab test of Kay and Kajiya 1986 with the ray's reciprocal direction, all three
+    /// axes at once. An axis where `(min - o) * inv_d` is NaN (the origin on a slab plane of
+    /// a ray parallel to it) constrains nothing (pbrt-v4, section 6.1.2). The far distance is widened by
+    /// `1 + 2 gamma(3)` so rounding never culls a box the ray touches (pbrt-v4, 6.8.2).
     #[inline]
     pub fn hit_by(&self, ray: &RayBoxTest, t_max: f32) -> bool {
-        let mut t0 = 0.0f32;
-        let mut t1 = t_max;
-        for axis in 0..3 {
-            let near = (self.min[axis] - ray.origin[axis]) * ray.inverse_direction[axis];
-            let far = (self.max[axis] - ray.origin[axis]) * ray.inverse_direction[axis];
-            let (near, far) = if near > far { (far, near) } else { (near, far) };
-            let far = far * ROUNDING_WIDENING;
-            if near > t0 {
-                t0 = near;
-            }
-            if far < t1 {
-                t1 = far;
-            }
-            if t0 > t1 {
-                return false;
-            }
-        }
-        true
+        let min = Vec3A::new(self.min[0], self.min[1], self.min[2]);
+        let max = Vec3A::new(self.max[0], self.max[1], self.max[2]);
+        let t0 = (min - ray.origin) * ray.inverse_direction;
+        let t1 = (max - ray.origin) * ray.inverse_direction;
+        // SSE's min and max pass NaN through depending on operand order, so an axis with a
+        // NaN is opened on both sides explicitly.
+        let unconstrained = t0.is_nan_mask() | t1.is_nan_mask();
+        let near = Vec3A::select(unconstrained, Vec3A::NEG_INFINITY, t0.min(t1));
+        let far = Vec3A::select(unconstrained, Vec3A::INFINITY, t0.max(t1) * ROUNDING_WIDENING);
+        near.max_element().max(0.0) <= far.min_element().min(t_max)
     }
 }
 

@@ -9,30 +9,50 @@ use super::{Candidate, Intersect, LocalHit};
 use crate::bvh::{BuildItem, BuildOptions, Bvh};
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::ops::ControlFlow;
+use std::time::{Duration, Instant};
 
 /// Triangles cost about as much as a node test, so leaves stay small.
-const MESH_BUILD: BuildOptions = BuildOptions { traversal_cost: 1.0, max_leaf_size: 4 };
+const MESH_BUILD: BuildOptions = BuildOptions { traversal_cost: 3.0, max_leaf_size: 16 };
 
 /// The direction of the parity ray for [`TriangleMesh::contains`]: irrational-looking so it
 /// is parallel to no face or edge of a modelled mesh.
 const PARITY_DIRECTION: Vec3A = Vec3A::new(0.534_5, 0.618_3, 0.576_1);
 
+/// How long building a mesh took, for `glint bench`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MeshBuildTimes {
+    /// Validation, degenerate triangles, closedness, orientation and normals.
+    pub prepare: Duration,
+    /// The hierarchy alone (what a ray tracing library's build is compared with).
+    pub hierarchy: Duration,
+}
+
 /// A mesh ready to render: triangles stored in the order of its hierarchy's leaves.
+///
+/// Each triangle's three corners are stored with it (`corners`), so a leaf's triangles are
+/// one contiguous run of memory: an incoherent ray pays one or two cache misses per leaf,
+/// not three scattered vertex fetches per triangle. The index triangles remain for looking
+/// up per-vertex normals and texture coordinates at the one hit that gets shaded.
 #[derive(Debug)]
 pub struct TriangleMesh {
-    positions: Vec<[f32; 3]>,
+    corners: Vec<[[f32; 3]; 3]>,
+    /// How many vertices the index triangles refer to.
+    vertices: usize,
     normals: Option<Vec<[f32; 3]>>,
     uvs: Option<Vec<[f32; 2]>>,
     triangles: Vec<[u32; 3]>,
     face_slots: Option<Vec<u16>>,
     bvh: Bvh,
     report: MeshReport,
+    times: MeshBuildTimes,
 }
 
 impl TriangleMesh {
     /// Prepares `data` (see [`MeshData::prepare`]) and builds its hierarchy.
     pub fn new(mut data: MeshData, smooth: bool) -> Result<Self, MeshError> {
+        let started = Instant::now();
         let report = data.prepare(smooth)?;
+        let prepared = Instant::now();
         let items: Vec<BuildItem> = data
             .triangles
             .iter()
@@ -40,25 +60,43 @@ impl TriangleMesh {
             .map(|(index, &[a, b, c])| {
                 let vertex = |i: u32| Vec3A::from_array(data.positions[i as usize]);
                 let bounds = Bounds3::new(vertex(a), vertex(b)).include(vertex(c));
-                BuildItem { bounds, centroid: (bounds.min + bounds.max) * 0.5, index: index as u32 }
+                BuildItem { bounds, index: index as u32 }
             })
             .collect();
         let mut bvh = Bvh::build(items, MESH_BUILD);
+        let times = MeshBuildTimes { prepare: prepared - started, hierarchy: prepared.elapsed() };
         // Store the triangles in leaf order, so a leaf's triangles are contiguous and the
         // hierarchy needs no index list.
-        let triangles = bvh.order().iter().map(|&index| data.triangles[index as usize]).collect();
+        let triangles: Vec<[u32; 3]> = bvh.order().iter().map(|&index| data.triangles[index as usize]).collect();
+        let corners = triangles.iter().map(|triangle| triangle.map(|index| data.positions[index as usize])).collect();
+        // Without per-vertex attributes the index triangles have nothing left to look up.
+        let triangles = if data.normals.is_some() || data.uvs.is_some() { triangles } else { Vec::new() };
         let face_slots =
             data.face_slots.as_ref().map(|slots| bvh.order().iter().map(|&index| slots[index as usize]).collect());
         bvh.adopt_leaf_order();
-        Ok(Self { positions: data.positions, normals: data.normals, uvs: data.uvs, triangles, face_slots, bvh, report })
+        Ok(Self {
+            corners,
+            vertices: data.positions.len(),
+            normals: data.normals,
+            uvs: data.uvs,
+            triangles,
+            face_slots,
+            bvh,
+            report,
+            times,
+        })
     }
 
     pub fn report(&self) -> MeshReport {
         self.report
     }
 
+    pub fn build_times(&self) -> MeshBuildTimes {
+        self.times
+    }
+
     pub fn triangle_count(&self) -> usize {
-        self.triangles.len()
+        self.corners.len()
     }
 
     /// The number of material slots its faces use (1 without per-face materials).
@@ -79,7 +117,7 @@ impl TriangleMesh {
     /// Bytes of vertex, triangle and hierarchy data.
     pub fn memory_bytes(&self) -> usize {
         use std::mem::size_of;
-        self.positions.len() * size_of::<[f32; 3]>()
+        self.corners.len() * size_of::<[[f32; 3]; 3]>()
             + self.normals.as_ref().map_or(0, |n| n.len() * size_of::<[f32; 3]>())
             + self.uvs.as_ref().map_or(0, |u| u.len() * size_of::<[f32; 2]>())
             + self.triangles.len() * size_of::<[u32; 3]>()
@@ -89,7 +127,11 @@ impl TriangleMesh {
 
     #[inline]
     fn corners(&self, triangle: u32) -> [Vec3A; 3] {
-        self.triangles[triangle as usize].map(|index| Vec3A::from_array(self.positions[index as usize]))
+        self.corners[triangle as usize].map(Vec3A::from_array)
+    }
+
+    pub fn vertex_count(&self) -> usize {
+        self.vertices
     }
 }
 
@@ -147,10 +189,17 @@ impl Intersect for TriangleMesh {
     }
 
     fn surface(&self, _ray: &Ray, candidate: &Candidate) -> LocalHit {
-        let indices = self.triangles[candidate.part as usize];
-        let normals =
-            self.normals.as_ref().map(|normals| indices.map(|index| Vec3A::from_array(normals[index as usize])));
-        let uvs = self.uvs.as_ref().map(|uvs| indices.map(|index| Vec2::from_array(uvs[index as usize])));
+        let indices = self.triangles.get(candidate.part as usize);
+        let normals = self
+            .normals
+            .as_ref()
+            .zip(indices)
+            .map(|(normals, indices)| indices.map(|index| Vec3A::from_array(normals[index as usize])));
+        let uvs = self
+            .uvs
+            .as_ref()
+            .zip(indices)
+            .map(|(uvs, indices)| indices.map(|index| Vec2::from_array(uvs[index as usize])));
         barycentric_surface(self.corners(candidate.part), normals, uvs, candidate.u, candidate.v)
     }
 

@@ -12,6 +12,7 @@
 mod axis_box;
 mod capsule;
 mod cone;
+mod csg;
 mod cylinder;
 mod disk;
 mod mesh;
@@ -27,9 +28,10 @@ mod watertight;
 pub use axis_box::AxisBox;
 pub use capsule::Capsule;
 pub use cone::Cone;
+pub use csg::{Csg, CsgError, CsgOperation};
 pub use cylinder::Cylinder;
 pub use disk::Disk;
-pub use mesh::TriangleMesh;
+pub use mesh::{MeshBuildTimes, TriangleMesh};
 pub use mesh_data::{MeshData, MeshError, MeshReport};
 pub use plane::Plane;
 pub use primitive::{Primitive, SurfaceHit};
@@ -117,6 +119,7 @@ pub enum Shape {
     Quad(Quad),
     Capsule(Capsule),
     Torus(Torus),
+    Csg(Csg),
 }
 
 /// Forwards a method to the variant: the one match that lists every shape.
@@ -134,6 +137,7 @@ macro_rules! dispatch {
             Shape::Quad($shape) => $call,
             Shape::Capsule($shape) => $call,
             Shape::Torus($shape) => $call,
+            Shape::Csg($shape) => $call,
         }
     };
 }
@@ -153,6 +157,7 @@ impl Shape {
             Shape::Quad(_) => "quad",
             Shape::Capsule(_) => "capsule",
             Shape::Torus(_) => "torus",
+            Shape::Csg(_) => "csg",
         }
     }
 }

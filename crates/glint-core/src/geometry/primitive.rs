@@ -29,6 +29,8 @@ pub struct SurfaceHit {
     pub object_point: Vec3A,
     /// Index of the primitive in its scene.
     pub primitive: u32,
+    /// Which part of the shape was hit (a mesh's triangle), for per-part materials.
+    pub part: u32,
 }
 
 impl SurfaceHit {
@@ -128,6 +130,7 @@ impl Primitive {
                 uv: local.uv,
                 object_point: self.world_from_object.inverse_point(local.point),
                 primitive,
+                part: candidate.part,
             };
         }
         let (point, point_error) = self.world_from_object.point_with_error(local.point, local.point_error);
@@ -140,6 +143,16 @@ impl Primitive {
             uv: local.uv,
             object_point: local.point,
             primitive,
+            part: candidate.part,
+        }
+    }
+
+    /// The material slot of a hit's part: a mesh's per-face material, 0 for everything else.
+    #[inline]
+    pub fn material_slot(&self, part: u32) -> u16 {
+        match &self.shape {
+            Shape::Mesh(mesh) => mesh.slot(part),
+            _ => 0,
         }
     }
 }

@@ -122,7 +122,7 @@ impl<'scene> Tracer<'scene> {
         let hit = &found.hit;
 
         // "Get the material definition for hit."
-        let material = self.scene.material_of(ObjectId(hit.primitive));
+        let material = self.scene.material_at(ObjectId(hit.primitive), hit.part);
 
         // Seed: "when the ray is inside the object, reverse the sign of the normal".
         let inside = !hit.is_front_face(ray.direction);

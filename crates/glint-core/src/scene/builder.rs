@@ -12,6 +12,8 @@ use crate::math::Transform;
 pub enum SceneError {
     #[error("object `{object}` uses material #{material}, but the scene has {count} materials")]
     UnknownMaterial { object: String, material: u32, count: usize },
+    #[error("object `{object}` has no material")]
+    NoMaterial { object: String },
     #[error("the scene has more than {} objects", u32::MAX)]
     TooManyObjects,
 }
@@ -63,17 +65,29 @@ impl SceneBuilder {
         material: MaterialId,
         casts_shadow: bool,
     ) -> Result<ObjectId, SceneError> {
+        self.add_object_with_slots(name, shape, world_from_object, &[material], casts_shadow)
+    }
+
+    /// Adds a shape whose parts use several materials: `materials[slot]` for a mesh face's
+    /// material slot (the first also fills the inside). At least one material is needed.
+    pub fn add_object_with_slots(
+        &mut self,
+        name: impl Into<String>,
+        shape: Shape,
+        world_from_object: Transform,
+        materials: &[MaterialId],
+        casts_shadow: bool,
+    ) -> Result<ObjectId, SceneError> {
         let name = name.into();
-        if material.0 as usize >= self.materials.len() {
-            return Err(SceneError::UnknownMaterial {
-                object: name,
-                material: material.0,
-                count: self.materials.len(),
-            });
+        let Some((&material, more)) = materials.split_first() else {
+            return Err(SceneError::NoMaterial { object: name });
+        };
+        if let Some(unknown) = materials.iter().find(|id| id.0 as usize >= self.materials.len()) {
+            return Err(SceneError::UnknownMaterial { object: name, material: unknown.0, count: self.materials.len() });
         }
         let index = u32::try_from(self.objects.len()).map_err(|_| SceneError::TooManyObjects)?;
         self.primitives.push(Primitive::new(shape, world_from_object));
-        self.objects.push(SceneObject { name, material, casts_shadow });
+        self.objects.push(SceneObject { name, material, more_materials: more.to_vec(), casts_shadow });
         Ok(ObjectId(index))
     }
 

@@ -25,7 +25,10 @@ pub struct ObjectId(pub u32);
 #[derive(Clone, Debug, PartialEq)]
 pub struct SceneObject {
     pub name: String,
+    /// The object's material; for a mesh with per-face materials, that of slot 0.
     pub material: MaterialId,
+    /// The materials of slots 1, 2, ... of a mesh with per-face materials.
+    pub more_materials: Vec<MaterialId>,
     /// Whether shadow feelers see it; camera and secondary rays always do.
     pub casts_shadow: bool,
 }
@@ -101,9 +104,22 @@ impl Scene {
         &self.objects[object.0 as usize]
     }
 
+    /// The object's (slot 0) material: the one that fills its inside.
     #[inline]
     pub fn material_of(&self, object: ObjectId) -> &Material {
         &self.materials[self.object(object).material.0 as usize]
+    }
+
+    /// The material at a part of an object (a mesh face's own material).
+    #[inline]
+    pub fn material_at(&self, object: ObjectId, part: u32) -> &Material {
+        let entry = self.object(object);
+        let slot = self.primitives()[object.0 as usize].material_slot(part);
+        let id = match slot {
+            0 => entry.material,
+            slot => entry.more_materials.get(usize::from(slot) - 1).copied().unwrap_or(entry.material),
+        };
+        &self.materials[id.0 as usize]
     }
 
     /// The medium inside an object, if it is closed and transparent.

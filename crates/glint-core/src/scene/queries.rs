@@ -25,18 +25,17 @@ impl Scene {
     /// counted; it is recognised by testing the point against the higher-priority volumes.
     pub fn transmittance(&self, ray: &Ray, t_max: f32) -> Color {
         let mut through = Color::WHITE;
-        let _ = self.aggregate.for_each_hit(ray, t_max, |primitive, t| {
-            let object = self.object(ObjectId(primitive));
-            if !object.casts_shadow {
+        let _ = self.aggregate.for_each_hit(ray, t_max, |primitive, candidate| {
+            if !self.object(ObjectId(primitive)).casts_shadow {
                 return ControlFlow::Continue(());
             }
-            let material = &self.materials[object.material.0 as usize];
+            let material = self.material_at(ObjectId(primitive), candidate.part);
             if !material.is_transparent() {
                 through = Color::BLACK;
                 return ControlFlow::Break(());
             }
             if let Some(interior) = self.interior_of(ObjectId(primitive)) {
-                if self.is_inside_higher_priority(ray.at(t), &interior) {
+                if self.is_inside_higher_priority(ray.at(candidate.t), &interior) {
                     return ControlFlow::Continue(());
                 }
             }

@@ -1,0 +1,267 @@
+//! Constructive solid geometry: union, intersection and difference of closed shapes, nested
+//! to any depth (Roth, "Ray Casting for Modeling Solids", Computer Graphics and Image
+//! Processing 18, 1982; POV-Ray's CSG).
+//!
+//! A ray's hits on each child are kept or dropped by testing the hit point against the other
+//! children: a union keeps a child's surface outside all the others, an intersection keeps
+//! it inside all of them, and a difference keeps the first child's surface outside the rest
+//! and the rest's surfaces inside the first, with their normals turned, so the result is a
+//! closed shape whose normals point out. The media stack sees it as one object: entering and
+//! leaving follow the (turned) normals.
+
+use super::{Candidate, Intersect, LocalHit, Primitive};
+use crate::math::{Bounds3, Ray, Vec3A};
+use std::ops::ControlFlow;
+
+/// How the children combine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CsgOperation {
+    Union,
+    Intersection,
+    /// The first child minus all the others.
+    Difference,
+}
+
+/// Why children cannot be combined.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum CsgError {
+    #[error("a CSG needs at least two children, not {0}")]
+    TooFewChildren(usize),
+    #[error("child {0} of the CSG is not a closed shape (a {1}); CSG needs an inside")]
+    OpenChild(usize, &'static str),
+}
+
+/// A part bit marking a hit on a subtracted child, whose normal is turned.
+const TURNED: u32 = 1 << 31;
+
+/// Children are placed in the CSG's own space by their transforms.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Csg {
+    operation: CsgOperation,
+    children: Vec<Primitive>,
+    bounds: Bounds3,
+}
+
+impl Csg {
+    pub fn new(operation: CsgOperation, children: Vec<Primitive>) -> Result<Self, CsgError> {
+        if children.len() < 2 {
+            return Err(CsgError::TooFewChildren(children.len()));
+        }
+        if let Some((index, child)) = children.iter().enumerate().find(|(_, child)| !child.is_closed()) {
+            return Err(CsgError::OpenChild(index, child.shape.kind_name()));
+        }
+        let bounds = match operation {
+            CsgOperation::Union => children.iter().fold(Bounds3::EMPTY, |b, c| b.union(c.world_bounds())),
+            CsgOperation::Intersection => children.iter().skip(1).fold(children[0].world_bounds(), |b, c| {
+                let other = c.world_bounds();
+                Bounds3 { min: b.min.max(other.min), max: b.max.min(other.max) }
+            }),
+            CsgOperation::Difference => children[0].world_bounds(),
+        };
+        Ok(Self { operation, children, bounds })
+    }
+
+    pub fn operation(&self) -> CsgOperation {
+        self.operation
+    }
+
+    pub fn children(&self) -> &[Primitive] {
+        &self.children
+    }
+
+    /// Whether a hit at `point` on child `index` is part of the combined surface, and
+    /// whether its normal must be turned.
+    fn keeps(&self, index: usize, point: Vec3A) -> Option<bool> {
+        let others = || self.children.iter().enumerate().filter(move |(other, _)| *other != index);
+        match self.operation {
+            CsgOperation::Union => others().all(|(_, child)| !child.contains(point)).then_some(false),
+            CsgOperation::Intersection => others().all(|(_, child)| child.contains(point)).then_some(false),
+            CsgOperation::Difference if index == 0 => {
+                others().all(|(_, child)| !child.contains(point)).then_some(false)
+            }
+            CsgOperation::Difference => (self.children[0].contains(point)
+                && others().filter(|(other, _)| *other != 0).all(|(_, child)| !child.contains(point)))
+            .then_some(true),
+        }
+    }
+
+    /// Visits the kept hits, in no particular order.
+    ///
+    /// The visitor is a trait object, not a generic: a CSG's children may be CSGs, and a
+    /// generic visitor wrapping itself at each level would have no finite type.
+    fn visit_kept(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        visit: &mut dyn FnMut(Candidate) -> ControlFlow<()>,
+    ) -> ControlFlow<()> {
+        for (index, child) in self.children.iter().enumerate() {
+            child.for_each_hit(ray, t_max, &mut |candidate| match self.keeps(index, ray.at(candidate.t)) {
+                Some(turned) => {
+                    let part = index as u32 | if turned { TURNED } else { 0 };
+                    visit(Candidate { t: candidate.t, part, u: 0.0, v: 0.0 })
+                }
+                None => ControlFlow::Continue(()),
+            })?;
+        }
+        ControlFlow::Continue(())
+    }
+}
+
+impl Intersect for Csg {
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
+        let mut nearest: Option<Candidate> = None;
+        let _ = self.visit_kept(ray, t_max, &mut |candidate| {
+            if nearest.is_none_or(|best| candidate.t < best.t) {
+                nearest = Some(candidate);
+            }
+            ControlFlow::Continue(())
+        });
+        nearest
+    }
+
+    fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate) -> ControlFlow<()>,
+    {
+        self.visit_kept(ray, t_max, visit)
+    }
+
+    /// The child's own surface at the hit. The child's candidate (a mesh's triangle, a
+    /// box's face) is found again by repeating its intersection, which reproduces `t` bit
+    /// for bit, so nothing of it needs to be carried in this candidate.
+    fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        let index = (candidate.part & !TURNED) as usize;
+        let sign = if candidate.part & TURNED != 0 { -1.0 } else { 1.0 };
+        let child = &self.children[index];
+        let mut own = Candidate::at(candidate.t);
+        let _ = child.for_each_hit(ray, f32::INFINITY, &mut |found| {
+            if found.t == candidate.t {
+                own = found;
+                return ControlFlow::Break(());
+            }
+            ControlFlow::Continue(())
+        });
+        let hit = child.surface_hit(ray, &own, 0);
+        LocalHit {
+            point: hit.point,
+            point_error: hit.point_error,
+            normal: hit.geometric_normal * sign,
+            shading_normal: hit.shading_normal * sign,
+            uv: hit.uv,
+        }
+    }
+
+    fn bounds(&self) -> Bounds3 {
+        self.bounds
+    }
+
+    fn is_closed(&self) -> bool {
+        true
+    }
+
+    fn contains(&self, point: Vec3A) -> bool {
+        let mut children = self.children.iter();
+        match self.operation {
+            CsgOperation::Union => children.any(|child| child.contains(point)),
+            CsgOperation::Intersection => children.all(|child| child.contains(point)),
+            CsgOperation::Difference => {
+                children.next().is_some_and(|first| first.contains(point))
+                    && children.all(|child| !child.contains(point))
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{AxisBox, Cylinder, Shape, Sphere};
+    use crate::math::Transform;
+
+    fn ball(x: f32, radius: f32) -> Primitive {
+        Primitive::new(Shape::Sphere(Sphere::new(Vec3A::new(x, 0.0, 0.0), radius)), Transform::IDENTITY)
+    }
+
+    fn assert_close(found: &[f32], expected: &[f32]) {
+        assert_eq!(found.len(), expected.len(), "{found:?}");
+        for (t, e) in found.iter().zip(expected) {
+            assert!((t - e).abs() < 1e-5, "{found:?} against {expected:?}");
+        }
+    }
+
+    fn ts(csg: &Csg, ray: &Ray) -> Vec<f32> {
+        let mut found = Vec::new();
+        let _ = csg.for_each_hit(ray, f32::INFINITY, &mut |c| {
+            found.push(c.t);
+            ControlFlow::Continue(())
+        });
+        found.sort_by(f32::total_cmp);
+        found
+    }
+
+    #[test]
+    fn a_lens_is_the_intersection_of_two_balls() {
+        // Balls of radius 2 at x = -1.5 and x = 1.5 overlap in a lens from x = -0.5 to 0.5.
+        let lens = Csg::new(CsgOperation::Intersection, vec![ball(-1.5, 2.0), ball(1.5, 2.0)]).unwrap();
+        let ray = Ray::new(Vec3A::new(-5.0, 0.0, 0.0), Vec3A::X);
+        assert_close(&ts(&lens, &ray), &[4.5, 5.5]);
+        let entry = lens.intersect(&ray, f32::INFINITY).unwrap();
+        // The entry face is the right ball's surface, its normal facing the ray.
+        assert!(lens.surface(&ray, &entry).normal.x < -0.99);
+        assert!(lens.contains(Vec3A::ZERO) && !lens.contains(Vec3A::new(1.0, 0.0, 0.0)));
+    }
+
+    #[test]
+    fn a_union_hides_the_inner_surfaces() {
+        let pair = Csg::new(CsgOperation::Union, vec![ball(-1.0, 1.5), ball(1.0, 1.5)]).unwrap();
+        let ray = Ray::new(Vec3A::new(-5.0, 0.0, 0.0), Vec3A::X);
+        assert_close(&ts(&pair, &ray), &[2.5, 7.5]);
+    }
+
+    #[test]
+    fn a_hollow_tube_turns_the_inner_normals_outward_of_the_material() {
+        // A cup: a capped cylinder (r 1, height 2) minus a narrower one from y = 0.2 up past the rim.
+        let outer =
+            Primitive::new(Shape::Cylinder(Cylinder { radius: 1.0, height: 2.0, capped: true }), Transform::IDENTITY);
+        let inner = Primitive::new(
+            Shape::Cylinder(Cylinder { radius: 0.8, height: 3.0, capped: true }),
+            Transform::translation(Vec3A::new(0.0, 0.2, 0.0)),
+        );
+        let cup = Csg::new(CsgOperation::Difference, vec![outer, inner]).unwrap();
+        let ray = Ray::new(Vec3A::new(-5.0, 1.0, 0.0), Vec3A::X);
+        // Wall, cavity, wall: 4 crossings at x = -1, -0.8, 0.8, 1.
+        assert_close(&ts(&cup, &ray), &[4.0, 4.2, 5.8, 6.0]);
+        // At x = -0.8 the ray leaves the glass: the turned normal points along +x, away
+        // from the wall's material, so the hit is a back face, as leaving a medium should be.
+        let mut inner_wall = None;
+        let _ = cup.for_each_hit(&ray, f32::INFINITY, &mut |c| {
+            if (c.t - 4.2).abs() < 1e-5 {
+                inner_wall = Some(c);
+            }
+            ControlFlow::Continue(())
+        });
+        let normal = cup.surface(&ray, &inner_wall.unwrap()).normal;
+        assert!(normal.x > 0.99, "{normal:?}");
+        assert!(cup.contains(Vec3A::new(0.9, 1.0, 0.0)) && !cup.contains(Vec3A::new(0.0, 1.0, 0.0)));
+        // Down through the cavity: the bottom's top face at y = 0.2, then the bottom at y = 0.
+        let down = Ray::new(Vec3A::new(0.0, 5.0, 0.0), -Vec3A::Y);
+        assert_close(&ts(&cup, &down), &[4.8, 5.0]);
+    }
+
+    #[test]
+    fn csgs_nest() {
+        // (a box minus a ball) united with a small ball inside the hole.
+        let cube = Primitive::new(Shape::Box(AxisBox::new(Vec3A::splat(-1.0), Vec3A::splat(1.0))), Transform::IDENTITY);
+        let carved = Csg::new(CsgOperation::Difference, vec![cube, ball(0.0, 0.9)]).unwrap();
+        let nested = Csg::new(
+            CsgOperation::Union,
+            vec![Primitive::new(Shape::Csg(carved), Transform::IDENTITY), ball(0.0, 0.3)],
+        )
+        .unwrap();
+        let ray = Ray::new(Vec3A::new(-5.0, 0.0, 0.0), Vec3A::X);
+        assert_close(&ts(&nested, &ray), &[4.0, 4.1, 4.7, 5.3, 5.9, 6.0]);
+        assert!(nested.contains(Vec3A::ZERO) && !nested.contains(Vec3A::new(0.5, 0.0, 0.0)));
+        assert!(Csg::new(CsgOperation::Union, vec![ball(0.0, 1.0)]).is_err());
+    }
+}

@@ -1,0 +1,227 @@
+//! PLY (Turk's Polygon File Format, Stanford 1994), ascii and binary, through ply-rs-bw
+//! with glint's own vertex and face structs, so a million-vertex file is read straight into
+//! place without a property map per vertex.
+
+use super::{Failure, fan};
+use glint_core::geometry::MeshData;
+use ply_rs_bw::parser::{Parser, Reader};
+use ply_rs_bw::ply::{DefaultElement, PropertyAccess, PropertyAccessResult};
+
+#[derive(Debug, Default)]
+struct PlyVertex {
+    position: [f32; 3],
+    normal: [f32; 3],
+    uv: [f32; 2],
+}
+
+impl PlyVertex {
+    fn set(&mut self, name: &str, value: f32) -> PropertyAccessResult {
+        let slot = match name {
+            "x" => &mut self.position[0],
+            "y" => &mut self.position[1],
+            "z" => &mut self.position[2],
+            "nx" => &mut self.normal[0],
+            "ny" => &mut self.normal[1],
+            "nz" => &mut self.normal[2],
+            "u" | "s" | "texture_u" | "texture_s" => &mut self.uv[0],
+            "v" | "t" | "texture_v" | "texture_t" => &mut self.uv[1],
+            _ => return PropertyAccessResult::Ignored,
+        };
+        *slot = value;
+        PropertyAccessResult::Set
+    }
+}
+
+impl PropertyAccess for PlyVertex {
+    fn new() -> Self {
+        Self::default()
+    }
+    fn set_float(&mut self, name: &str, value: f32) -> PropertyAccessResult {
+        self.set(name, value)
+    }
+    fn set_double(&mut self, name: &str, value: f64) -> PropertyAccessResult {
+        self.set(name, value as f32)
+    }
+    fn set_int(&mut self, name: &str, value: i32) -> PropertyAccessResult {
+        self.set(name, value as f32)
+    }
+    fn set_uint(&mut self, name: &str, value: u32) -> PropertyAccessResult {
+        self.set(name, value as f32)
+    }
+    fn set_short(&mut self, name: &str, value: i16) -> PropertyAccessResult {
+        self.set(name, f32::from(value))
+    }
+    fn set_ushort(&mut self, name: &str, value: u16) -> PropertyAccessResult {
+        self.set(name, f32::from(value))
+    }
+    fn set_char(&mut self, name: &str, value: i8) -> PropertyAccessResult {
+        self.set(name, f32::from(value))
+    }
+    fn set_uchar(&mut self, name: &str, value: u8) -> PropertyAccessResult {
+        self.set(name, f32::from(value))
+    }
+}
+
+/// A face's corner indices. A negative index is kept as `u32::MAX`, which validation then
+/// reports as out of range.
+#[derive(Debug, Default)]
+struct PlyFace {
+    corners: Vec<u32>,
+}
+
+fn is_index_list(name: &str) -> bool {
+    name == "vertex_indices" || name == "vertex_index"
+}
+
+impl PlyFace {
+    fn set<T: TryInto<u32>>(&mut self, name: &str, values: Vec<T>) -> PropertyAccessResult {
+        if !is_index_list(name) {
+            return PropertyAccessResult::Ignored;
+        }
+        self.corners = values.into_iter().map(|value| value.try_into().unwrap_or(u32::MAX)).collect();
+        PropertyAccessResult::Set
+    }
+}
+
+impl PropertyAccess for PlyFace {
+    fn new() -> Self {
+        Self::default()
+    }
+    fn set_list_int(&mut self, name: &str, value: Vec<i32>) -> PropertyAccessResult {
+        self.set(name, value)
+    }
+    fn set_list_uint(&mut self, name: &str, value: Vec<u32>) -> PropertyAccessResult {
+        self.set(name, value)
+    }
+    fn set_list_short(&mut self, name: &str, value: Vec<i16>) -> PropertyAccessResult {
+        self.set(name, value)
+    }
+    fn set_list_ushort(&mut self, name: &str, value: Vec<u16>) -> PropertyAccessResult {
+        self.set(name, value)
+    }
+    fn set_list_char(&mut self, name: &str, value: Vec<i8>) -> PropertyAccessResult {
+        self.set(name, value)
+    }
+    fn set_list_uchar(&mut self, name: &str, value: Vec<u8>) -> PropertyAccessResult {
+        self.set(name, value)
+    }
+}
+
+fn failure(element: &str, error: impl std::fmt::Display, line: Option<usize>) -> Failure {
+    let place = match line {
+        Some(line) if line > 0 => format!("line {line} (element `{element}`)"),
+        _ => format!("element `{element}`"),
+    };
+    Failure::new(Some(place), one_line(&error.to_string()))
+}
+
+/// ply-rs-bw's messages start with their own "Line N:" and span lines; the place is given
+/// separately, so keep one line of what went wrong.
+fn one_line(message: &str) -> String {
+    let message = match message.strip_prefix("Line ").and_then(|rest| rest.split_once(": ")) {
+        Some((number, rest)) if number.chars().all(|c| c.is_ascii_digit()) => rest,
+        _ => message,
+    };
+    message.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+pub(super) fn parse(bytes: &[u8]) -> Result<MeshData, Failure> {
+    let mut reader = Reader::new(bytes);
+    let vertex_parser = Parser::<PlyVertex>::new();
+    let header = vertex_parser.read_header(&mut reader).map_err(|error| {
+        Failure::new(error.line().map(|line| format!("line {line} (header)")), one_line(&error.to_string()))
+    })?;
+    let has = |element: &str, property: &str| {
+        header.elements.get(element).is_some_and(|definition| definition.properties.contains_key(property))
+    };
+    let has_normals = has("vertex", "nx") && has("vertex", "ny") && has("vertex", "nz");
+    let has_uvs = ["u", "s", "texture_u", "texture_s"].iter().any(|name| has("vertex", name));
+    if !header.elements.contains_key("vertex") {
+        return Err(Failure::new(Some("header".into()), "there is no `vertex` element"));
+    }
+    let mut vertices = Vec::new();
+    let mut faces = Vec::new();
+    // Elements must be read in the order the header lists them, unknown ones included.
+    for (name, definition) in &header.elements {
+        match name.as_str() {
+            "vertex" => {
+                vertices = vertex_parser
+                    .read_payload_for_element(&mut reader, definition, &header)
+                    .map_err(|error| failure(name, &error, error.line()))?;
+            }
+            "face" => {
+                faces = Parser::<PlyFace>::new()
+                    .read_payload_for_element(&mut reader, definition, &header)
+                    .map_err(|error| failure(name, &error, error.line()))?;
+            }
+            _ => {
+                Parser::<DefaultElement>::new()
+                    .read_payload_for_element(&mut reader, definition, &header)
+                    .map_err(|error| failure(name, &error, error.line()))?;
+            }
+        }
+    }
+    let mut triangles = Vec::with_capacity(faces.len());
+    for face in &faces {
+        fan(&face.corners, &mut triangles);
+    }
+    Ok(MeshData {
+        positions: vertices.iter().map(|vertex| vertex.position).collect(),
+        normals: has_normals.then(|| vertices.iter().map(|vertex| vertex.normal).collect()),
+        uvs: has_uvs.then(|| vertices.iter().map(|vertex| vertex.uv).collect()),
+        triangles,
+        face_slots: None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SQUARE: &str = "ply\nformat ascii 1.0\ncomment a unit square as one quad\nelement vertex 4\n\
+        property float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\nproperty float nz\n\
+        element face 1\nproperty list uchar int vertex_indices\nend_header\n\
+        0 0 0 0 0 1\n1 0 0 0 0 1\n1 1 0 0 0 1\n0 1 0 0 0 1\n4 0 1 2 3\n";
+
+    #[test]
+    fn an_ascii_quad_becomes_two_triangles_with_normals() {
+        let mesh = parse(SQUARE.as_bytes()).unwrap();
+        assert_eq!(mesh.positions.len(), 4);
+        assert_eq!(mesh.triangles, vec![[0, 1, 2], [0, 2, 3]]);
+        assert_eq!(mesh.normals.unwrap()[2], [0.0, 0.0, 1.0]);
+        assert!(mesh.uvs.is_none());
+    }
+
+    #[test]
+    fn binary_little_endian_with_double_coordinates() {
+        let mut bytes =
+            b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\n\
+            property double z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n"
+                .to_vec();
+        for vertex in [[0.0f64, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 2.0, 0.0]] {
+            for coordinate in vertex {
+                bytes.extend(coordinate.to_le_bytes());
+            }
+        }
+        bytes.push(3);
+        for index in [0u32, 1, 2] {
+            bytes.extend(index.to_le_bytes());
+        }
+        let mesh = parse(&bytes).unwrap();
+        assert_eq!(mesh.positions[2], [0.0, 2.0, 0.0]);
+        assert_eq!(mesh.triangles, vec![[0, 1, 2]]);
+    }
+
+    #[test]
+    fn a_truncated_file_and_a_bad_line_are_errors_with_a_place() {
+        let truncated = &SQUARE.as_bytes()[..SQUARE.len() - 12];
+        let error = parse(truncated).unwrap_err();
+        assert_eq!(error.place.as_deref(), Some("line 17 (element `vertex`)"), "{}", error.message);
+        assert!(!error.message.contains('\n') && !error.message.starts_with("Line"), "{}", error.message);
+        let no_faces = &SQUARE.as_bytes()[..SQUARE.len() - 10];
+        assert!(parse(no_faces).unwrap_err().place.unwrap().contains("face"));
+        let bad = SQUARE.replace("1 1 0 0 0 1", "1 x 0 0 0 1");
+        let error = parse(bad.as_bytes()).unwrap_err();
+        assert!(error.place.as_deref().unwrap_or("").contains("line"), "{:?}", error.place);
+    }
+}
