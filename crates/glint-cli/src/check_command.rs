@@ -20,6 +20,9 @@ pub fn run(args: &CheckArgs) -> Result<(), Failure> {
                     settings.width,
                     settings.height,
                 );
+                for note in &loaded.built.notes {
+                    println!("  {note}");
+                }
             }
             Err(LoadError::Invalid(report)) => {
                 failed += 1;

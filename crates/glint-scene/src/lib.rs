@@ -82,7 +82,11 @@ pub fn load_file(path: &Path) -> Result<LoadedScene, LoadError> {
     let bytes = std::fs::read(path).map_err(io_error)?;
     let text = String::from_utf8(bytes).map_err(|_| LoadError::NotText { path: path.to_path_buf() })?;
     let format = SceneFormat::detect(path, &text);
-    load_str(SourceFile::new(path.display().to_string(), text), format)
+    let directory = path.parent().map_or_else(
+        || ".".into(),
+        |parent| if parent.as_os_str().is_empty() { ".".into() } else { parent.to_path_buf() },
+    );
+    load_str(SourceFile::new(path.display().to_string(), text).in_directory(directory), format)
 }
 
 /// Loads a scene from text.
@@ -94,7 +98,7 @@ pub fn load_str(source: SourceFile, format: SceneFormat) -> Result<LoadedScene, 
     };
     let built = root.and_then(|root| {
         let dto = schema::decode_scene(&root, &mut diagnostics);
-        build::build(&dto, &mut diagnostics)
+        build::build(&dto, &source.directory, &mut diagnostics)
     });
     match built {
         Some(built) if diagnostics.is_empty() => Ok(LoadedScene { built, format }),

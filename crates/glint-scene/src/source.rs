@@ -1,8 +1,10 @@
-/// A scene file's text and the name it is reported under.
+/// A scene file's text, the name it is reported under, and the directory its relative
+/// paths (mesh files) start from.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SourceFile {
     pub name: String,
     pub text: String,
+    pub directory: std::path::PathBuf,
 }
 
 /// A 1-based line and column (in characters), as editors count them.
@@ -13,8 +15,14 @@ pub struct LineColumn {
 }
 
 impl SourceFile {
+    /// A source whose relative paths start from the current directory.
     pub fn new(name: impl Into<String>, text: impl Into<String>) -> Self {
-        Self { name: name.into(), text: text.into() }
+        Self { name: name.into(), text: text.into(), directory: ".".into() }
+    }
+
+    /// The same source with relative paths starting from `directory`.
+    pub fn in_directory(self, directory: impl Into<std::path::PathBuf>) -> Self {
+        Self { directory: directory.into(), ..self }
     }
 
     /// Where byte `offset` is. Offsets past the end are clamped to the end.

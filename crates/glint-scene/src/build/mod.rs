@@ -1,23 +1,29 @@
 //! From a decoded file to a [`Scene`]: names resolved, the camera checked, everything frozen.
 
+mod geometry;
 mod materials;
 
 use crate::diagnostic::Diagnostics;
 use crate::schema::{MaterialRef, SceneDto};
+use geometry::GeometryBuilder;
 use glint_core::camera::Camera;
 use glint_core::render::RenderSettings;
 use glint_core::scene::{Scene, SceneBuilder};
 use materials::Materials;
+use std::path::Path;
 
 /// A scene and the render settings its file asks for.
 #[derive(Clone, Debug)]
 pub struct BuiltScene {
     pub scene: Scene,
     pub settings: RenderSettings,
+    /// What loading found that is worth telling (mesh sizes, dropped triangles).
+    pub notes: Vec<String>,
 }
 
 /// Builds the scene, or `None` if anything was wrong (the reasons are in `diagnostics`).
-pub fn build(dto: &SceneDto, diagnostics: &mut Diagnostics) -> Option<BuiltScene> {
+/// Mesh files are found relative to `directory`.
+pub fn build(dto: &SceneDto, directory: &Path, diagnostics: &mut Diagnostics) -> Option<BuiltScene> {
     let camera = dto.camera.as_ref().and_then(|camera| {
         Camera::look_at(camera.position, camera.look_at, camera.up, camera.fov)
             .map_err(|error| {
@@ -33,18 +39,34 @@ pub fn build(dto: &SceneDto, diagnostics: &mut Diagnostics) -> Option<BuiltScene
 
     let mut materials = Materials::new(&dto.materials);
     materials.resolve_all(diagnostics);
+    let mut geometry = GeometryBuilder::new(directory, &dto.objects);
     for object in &dto.objects {
         let material = match &object.material {
-            MaterialRef::Default => Some(materials.default_id(&mut builder)),
-            MaterialRef::Named { name, span } => materials.id_of(name, span, &mut builder, diagnostics),
+            MaterialRef::Default => Some(None),
+            MaterialRef::Named { name, span } => materials.id_of(name, span, &mut builder, diagnostics).map(Some),
             MaterialRef::Inline(dto) => {
-                materials.inline(dto, diagnostics).map(|material| builder.add_material(material))
+                materials.inline(dto, diagnostics).map(|material| Some(builder.add_material(material)))
             }
         };
-        let (Some(material), Some((shape, world_from_object))) = (material, &object.geometry) else { continue };
-        if let Err(error) =
-            builder.add_object(object.name.clone(), shape.clone(), *world_from_object, material, object.casts_shadow)
-        {
+        let Some((description, placement)) = &object.geometry else { continue };
+        let Some(built) = geometry.build(description, *placement, diagnostics) else { continue };
+        let Some(material) = material else { continue };
+        // An object's own material wins; without one, a mesh file's materials, else the default.
+        let slots = match material {
+            Some(id) => vec![id],
+            None if !built.file_materials.is_empty() => {
+                built.file_materials.into_iter().map(|material| builder.add_material(material)).collect()
+            }
+            None => vec![materials.default_id(&mut builder)],
+        };
+        let added = builder.add_object_with_slots(
+            object.name.clone(),
+            built.shape,
+            built.world_from_object,
+            &slots,
+            object.casts_shadow,
+        );
+        if let Err(error) = added {
             diagnostics.error_without_span(error.to_string());
         }
     }
@@ -54,5 +76,5 @@ pub fn build(dto: &SceneDto, diagnostics: &mut Diagnostics) -> Option<BuiltScene
     if !diagnostics.is_empty() || camera.is_none() {
         return None;
     }
-    Some(BuiltScene { scene: builder.build(), settings: dto.render.settings.clone() })
+    Some(BuiltScene { scene: builder.build(), settings: dto.render.settings.clone(), notes: geometry.notes })
 }

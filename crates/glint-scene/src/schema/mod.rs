@@ -7,12 +7,13 @@ mod light;
 mod material;
 mod object;
 mod render;
+mod shapes;
 mod texture;
 mod transform;
 
 pub use camera::CameraDto;
 pub use material::{MaterialBase, MaterialDto};
-pub use object::{MaterialRef, ObjectDto};
+pub use object::{GeometryDto, MaterialRef, ObjectDto};
 pub use render::RenderDto;
 
 use crate::decode::Fields;
@@ -69,7 +70,7 @@ pub fn decode_scene(root: &Node, diagnostics: &mut Diagnostics) -> SceneDto {
     }
     if let Some(node) = fields.optional("object") {
         for (index, item) in each_table(node, "object", diagnostics).into_iter().enumerate() {
-            scene.objects.extend(object::decode(item, index, diagnostics));
+            object::decode(item, index, diagnostics, &mut scene.objects);
         }
     }
     fields.finish(diagnostics);

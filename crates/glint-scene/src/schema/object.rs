@@ -1,17 +1,19 @@
-//! `[[object]]`: a shape, where it is, and what it is made of.
+//! `[[object]]`: a shape, where it is, and what it is made of; meshes from files; CSG of
+//! closed shapes; and groups of objects moved together.
 
+use super::shapes::{self, ShapeKind};
 use super::{material, transform};
 use crate::decode::Fields;
-use crate::decode::values::{Bound, boolean, choice, direction, number_in, string, vec2, vec3};
+use crate::decode::values::{boolean, choice, string};
 use crate::diagnostic::{Diagnostics, Span};
 use crate::document::{Node, Value};
-use glint_core::geometry::{AxisBox, Plane, Shape, Sphere, Triangle};
-use glint_core::math::{Transform, Vec3A};
+use glint_core::geometry::{CsgOperation, Shape};
+use glint_core::math::Transform;
 
 /// Which material an object names.
 #[derive(Clone, Debug, PartialEq)]
 pub enum MaterialRef {
-    /// None given: the default material.
+    /// None given: the default material (or a mesh file's own materials).
     Default,
     /// `material = "name"`: one of `[materials]`, or a ready material.
     Named { name: String, span: Span },
@@ -19,201 +21,255 @@ pub enum MaterialRef {
     Inline(Box<material::MaterialDto>),
 }
 
+/// What an object is made of, before meshes are loaded.
+#[derive(Clone, Debug, PartialEq)]
+pub enum GeometryDto {
+    Shape(Shape),
+    /// A mesh file, relative to the scene file.
+    Mesh {
+        file: String,
+        span: Span,
+        smooth: bool,
+    },
+    /// Closed parts, each with its placement in the CSG's space.
+    Csg {
+        operation: CsgOperation,
+        parts: Vec<(GeometryDto, Transform)>,
+        span: Span,
+    },
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct ObjectDto {
     pub name: String,
-    /// The shape and its placement in the world (its own placement, such as a plane's
-    /// normal and point, then the `transform` steps); `None` when they had errors, in which
+    /// The geometry and its placement in the world; `None` when it had errors, in which
     /// case the material is still checked.
-    pub geometry: Option<(Shape, Transform)>,
+    pub geometry: Option<(GeometryDto, Transform)>,
     pub material: MaterialRef,
     pub casts_shadow: bool,
 }
 
-#[derive(Clone, Copy)]
+/// What `type` may name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Kind {
-    Sphere,
-    Plane,
-    Box,
-    Triangle,
+    Shape(ShapeKind),
+    Mesh,
+    Csg,
+    Group,
 }
 
-const KINDS: [(&str, Kind); 4] =
-    [("sphere", Kind::Sphere), ("plane", Kind::Plane), ("box", Kind::Box), ("triangle", Kind::Triangle)];
+fn kinds() -> Vec<(&'static str, Kind)> {
+    let mut kinds: Vec<(&'static str, Kind)> =
+        ShapeKind::ALL.iter().map(|kind| (kind.name(), Kind::Shape(*kind))).collect();
+    kinds.extend([("mesh", Kind::Mesh), ("csg", Kind::Csg), ("group", Kind::Group)]);
+    kinds
+}
 
 impl Kind {
     fn name(self) -> &'static str {
         match self {
-            Kind::Sphere => "sphere",
-            Kind::Plane => "plane",
-            Kind::Box => "box",
-            Kind::Triangle => "triangle",
+            Kind::Shape(shape) => shape.name(),
+            Kind::Mesh => "mesh",
+            Kind::Csg => "csg",
+            Kind::Group => "group",
         }
     }
 
-    /// The shape's own keys.
     fn keys(self) -> &'static [&'static str] {
         match self {
-            Kind::Sphere => &["center", "radius"],
-            Kind::Plane => &["point", "normal"],
-            Kind::Box => &["min", "max"],
-            Kind::Triangle => &["vertices", "normals", "uvs"],
+            Kind::Shape(shape) => shape.keys(),
+            Kind::Mesh => &["file", "smooth"],
+            Kind::Csg => &["operation", "objects"],
+            Kind::Group => &["objects"],
         }
     }
 }
 
-/// Keys of each shape, so that one shape's keys are not reported as unknown on another
-/// with a misleading suggestion; they get "does not apply" instead.
-const SHAPE_KEYS: [&str; 9] = ["center", "radius", "point", "normal", "min", "max", "vertices", "normals", "uvs"];
+/// Every kind's own keys: one kind's key on another gets "does not apply", not "unknown".
+fn all_kind_keys() -> Vec<&'static str> {
+    let mut keys: Vec<&'static str> = kinds().iter().flat_map(|(_, kind)| kind.keys().iter().copied()).collect();
+    keys.sort_unstable();
+    keys.dedup();
+    keys
+}
 
-pub fn decode(node: &Node, index: usize, diagnostics: &mut Diagnostics) -> Option<ObjectDto> {
-    let mut fields = Fields::of(node, format!("object {}", index + 1), diagnostics)?;
-    let kind = fields.required("type", diagnostics).and_then(|n| choice(n, &KINDS, diagnostics));
+const OPERATIONS: [(&str, CsgOperation); 3] = [
+    ("union", CsgOperation::Union),
+    ("intersection", CsgOperation::Intersection),
+    ("difference", CsgOperation::Difference),
+];
+
+/// Decodes one `[[object]]` table; a group adds each of its members.
+pub fn decode(node: &Node, index: usize, diagnostics: &mut Diagnostics, objects: &mut Vec<ObjectDto>) {
+    decode_object(node, format!("object {}", index + 1), None, diagnostics, objects);
+}
+
+/// What a group passes to its members: its placement, its material (for members without
+/// one of their own), its name.
+struct Inherited<'a> {
+    world_from_group: Transform,
+    material: &'a MaterialRef,
+    name: &'a str,
+}
+
+fn decode_object(
+    node: &Node,
+    context: String,
+    group: Option<&Inherited>,
+    diagnostics: &mut Diagnostics,
+    objects: &mut Vec<ObjectDto>,
+) {
+    let Some(mut fields) = Fields::of(node, context.clone(), diagnostics) else { return };
+    let kind = fields.required("type", diagnostics).and_then(|n| choice(n, &kinds(), diagnostics));
     let name = fields.optional("name").and_then(|n| string(n, diagnostics)).map(str::to_string);
     let casts_shadow = fields.optional("shadow").map_or(Some(true), |n| boolean(n, diagnostics));
     let material = match fields.optional("material") {
-        None => Some(MaterialRef::Default),
-        Some(n) => match &n.value {
-            Value::String(name) => Some(MaterialRef::Named { name: name.clone(), span: n.span.clone() }),
-            Value::Table(_) => {
-                let context = format!("the material of object {}", index + 1);
-                material::decode(n, &context, diagnostics).map(|dto| MaterialRef::Inline(Box::new(dto)))
-            }
-            other => {
-                diagnostics.error(n.span.clone(), format!("expected a material name or table, found {}", other.kind()));
-                None
-            }
-        },
+        None => Some(group.map_or(MaterialRef::Default, |group| group.material.clone())),
+        Some(n) => decode_material_ref(n, &context, diagnostics),
     };
-    let user_transform =
-        fields.optional("transform").map_or(Some(Transform::IDENTITY), |n| transform::decode(n, diagnostics));
-
-    let geometry = match kind {
-        Some(kind) => {
-            let shape = decode_shape(kind, &mut fields, diagnostics);
-            report_foreign_keys(&mut fields, kind, node, diagnostics);
-            shape.zip(user_transform).map(|((shape, placement), user)| (shape, placement.then(&user)))
-        }
-        None => {
-            fields.ignore(&SHAPE_KEYS);
-            None
-        }
-    };
-    fields.finish(diagnostics);
+    let user = fields.optional("transform").map_or(Some(Transform::IDENTITY), |n| transform::decode(n, diagnostics));
     let kind_name = kind.map_or("object", Kind::name);
-    Some(ObjectDto {
-        name: name.unwrap_or_else(|| format!("{kind_name} {}", index + 1)),
-        geometry,
-        material: material?,
-        casts_shadow: casts_shadow?,
-    })
+    let name = name.unwrap_or_else(|| format!("{kind_name} {}", context.rsplit(' ').next().unwrap_or("")));
+    let name = match group {
+        Some(group) => format!("{}/{name}", group.name),
+        None => name,
+    };
+    let world_from_group = group.map_or(Transform::IDENTITY, |group| group.world_from_group);
+
+    if kind == Some(Kind::Group) {
+        fields.ignore(&all_kind_keys().into_iter().filter(|key| *key != "objects").collect::<Vec<_>>());
+        let members = fields.required("objects", diagnostics);
+        report_foreign_keys(&mut fields, Kind::Group, node, diagnostics);
+        fields.finish(diagnostics);
+        let (Some(members), Some(user), Some(material)) = (members, user, material) else { return };
+        let inherited = Inherited { world_from_group: user.then(&world_from_group), material: &material, name: &name };
+        for (position, member) in list(members, "a group's `objects`", diagnostics).iter().enumerate() {
+            decode_object(
+                member,
+                format!("{context}, member {}", position + 1),
+                Some(&inherited),
+                diagnostics,
+                objects,
+            );
+        }
+        return;
+    }
+
+    let geometry = kind.and_then(|kind| decode_geometry(kind, &mut fields, &context, node, diagnostics));
+    fields.finish(diagnostics);
+    let (Some(material), Some(casts_shadow)) = (material, casts_shadow) else { return };
+    let geometry = geometry
+        .zip(user)
+        .map(|((geometry, placement), user)| (geometry, placement.then(&user).then(&world_from_group)));
+    objects.push(ObjectDto { name, geometry, material, casts_shadow });
 }
 
-/// The shape and the transform that places it before the user's `transform`.
-fn decode_shape(kind: Kind, fields: &mut Fields, diagnostics: &mut Diagnostics) -> Option<(Shape, Transform)> {
-    match kind {
-        Kind::Sphere => {
-            let center = fields.optional("center").map_or(Some(Vec3A::ZERO), |n| vec3(n, diagnostics));
-            let radius = fields
-                .optional("radius")
-                .map_or(Some(1.0), |n| number_in(n, Bound::Exclusive(0.0), Bound::None, diagnostics));
-            Some((Shape::Sphere(Sphere::new(center?, radius?)), Transform::IDENTITY))
-        }
-        Kind::Plane => {
-            let point = fields.optional("point").map_or(Some(Vec3A::ZERO), |n| vec3(n, diagnostics));
-            let normal = fields.optional("normal").map_or(Some(Vec3A::Y), |n| direction(n, diagnostics));
-            Some((Shape::Plane(Plane), plane_placement(normal?, point?)))
-        }
-        Kind::Box => {
-            let min_node = fields.optional("min");
-            let min = min_node.map_or(Some(Vec3A::splat(-1.0)), |n| vec3(n, diagnostics));
-            let max_node = fields.optional("max");
-            let max = max_node.map_or(Some(Vec3A::splat(1.0)), |n| vec3(n, diagnostics));
-            let (min, max) = (min?, max?);
-            if !max.cmpgt(min).all() {
-                let span = max_node.or(min_node).map_or(fields.anchor(), |n| n.span.clone());
-                diagnostics.error(span, "a box needs `max` greater than `min` on every axis").set_label(format!(
-                    "min = {:?}, max = {:?}",
-                    min.to_array(),
-                    max.to_array()
-                ));
-                return None;
-            }
-            Some((Shape::Box(AxisBox::new(min, max)), Transform::IDENTITY))
-        }
-        Kind::Triangle => {
-            decode_triangle(fields, diagnostics).map(|triangle| (Shape::Triangle(triangle), Transform::IDENTITY))
+fn decode_material_ref(node: &Node, context: &str, diagnostics: &mut Diagnostics) -> Option<MaterialRef> {
+    match &node.value {
+        Value::String(name) => Some(MaterialRef::Named { name: name.clone(), span: node.span.clone() }),
+        Value::Table(_) => material::decode(node, &format!("the material of {context}"), diagnostics)
+            .map(|dto| MaterialRef::Inline(Box::new(dto))),
+        other => {
+            diagnostics.error(node.span.clone(), format!("expected a material name or table, found {}", other.kind()));
+            None
         }
     }
 }
 
-fn decode_triangle(fields: &mut Fields, diagnostics: &mut Diagnostics) -> Option<Triangle> {
-    let vertices_node = fields.required("vertices", diagnostics);
-    let vertices = vertices_node.and_then(|n| three(n, "vertices", diagnostics, vec3));
-    let normals = match fields.optional("normals") {
-        None => Some(None),
-        Some(n) => three(n, "normals", diagnostics, direction).map(Some),
-    };
-    let uvs = match fields.optional("uvs") {
-        None => Some(None),
-        Some(n) => three(n, "uvs", diagnostics, vec2).map(Some),
-    };
-    let triangle = Triangle { vertices: vertices?, normals: normals?, uvs: uvs? };
-    if triangle.doubled_area() <= f32::MIN_POSITIVE {
-        if let Some(node) = vertices_node {
-            diagnostics.error(node.span.clone(), "the triangle has no area").set_label("its vertices are on one line");
+/// A shape, mesh or CSG (not a group), with the transform placing it before `transform`.
+fn decode_geometry(
+    kind: Kind,
+    fields: &mut Fields,
+    context: &str,
+    node: &Node,
+    diagnostics: &mut Diagnostics,
+) -> Option<(GeometryDto, Transform)> {
+    let geometry = match kind {
+        Kind::Shape(shape) => {
+            shapes::decode(shape, fields, diagnostics).map(|(shape, at)| (GeometryDto::Shape(shape), at))
         }
+        Kind::Mesh => {
+            let file = fields.required("file", diagnostics);
+            let smooth = fields.optional("smooth").map_or(Some(true), |n| boolean(n, diagnostics));
+            let path = file.and_then(|n| string(n, diagnostics).map(|path| (path.to_string(), n.span.clone())));
+            path.zip(smooth)
+                .map(|((file, span), smooth)| (GeometryDto::Mesh { file, span, smooth }, Transform::IDENTITY))
+        }
+        Kind::Csg => decode_csg(fields, context, diagnostics).map(|csg| (csg, Transform::IDENTITY)),
+        Kind::Group => None,
+    };
+    report_foreign_keys(fields, kind, node, diagnostics);
+    geometry
+}
+
+fn decode_csg(fields: &mut Fields, context: &str, diagnostics: &mut Diagnostics) -> Option<GeometryDto> {
+    let operation = fields.required("operation", diagnostics).and_then(|n| choice(n, &OPERATIONS, diagnostics));
+    let parts_node = fields.required("objects", diagnostics)?;
+    let members = list(parts_node, "a CSG's `objects`", diagnostics);
+    if members.len() < 2 {
+        diagnostics.error(
+            parts_node.span.clone(),
+            format!("a CSG combines at least two objects, this one has {}", members.len()),
+        );
         return None;
     }
-    Some(triangle)
+    let mut parts = Vec::new();
+    let mut all_ok = true;
+    for (position, member) in members.iter().enumerate() {
+        match decode_part(member, format!("part {} of {context}", position + 1), diagnostics) {
+            Some(part) => parts.push(part),
+            None => all_ok = false,
+        }
+    }
+    (all_ok).then_some(GeometryDto::Csg { operation: operation?, parts, span: fields.anchor() })
 }
 
-/// Exactly three items read by `read`.
-fn three<T: Copy + Default>(
-    node: &Node,
-    what: &str,
-    diagnostics: &mut Diagnostics,
-    read: fn(&Node, &mut Diagnostics) -> Option<T>,
-) -> Option<[T; 3]> {
-    match &node.value {
-        Value::Array(items) if items.len() == 3 => {
-            let read_items: Vec<Option<T>> = items.iter().map(|item| read(item, diagnostics)).collect();
-            let mut result = [T::default(); 3];
-            for (slot, item) in result.iter_mut().zip(read_items) {
-                *slot = item?;
-            }
-            Some(result)
+/// A CSG part: a shape, mesh or CSG with its `transform`; it takes the CSG's material.
+fn decode_part(node: &Node, context: String, diagnostics: &mut Diagnostics) -> Option<(GeometryDto, Transform)> {
+    let mut fields = Fields::of(node, context.clone(), diagnostics)?;
+    let kind = fields.required("type", diagnostics).and_then(|n| choice(n, &kinds(), diagnostics));
+    for key in ["material", "shadow", "name"] {
+        if let Some(value) = fields.optional(key) {
+            diagnostics
+                .error(value.span.clone(), format!("a CSG part has no `{key}` of its own"))
+                .set_help("the CSG is one object: give it the `material`, `shadow` and `name`");
         }
-        _ => {
-            diagnostics.error(node.span.clone(), format!("a triangle has exactly three {what}"));
+    }
+    let user = fields.optional("transform").map_or(Some(Transform::IDENTITY), |n| transform::decode(n, diagnostics));
+    let geometry = match kind {
+        Some(Kind::Group) => {
+            diagnostics.error(node.span.clone(), "a CSG part cannot be a group").set_help("use a union instead");
             None
+        }
+        Some(kind) => decode_geometry(kind, &mut fields, &context, node, diagnostics),
+        None => None,
+    };
+    fields.finish(diagnostics);
+    geometry.zip(user).map(|((geometry, placement), user)| (geometry, placement.then(&user)))
+}
+
+/// The tables of an array.
+fn list<'doc>(node: &'doc Node, what: &str, diagnostics: &mut Diagnostics) -> Vec<&'doc Node> {
+    match &node.value {
+        Value::Array(items) => items.iter().collect(),
+        other => {
+            diagnostics.error(node.span.clone(), format!("{what} must be an array of tables, not {}", other.kind()));
+            Vec::new()
         }
     }
 }
 
-/// Turns the object-space plane `y = 0` so its normal is `normal`, then moves it to `point`.
-fn plane_placement(normal: Vec3A, point: Vec3A) -> Transform {
-    let rotation = if normal.dot(Vec3A::Y) > 1.0 - 1e-7 {
-        Transform::IDENTITY
-    } else if normal.dot(Vec3A::Y) < -1.0 + 1e-7 {
-        Transform::rotation_x(std::f32::consts::PI)
-    } else {
-        let axis = Vec3A::Y.cross(normal);
-        Transform::rotation_axis(axis, normal.dot(Vec3A::Y).clamp(-1.0, 1.0).acos())
-    };
-    rotation.then(&Transform::translation(point))
-}
-
-/// Keys that belong to other shapes: "`radius` does not apply to a plane".
+/// Keys that belong to other kinds: "`radius` does not apply to a plane".
 fn report_foreign_keys(fields: &mut Fields, kind: Kind, node: &Node, diagnostics: &mut Diagnostics) {
     let Value::Table(entries) = &node.value else { return };
+    let all = all_kind_keys();
     let (own, kind_name) = (kind.keys(), kind.name());
     for entry in entries {
-        if SHAPE_KEYS.contains(&entry.key.as_str()) && !own.contains(&entry.key.as_str()) {
+        if all.contains(&entry.key.as_str()) && !own.contains(&entry.key.as_str()) {
             diagnostics
                 .error(entry.key_span.clone(), format!("`{}` does not apply to a {kind_name}", entry.key))
                 .set_help(format!("a {kind_name} takes {}", crate::suggest::quoted_list(own)));
         }
     }
-    fields.ignore(&SHAPE_KEYS);
+    fields.ignore(&all);
 }

@@ -1,0 +1,154 @@
+//! Geometry from its description: analytic shapes as they are, meshes loaded from files
+//! (each file once), CSG parts combined.
+//!
+//! A mesh file used by one object is moved into world space when it is built, which keeps
+//! its intersections as precise as possible; a file used by several objects is built once
+//! and shared, each object placing it with its own transform (instancing: stored once).
+
+use crate::diagnostic::{Diagnostics, Span};
+use crate::schema::{GeometryDto, ObjectDto};
+use glint_core::geometry::{Csg, Primitive, Shape, TriangleMesh};
+use glint_core::material::Material;
+use glint_core::math::Transform;
+use glint_io::mesh::{LoadedMesh, load_mesh};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// One mesh file with one smoothing choice.
+type MeshKey = (PathBuf, bool);
+
+#[derive(Default)]
+struct MeshEntry {
+    uses: usize,
+    loaded: Option<Result<LoadedMesh, String>>,
+    shared: Option<Arc<TriangleMesh>>,
+    reported: bool,
+}
+
+/// Builds geometry, loading each mesh file once.
+pub struct GeometryBuilder<'a> {
+    directory: &'a Path,
+    meshes: HashMap<MeshKey, MeshEntry>,
+    /// What loading found, for `glint check`: "bunny.ply: 3,674 triangles, closed".
+    pub notes: Vec<String>,
+}
+
+/// Built geometry, and the materials of a mesh file's faces when it has several.
+pub struct Built {
+    pub shape: Shape,
+    pub world_from_object: Transform,
+    pub file_materials: Vec<Material>,
+}
+
+impl<'a> GeometryBuilder<'a> {
+    /// Prepares for `objects`, counting how many of them use each mesh file.
+    pub fn new(directory: &'a Path, objects: &[ObjectDto]) -> Self {
+        let mut builder = Self { directory, meshes: HashMap::new(), notes: Vec::new() };
+        for object in objects {
+            if let Some((geometry, _)) = &object.geometry {
+                builder.count(geometry);
+            }
+        }
+        builder
+    }
+
+    fn count(&mut self, geometry: &GeometryDto) {
+        match geometry {
+            GeometryDto::Shape(_) => {}
+            GeometryDto::Mesh { file, smooth, .. } => {
+                self.meshes.entry((self.directory.join(file), *smooth)).or_default().uses += 1;
+            }
+            GeometryDto::Csg { parts, .. } => {
+                for (part, _) in parts {
+                    self.count(part);
+                }
+            }
+        }
+    }
+
+    pub fn build(
+        &mut self,
+        geometry: &GeometryDto,
+        placement: Transform,
+        diagnostics: &mut Diagnostics,
+    ) -> Option<Built> {
+        match geometry {
+            GeometryDto::Shape(shape) => {
+                Some(Built { shape: shape.clone(), world_from_object: placement, file_materials: Vec::new() })
+            }
+            GeometryDto::Mesh { file, span, smooth } => self.mesh(file, span, *smooth, placement, diagnostics),
+            GeometryDto::Csg { operation, parts, span } => {
+                let mut primitives = Vec::with_capacity(parts.len());
+                for (part, part_placement) in parts {
+                    let built = self.build(part, *part_placement, diagnostics)?;
+                    primitives.push(Primitive::new(built.shape, built.world_from_object));
+                }
+                match Csg::new(*operation, primitives) {
+                    Ok(csg) => {
+                        Some(Built { shape: Shape::Csg(csg), world_from_object: placement, file_materials: Vec::new() })
+                    }
+                    Err(error) => {
+                        diagnostics.error(span.clone(), format!("cannot build this CSG: {error}"));
+                        None
+                    }
+                }
+            }
+        }
+    }
+
+    fn mesh(
+        &mut self,
+        file: &str,
+        span: &Span,
+        smooth: bool,
+        placement: Transform,
+        diagnostics: &mut Diagnostics,
+    ) -> Option<Built> {
+        let path = self.directory.join(file);
+        let entry = self.meshes.entry((path.clone(), smooth)).or_default();
+        let loaded = entry.loaded.get_or_insert_with(|| load_mesh(&path).map_err(|error| error.to_string()));
+        let loaded = match loaded {
+            Ok(loaded) => loaded,
+            Err(message) => {
+                if !entry.reported {
+                    entry.reported = true;
+                    diagnostics.error(span.clone(), message.clone());
+                }
+                return None;
+            }
+        };
+        let file_materials = loaded.materials.clone();
+        let built = |data, diagnostics: &mut Diagnostics, notes: &mut Vec<String>| match TriangleMesh::new(data, smooth)
+        {
+            Ok(mesh) => {
+                let report = mesh.report();
+                notes.push(format!(
+                    "{file}: {} triangles{}, {}",
+                    report.triangles,
+                    match report.dropped_degenerate {
+                        0 => String::new(),
+                        dropped => format!(" ({dropped} degenerate dropped)"),
+                    },
+                    if report.closed { "closed" } else { "open (transparent, it is a thin sheet)" }
+                ));
+                Some(Arc::new(mesh))
+            }
+            Err(error) => {
+                diagnostics.error(span.clone(), format!("`{file}`: {error}"));
+                None
+            }
+        };
+        if entry.uses <= 1 {
+            let data = loaded.data.clone().transformed(&placement);
+            let mesh = built(data, diagnostics, &mut self.notes)?;
+            return Some(Built { shape: Shape::Mesh(mesh), world_from_object: Transform::IDENTITY, file_materials });
+        }
+        if entry.shared.is_none() {
+            let data = loaded.data.clone();
+            entry.shared = Some(built(data, diagnostics, &mut self.notes)?);
+        }
+        let mesh = entry.shared.clone()?;
+        Some(Built { shape: Shape::Mesh(mesh), world_from_object: placement, file_materials })
+    }
+}
