@@ -2,6 +2,8 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
+mod common;
+
 use glint_core::render::{RenderSettings, Unobserved, render};
 use glint_scene::{LoadedScene, load_file};
 use std::path::{Path, PathBuf};
@@ -34,14 +36,23 @@ fn small(loaded: &LoadedScene, width: u32) -> RenderSettings {
 #[test]
 fn the_issue_lists_these_examples() {
     let names: Vec<String> = examples().iter().map(|p| p.file_stem().unwrap().to_string_lossy().into_owned()).collect();
-    for required in ["whitted", "refractive-indices", "water-glass", "diamond", "coloured-shadows", "many-spheres"] {
+    for required in [
+        "whitted",
+        "refractive-indices",
+        "water-glass",
+        "diamond",
+        "coloured-shadows",
+        "many-spheres",
+        "glass-dragon",
+        "shapes",
+    ] {
         assert!(names.iter().any(|name| name == required), "examples/{required}.toml is missing");
     }
 }
 
 #[test]
 fn every_example_loads_and_renders_at_64_pixels() {
-    for path in examples() {
+    for path in examples().into_iter().filter(|path| common::renderable(path)) {
         let loaded = load(&path);
         let output = render(&loaded.built.scene, &small(&loaded, 64), &Unobserved).unwrap();
         assert_eq!(output.film.width(), 64);

@@ -6,6 +6,8 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
+mod common;
+
 use glint_core::render::{RenderSettings, Unobserved, render};
 use glint_io::metrics::compare;
 use glint_io::{Rgb8Image, read_png, write_image};
@@ -38,7 +40,7 @@ fn every_example_matches_its_golden_image() {
     let mut compared = 0;
     for entry in std::fs::read_dir(root().join("../../examples")).unwrap() {
         let path = entry.unwrap().path();
-        if path.extension().and_then(|e| e.to_str()) != Some("toml") {
+        if path.extension().and_then(|e| e.to_str()) != Some("toml") || !common::renderable(&path) {
             continue;
         }
         let name = path.file_stem().unwrap().to_string_lossy().into_owned();

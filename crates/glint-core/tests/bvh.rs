@@ -1,0 +1,191 @@
+//! The hierarchy against brute force, and the triangle test's watertightness.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
+
+use glint_core::geometry::{Intersect, MeshData, Primitive, Shape, TriangleMesh};
+use glint_core::math::{Ray, Transform, Vec3A};
+use glint_core::scene::SceneBuilder;
+use proptest::prelude::*;
+use std::ops::ControlFlow;
+use std::sync::Arc;
+
+fn point(range: f32) -> impl Strategy<Value = Vec3A> {
+    (-range..range, -range..range, -range..range).prop_map(|(x, y, z)| Vec3A::new(x, y, z))
+}
+
+fn direction() -> impl Strategy<Value = Vec3A> {
+    point(1.0).prop_filter_map("not zero", |v| v.try_normalize())
+}
+
+/// A soup of up to 300 triangles, mostly small, some large, scattered in a box.
+fn soup() -> impl Strategy<Value = MeshData> {
+    proptest::collection::vec((point(10.0), point(1.5), point(1.5), prop::bool::weighted(0.05)), 1..300).prop_map(
+        |triangles| {
+            let mut data = MeshData::default();
+            for (corner, a, b, large) in triangles {
+                let scale = if large { 6.0 } else { 1.0 };
+                let base = data.positions.len() as u32;
+                data.positions.extend([corner, corner + a * scale, corner + b * scale].map(|p| p.to_array()));
+                data.triangles.push([base, base + 1, base + 2]);
+            }
+            data
+        },
+    )
+}
+
+/// Every triangle of the data, tested one by one.
+fn brute_force(data: &MeshData, ray: &Ray) -> Option<f32> {
+    data.triangles
+        .iter()
+        .filter_map(|&[a, b, c]| {
+            let triangle =
+                glint_core::geometry::Triangle::new([a, b, c].map(|i| Vec3A::from_array(data.positions[i as usize])));
+            triangle.intersect(ray, f32::INFINITY).map(|hit| hit.t)
+        })
+        .min_by(f32::total_cmp)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn closest_hit_and_occlusion_agree_with_brute_force(
+        data in soup(),
+        rays in proptest::collection::vec((point(14.0), direction()), 64),
+    ) {
+        let mut cleaned = data.clone();
+        cleaned.drop_degenerate();
+        prop_assume!(!cleaned.triangles.is_empty());
+        let mesh = TriangleMesh::new(cleaned.clone(), false).unwrap();
+        for (origin, direction) in rays {
+            let ray = Ray::new(origin, direction);
+            let expected = brute_force(&cleaned, &ray);
+            let found = mesh.intersect(&ray, f32::INFINITY).map(|hit| hit.t);
+            prop_assert_eq!(found, expected, "ray from {:?} along {:?}", origin, direction);
+            prop_assert_eq!(mesh.occluded(&ray, f32::INFINITY), expected.is_some());
+            if let Some(t) = expected {
+                // Occlusion up to just before the nearest hit sees nothing.
+                prop_assert!(!mesh.occluded(&ray, t * 0.999));
+            }
+            let mut every = Vec::new();
+            let _ = mesh.for_each_hit(&ray, f32::INFINITY, &mut |hit| { every.push(hit.t); ControlFlow::Continue(()) });
+            prop_assert_eq!(every.iter().copied().reduce(f32::min), expected);
+        }
+    }
+
+    #[test]
+    fn the_two_levels_agree_with_brute_force_through_instances(
+        data in soup(),
+        offsets in proptest::collection::vec(point(30.0), 1..6),
+        rays in proptest::collection::vec((point(40.0), direction()), 32),
+    ) {
+        let mut cleaned = data.clone();
+        cleaned.drop_degenerate();
+        prop_assume!(!cleaned.triangles.is_empty());
+        let mesh = Arc::new(TriangleMesh::new(cleaned.clone(), false).unwrap());
+        let camera = glint_core::camera::Camera::look_at(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, 45.0).unwrap();
+        let mut builder = SceneBuilder::new(camera);
+        let material = builder.add_material(glint_core::material::Material::default());
+        let instances: Vec<Transform> =
+            offsets.iter().map(|offset| Transform::rotation_y(offset.x).then(&Transform::translation(*offset))).collect();
+        for world_from_object in &instances {
+            builder.add_object("instance", Shape::Mesh(mesh.clone()), *world_from_object, material, true).unwrap();
+        }
+        let scene = builder.build();
+        for (origin, direction) in rays {
+            let ray = Ray::new(origin, direction);
+            let expected = instances
+                .iter()
+                .filter_map(|world_from_object| {
+                    let primitive = Primitive::new(Shape::Mesh(mesh.clone()), *world_from_object);
+                    primitive.intersect(&ray, f32::INFINITY).map(|hit| hit.t)
+                })
+                .min_by(f32::total_cmp);
+            let found = scene.closest_hit(&ray, f32::INFINITY).map(|hit| hit.t);
+            prop_assert_eq!(found, expected);
+            prop_assert_eq!(scene.occluded(&ray, f32::INFINITY), expected.is_some());
+        }
+    }
+}
+
+/// A closed box of `cells x cells` squares per face, each split into two triangles, its
+/// vertices shared: a mesh full of shared edges and vertices.
+fn tessellated_cube(cells: u32) -> MeshData {
+    let mut data = MeshData::default();
+    let mut index = std::collections::HashMap::new();
+    let mut vertex = |p: [i32; 3], data: &mut MeshData| -> u32 {
+        *index.entry(p).or_insert_with(|| {
+            data.positions.push(p.map(|c| c as f32 / cells as f32 * 2.0 - 1.0));
+            (data.positions.len() - 1) as u32
+        })
+    };
+    let n = cells as i32;
+    for axis in 0..3 {
+        for side in [0, n] {
+            for i in 0..n {
+                for j in 0..n {
+                    let at = |di: i32, dj: i32| {
+                        let mut p = [0; 3];
+                        p[axis] = side;
+                        p[(axis + 1) % 3] = i + di;
+                        p[(axis + 2) % 3] = j + dj;
+                        p
+                    };
+                    let [a, b, c, d] = [at(0, 0), at(1, 0), at(1, 1), at(0, 1)].map(|p| vertex(p, &mut data));
+                    let (first, second) = if side == 0 { ([a, c, b], [a, d, c]) } else { ([a, b, c], [a, c, d]) };
+                    data.triangles.extend([first, second]);
+                }
+            }
+        }
+    }
+    data
+}
+
+/// How many crossings a ray makes with the mesh.
+fn crossings(mesh: &TriangleMesh, ray: &Ray) -> usize {
+    let mut count = 0;
+    let _ = mesh.for_each_hit(ray, f32::INFINITY, &mut |_| {
+        count += 1;
+        ControlFlow::Continue(())
+    });
+    count
+}
+
+#[test]
+fn rays_through_shared_edges_and_vertices_never_leak_out_of_a_closed_mesh() {
+    // Watertight means no ray slips between neighbouring triangles. (A ray exactly through
+    // a shared edge or vertex may be counted by every triangle there: the edge functions
+    // include the boundary on both sides, Woop et al. 2013, section 4.)
+    let mesh = TriangleMesh::new(tessellated_cube(8), false).unwrap();
+    assert!(mesh.report().closed, "{:?}", mesh.report());
+    let mut aimed = 0;
+    for face in 0..3 {
+        for i in 0..=16 {
+            for j in 0..=16 {
+                // Every grid vertex and edge midpoint of three faces of the cube.
+                let (u, v) = (i as f32 / 8.0 - 1.0, j as f32 / 8.0 - 1.0);
+                let target = match face {
+                    0 => Vec3A::new(u, v, 1.0),
+                    1 => Vec3A::new(1.0, u, v),
+                    _ => Vec3A::new(u, -1.0, v),
+                };
+                let from_inside = Ray::new(Vec3A::new(0.01, -0.02, 0.03), target - Vec3A::new(0.01, -0.02, 0.03));
+                assert!(crossings(&mesh, &from_inside) >= 1, "leaked out towards {target:?}");
+                let outside = target * 3.0 + Vec3A::new(0.3, 0.7, -0.2);
+                let from_outside = Ray::new(outside, target - outside);
+                assert!(crossings(&mesh, &from_outside) >= 1, "leaked in towards {target:?}");
+                aimed += 1;
+            }
+        }
+    }
+    assert_eq!(aimed, 3 * 17 * 17);
+    // Axis-parallel rays from inside, exactly through every interior vertex and edge
+    // midpoint of the far face's grid.
+    for i in 1..16 {
+        for j in 1..16 {
+            let (u, v) = (i as f32 / 8.0 - 1.0, j as f32 / 8.0 - 1.0);
+            let along_z = Ray::new(Vec3A::new(u, v, 0.0), Vec3A::Z);
+            assert!(crossings(&mesh, &along_z) >= 1, "leaked at ({u}, {v})");
+        }
+    }
+}
