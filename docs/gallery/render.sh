@@ -3,7 +3,8 @@
 #   bash docs/gallery/render.sh
 set -euo pipefail
 cargo build --release --quiet
-for scene in whitted refractive-indices water-glass diamond coloured-shadows many-spheres; do
+bash bench/fetch-models.sh   # glass-dragon needs the Stanford dragon
+for scene in whitted refractive-indices water-glass diamond coloured-shadows many-spheres shapes glass-dragon; do
   ./target/release/glint render "examples/$scene.toml" -W 480 -H "$(
     awk -F' *= *' '/^width/ { w = $2 } /^height/ { h = $2 } END { printf "%d", 480 * h / w }' "examples/$scene.toml"
   )" -o "docs/gallery/$scene.png"

@@ -1,5 +1,6 @@
 //! Every TOML and JSON snippet in docs/ and the README parses (DESIGN.md principle 10). A
-//! TOML snippet without a [camera] is checked inside a minimal scene that has one.
+//! TOML snippet without a [camera] is checked inside a minimal scene that has one; mesh paths
+//! are found from examples/, as the examples write them.
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
@@ -46,7 +47,9 @@ fn every_scene_snippet_in_the_docs_parses() {
                 _ => continue,
             };
             let name = format!("{}:{line}", path.display());
-            match load_str(SourceFile::new(name.clone(), text), format) {
+            // Paths in snippets are as the examples would write them.
+            let source = SourceFile::new(name.clone(), text).in_directory(root.join("examples"));
+            match load_str(source, format) {
                 Ok(_) => checked += 1,
                 Err(LoadError::Invalid(report)) => panic!("snippet at {name} does not parse:\n{report}"),
                 Err(other) => panic!("{name}: {other}"),

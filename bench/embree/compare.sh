@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# glint bench and Embree 4 (embreex) side by side on the same mesh and the same rays.
+# Usage, from the repository root:  bash bench/embree/compare.sh
+#   1. bench/embree/setup.sh: the venv bench/.cache/embree-venv with embreex and numpy (once);
+#   2. bench/fetch-models.sh: the Stanford dragon, if missing;
+#   3. glint bench --json --export-rays bench/.cache/rays (figures, and the rays it traced);
+#   4. embree_bench.py --worker for each of glint's thread counts, on those rays;
+#   5. one table: figure, glint, Embree, glint/Embree, per thread count.
+# Each timed run (3 and each of 4) goes through quiet_run.py, which waits for an idle machine and
+# rejects and retries a run that overlapped foreign CPU load; the table says which runs it rejected.
+# Environment: GLINT (default target/release/glint, not rebuilt here), QUIET_RUN (default
+# /work/shared/tools/quiet_run.py; when missing, the runs are not gated and the output says so),
+# OUT (default bench/.cache/embree-compare: the raw results), RAYS (default bench/.cache/rays).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$root"
+glint=${GLINT:-target/release/glint}
+quiet=${QUIET_RUN:-/work/shared/tools/quiet_run.py}
+out=${OUT:-bench/.cache/embree-compare}
+rays=${RAYS:-bench/.cache/rays}
+python=bench/.cache/embree-venv/bin/python
+
+bash bench/embree/setup.sh
+if [ ! -f bench/.cache/models/dragon.ply ]; then
+  bash bench/fetch-models.sh
+fi
+if [ ! -x "$glint" ]; then
+  echo "compare: $glint is missing: build it first (cargo build --release)" >&2
+  exit 2
+fi
+
+mkdir -p "$out"
+rm -f "$out"/*.out "$out"/*.out.attempts
+
+gated() { # gated NAME CMD...: runs CMD through quiet_run, its JSON into $out/NAME.out
+  local name=$1; shift
+  if [ -f "$quiet" ]; then
+    if ! python3 "$quiet" --out "$out/$name.out" -- "$@" 2>>"$out/$name.log"; then
+      echo "compare: quiet_run accepted no attempt of $name (see $out/$name.out.attempts, $out/$name.log)" >&2
+      return 1
+    fi
+  else
+    echo "compare: $quiet is missing: $name runs UNGATED" >&2
+    { echo '{"quiet_run": "missing: not gated"}'; "$@"; } >"$out/$name.out"
+  fi
+}
+
+echo "compare: glint bench (gated)..." >&2
+gated glint "$glint" bench --json --export-rays "$rays"
+threads=$(python3 -c 'import json,sys; print(" ".join(str(r["threads"]) for r in json.loads(open(sys.argv[1]).read().splitlines()[-1])["runs"]))' "$out/glint.out")
+for n in $threads; do
+  echo "compare: Embree, $n thread(s) (gated)..." >&2
+  gated "embree-$n" "$python" bench/embree/embree_bench.py --worker --threads "$n" --rays "$rays"
+done
+python3 bench/embree/compare_table.py "$out" | tee "$out/table.txt"
