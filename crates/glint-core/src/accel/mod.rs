@@ -132,7 +132,7 @@ mod tests {
     #[test]
     fn the_hierarchy_finds_what_brute_force_finds() {
         let aggregate = scene();
-        assert!(aggregate.bvh().nodes().len() > 50);
+        assert!(aggregate.bvh().tree().len() > 20);
         for step in 0..2000 {
             let angle = step as f32 * 0.0137;
             let origin = Vec3A::new(10.0 + 14.0 * angle.cos(), 3.0 + (step % 7) as f32, 10.0 + 14.0 * angle.sin());

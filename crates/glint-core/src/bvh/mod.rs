@@ -6,34 +6,40 @@
 
 mod build;
 mod node;
+mod wide;
 
 pub use build::{BuildItem, BuildOptions};
 pub use node::{BvhNode, RayBoxTest};
+pub use wide::WideTree;
 
 use crate::math::{Bounds3, Ray};
 use std::ops::ControlFlow;
 
-/// Room for the far children of one root-to-leaf path: more than the builder's depth bound
-/// of `MEDIAN_DEPTH + 32`.
-const STACK_DEPTH: usize = 64;
-const _: () = assert!(build::MEDIAN_DEPTH + 32 < STACK_DEPTH);
-
-/// A built hierarchy: nodes depth first, and the item order its leaves refer to.
+/// A built hierarchy: built binary, traversed four wide (see [`WideTree`]), and the item
+/// order its leaves refer to.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Bvh {
-    nodes: Vec<BvhNode>,
+    tree: WideTree,
     order: Vec<u32>,
+    binary_nodes: usize,
 }
 
 impl Bvh {
-    /// Builds over `items` (binned SAH; see [`BuildOptions`]).
+    /// Builds over `items` (binned SAH; see [`BuildOptions`]), then collapses the binary
+    /// tree four wide.
     pub fn build(items: Vec<BuildItem>, options: BuildOptions) -> Self {
         let (nodes, order) = build::build(items, options);
-        Self { nodes, order }
+        Self { tree: WideTree::collapse(&nodes), order, binary_nodes: nodes.len() }
     }
 
-    pub fn nodes(&self) -> &[BvhNode] {
-        &self.nodes
+    /// The traversal tree.
+    pub fn tree(&self) -> &WideTree {
+        &self.tree
+    }
+
+    /// Nodes of the binary tree the build made before collapsing.
+    pub fn binary_node_count(&self) -> usize {
+        self.binary_nodes
     }
 
     /// Item indices in leaf order: `order()[i]` is the item in the `i`-th leaf slot.
@@ -48,57 +54,28 @@ impl Bvh {
     }
 
     pub fn bounds(&self) -> Bounds3 {
-        self.nodes.first().map_or(Bounds3::EMPTY, BvhNode::bounds)
+        self.tree.bounds()
     }
 
     /// Bytes used by nodes and order.
     pub fn memory_bytes(&self) -> usize {
-        self.nodes.len() * std::mem::size_of::<BvhNode>() + self.order.len() * std::mem::size_of::<u32>()
+        self.tree.memory_bytes() + self.order.len() * std::mem::size_of::<u32>()
     }
 
     /// Visits the items of every leaf whose box the ray enters before `t_max`, which
-    /// `visit(item, t_max)` may lower as it finds hits. With `near_first`, the child nearer
-    /// along the ray is visited first, which lets a closest-hit search cull more. Stops when
-    /// `visit` breaks.
+    /// `visit(item, t_max)` may lower as it finds hits. With `near_first`, nearer children
+    /// are visited first, which lets a closest-hit search cull more. Stops when `visit`
+    /// breaks.
     #[inline]
     pub fn traverse<F>(&self, ray: &Ray, t_max: &mut f32, near_first: bool, visit: &mut F) -> ControlFlow<()>
     where
         F: FnMut(u32, &mut f32) -> ControlFlow<()>,
     {
-        if self.nodes.is_empty() {
-            return ControlFlow::Continue(());
-        }
-        let test = RayBoxTest::new(ray);
-        let mut stack = [0u32; STACK_DEPTH];
-        let mut depth = 0usize;
-        let mut current = 0u32;
-        loop {
-            let node = &self.nodes[current as usize];
-            if node.hit_by(&test, *t_max) {
-                if node.is_leaf() {
-                    let first = node.offset();
-                    for slot in first..first + node.count() {
-                        let item = if self.order.is_empty() { slot } else { self.order[slot as usize] };
-                        visit(item, t_max)?;
-                    }
-                } else {
-                    let (first, second) = (current + 1, current + node.offset());
-                    let (near, far) =
-                        if near_first && test.negative[node.axis()] { (second, first) } else { (first, second) };
-                    // Always true: the builder bounds the tree's depth below STACK_DEPTH.
-                    if depth < STACK_DEPTH {
-                        stack[depth] = far;
-                        depth += 1;
-                    }
-                    current = near;
-                    continue;
-                }
-            }
-            if depth == 0 {
-                return ControlFlow::Continue(());
-            }
-            depth -= 1;
-            current = stack[depth];
+        if self.order.is_empty() {
+            self.tree.traverse(ray, t_max, near_first, visit)
+        } else {
+            let order = &self.order;
+            self.tree.traverse(ray, t_max, near_first, &mut |slot, t_max: &mut f32| visit(order[slot as usize], t_max))
         }
     }
 }

@@ -11,8 +11,9 @@ use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::ops::ControlFlow;
 use std::time::{Duration, Instant};
 
-/// Triangles cost about as much as a node test, so leaves stay small.
-const MESH_BUILD: BuildOptions = BuildOptions { traversal_cost: 3.0, max_leaf_size: 16 };
+/// A leaf of up to 8 triangles costs less than the nodes that would split it further: with
+/// the four-wide traversal, node visits (cache misses) are what incoherent rays pay for.
+const MESH_BUILD: BuildOptions = BuildOptions { traversal_cost: 4.0, max_leaf_size: 8 };
 
 /// The direction of the parity ray for [`TriangleMesh::contains`]: irrational-looking so it
 /// is parallel to no face or edge of a modelled mesh.

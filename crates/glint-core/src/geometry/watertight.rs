@@ -16,8 +16,6 @@ use crate::math::{Ray, Vec3A};
 pub struct WatertightRay {
     origin: Vec3A,
     /// The axis of the largest direction component becomes z; x and y follow it cyclically.
-    kx: usize,
-    ky: usize,
     kz: usize,
     shear_x: f32,
     shear_y: f32,
@@ -31,17 +29,33 @@ impl WatertightRay {
         let kz = d.abs().max_position();
         let kx = (kz + 1) % 3;
         let ky = (kx + 1) % 3;
-        Self { origin: ray.origin, kx, ky, kz, shear_x: -d[kx] / d[kz], shear_y: -d[ky] / d[kz], shear_z: 1.0 / d[kz] }
+        Self { origin: ray.origin, kz, shear_x: -d[kx] / d[kz], shear_y: -d[ky] / d[kz], shear_z: 1.0 / d[kz] }
     }
 
     /// `(t, b1, b2)` for a hit with `0 < t < t_max`: the ray parameter and the barycentric
     /// weights of `p1` and `p2`.
     #[inline]
     pub fn intersect(&self, p0: Vec3A, p1: Vec3A, p2: Vec3A, t_max: f32) -> Option<(f32, f32, f32)> {
-        let (kx, ky, kz) = (self.kx, self.ky, self.kz);
+        // The axis permutation is the same for every triangle a ray meets; with the axes as
+        // constants each component access is direct, not a run-time index.
+        match self.kz {
+            0 => self.intersect_axes::<1, 2, 0>(p0, p1, p2, t_max),
+            1 => self.intersect_axes::<2, 0, 1>(p0, p1, p2, t_max),
+            _ => self.intersect_axes::<0, 1, 2>(p0, p1, p2, t_max),
+        }
+    }
+
+    #[inline]
+    fn intersect_axes<const KX: usize, const KY: usize, const KZ: usize>(
+        &self,
+        p0: Vec3A,
+        p1: Vec3A,
+        p2: Vec3A,
+        t_max: f32,
+    ) -> Option<(f32, f32, f32)> {
         let relative = |p: Vec3A| {
-            let q = p - self.origin;
-            Vec3A::new(q[kx] + self.shear_x * q[kz], q[ky] + self.shear_y * q[kz], q[kz] * self.shear_z)
+            let q = (p - self.origin).to_array();
+            Vec3A::new(q[KX] + self.shear_x * q[KZ], q[KY] + self.shear_y * q[KZ], q[KZ] * self.shear_z)
         };
         let (a, b, c) = (relative(p0), relative(p1), relative(p2));
         let mut e0 = b.x * c.y - b.y * c.x;

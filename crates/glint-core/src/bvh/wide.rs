@@ -1,0 +1,264 @@
+//! The hierarchy as traversal reads it: four children per node, their boxes tested at once.
+//!
+//! The binned SAH builder makes a binary tree (32-byte [`BvhNode`]s); it is then collapsed
+//! into a 4-wide tree, each node pulling up its children's children by surface area until
+//! it has four (the collapse of Wald et al., "Getting rid of packets", IEEE RT 2008, as in
+//! Embree's BVH4). A node stores its children's boxes as structure of arrays, so one SIMD
+//! slab test covers all four, and the tree has half the levels: for incoherent rays, which
+//! pay a cache miss per level, that is what counts.
+
+use super::node::BvhNode;
+use crate::math::{Bounds3, Ray, Vec3A};
+use glam::{BVec4A, Vec4};
+use std::ops::ControlFlow;
+
+/// A node of the 4-wide tree: 128 bytes, two cache lines.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C, align(64))]
+pub struct WideNode {
+    min_x: Vec4,
+    min_y: Vec4,
+    min_z: Vec4,
+    max_x: Vec4,
+    max_y: Vec4,
+    max_z: Vec4,
+    /// Interior child: its node index. Leaf child: its first item slot.
+    child: [u32; 4],
+    /// Leaf child: how many items; interior child: 0.
+    count: [u16; 4],
+    /// Which of the four lanes hold a child.
+    occupied: u8,
+}
+
+const _: () = assert!(std::mem::size_of::<WideNode>() == 128);
+
+/// Room for the pending children of one root-to-leaf path: at most three per level, and the
+/// wide tree is no deeper than the binary one (`MEDIAN_DEPTH + 32` levels).
+const STACK_DEPTH: usize = 3 * (super::build::MEDIAN_DEPTH + 32) + 1;
+
+/// `1 + 2 gamma(3)`: far distances are widened by this so rounding never culls a box the ray
+/// touches (pbrt-v4, section 6.8.2).
+const ROUNDING_WIDENING: f32 = 1.0 + 2.0 * (3.0 * f32::EPSILON * 0.5) / (1.0 - 3.0 * f32::EPSILON * 0.5);
+
+impl WideNode {
+    fn empty() -> Self {
+        Self {
+            min_x: Vec4::ZERO,
+            min_y: Vec4::ZERO,
+            min_z: Vec4::ZERO,
+            max_x: Vec4::ZERO,
+            max_y: Vec4::ZERO,
+            max_z: Vec4::ZERO,
+            child: [0; 4],
+            count: [0; 4],
+            occupied: 0,
+        }
+    }
+
+    fn set(&mut self, lane: usize, bounds: Bounds3, child: u32, count: u16) {
+        self.min_x[lane] = bounds.min.x;
+        self.min_y[lane] = bounds.min.y;
+        self.min_z[lane] = bounds.min.z;
+        self.max_x[lane] = bounds.max.x;
+        self.max_y[lane] = bounds.max.y;
+        self.max_z[lane] = bounds.max.z;
+        self.child[lane] = child;
+        self.count[lane] = count;
+        self.occupied |= 1 << lane;
+    }
+
+    fn bounds(&self) -> Bounds3 {
+        (0..4).filter(|lane| self.occupied & (1 << lane) != 0).fold(Bounds3::EMPTY, |bounds, lane| {
+            bounds.union(Bounds3 {
+                min: Vec3A::new(self.min_x[lane], self.min_y[lane], self.min_z[lane]),
+                max: Vec3A::new(self.max_x[lane], self.max_y[lane], self.max_z[lane]),
+            })
+        })
+    }
+
+    /// The slab test of all four children: a bit per child the ray enters in `(0, t_max)`,
+    /// and the entry distances.
+    #[inline]
+    fn hit_by(&self, ray: &WideRay, t_max: f32) -> (u32, Vec4) {
+        let tx0 = (self.min_x - ray.origin_x) * ray.inverse_x;
+        let tx1 = (self.max_x - ray.origin_x) * ray.inverse_x;
+        let ty0 = (self.min_y - ray.origin_y) * ray.inverse_y;
+        let ty1 = (self.max_y - ray.origin_y) * ray.inverse_y;
+        let tz0 = (self.min_z - ray.origin_z) * ray.inverse_z;
+        let tz1 = (self.max_z - ray.origin_z) * ray.inverse_z;
+        let near = tx0.min(tx1).max(ty0.min(ty1)).max(tz0.min(tz1)).max(Vec4::ZERO);
+        let far = tx0.max(tx1).min(ty0.max(ty1)).min(tz0.max(tz1)) * ROUNDING_WIDENING;
+        let far = far.min(Vec4::splat(t_max));
+        let hit: BVec4A = near.cmple(far);
+        (hit.bitmask() & u32::from(self.occupied), near)
+    }
+}
+
+/// A ray prepared for the four-wide slab test. Zero direction components are replaced by a
+/// tiny value first (Embree's "safe reciprocal"), so no slab test computes `0 * inf`: a ray
+/// parallel to a slab gets a huge but finite interval instead of a NaN.
+#[derive(Clone, Copy, Debug)]
+struct WideRay {
+    origin_x: Vec4,
+    origin_y: Vec4,
+    origin_z: Vec4,
+    inverse_x: Vec4,
+    inverse_y: Vec4,
+    inverse_z: Vec4,
+}
+
+impl WideRay {
+    #[inline]
+    fn new(ray: &Ray) -> Self {
+        let safe = |d: f32| {
+            let d = if d.abs() < 1e-30 { 1e-30f32.copysign(d) } else { d };
+            Vec4::splat(1.0 / d)
+        };
+        Self {
+            origin_x: Vec4::splat(ray.origin.x),
+            origin_y: Vec4::splat(ray.origin.y),
+            origin_z: Vec4::splat(ray.origin.z),
+            inverse_x: safe(ray.direction.x),
+            inverse_y: safe(ray.direction.y),
+            inverse_z: safe(ray.direction.z),
+        }
+    }
+}
+
+/// The four-wide tree.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct WideTree {
+    nodes: Vec<WideNode>,
+}
+
+impl WideTree {
+    /// Collapses a binary tree (depth first, relative second-child offsets).
+    pub fn collapse(binary: &[BvhNode]) -> Self {
+        let mut tree = Self { nodes: Vec::with_capacity(binary.len() / 3 + 1) };
+        if let Some(root) = binary.first() {
+            if root.is_leaf() {
+                let mut node = WideNode::empty();
+                node.set(0, root.bounds(), root.offset(), root.count() as u16);
+                tree.nodes.push(node);
+            } else {
+                tree.add(binary, 0);
+            }
+        }
+        tree
+    }
+
+    /// Adds the wide node for binary interior node `index`; returns its index.
+    fn add(&mut self, binary: &[BvhNode], index: usize) -> u32 {
+        let children = |i: usize| [i + 1, i + binary[i].offset() as usize];
+        let mut lanes: Vec<usize> = children(index).to_vec();
+        // Pull up the grandchildren of the largest interior child until there are four.
+        while lanes.len() < 4 {
+            let largest = lanes
+                .iter()
+                .enumerate()
+                .filter(|(_, child)| !binary[**child].is_leaf())
+                .max_by(|a, b| area(&binary[*a.1]).total_cmp(&area(&binary[*b.1])))
+                .map(|(lane, _)| lane);
+            let Some(lane) = largest else { break };
+            let opened = lanes.remove(lane);
+            lanes.extend(children(opened));
+        }
+        let here = self.nodes.len();
+        self.nodes.push(WideNode::empty());
+        for (lane, &child) in lanes.iter().enumerate() {
+            let node = &binary[child];
+            let (target, count) =
+                if node.is_leaf() { (node.offset(), node.count() as u16) } else { (self.add(binary, child), 0) };
+            self.nodes[here].set(lane, node.bounds(), target, count);
+        }
+        here as u32
+    }
+
+    pub fn len(&self) -> usize {
+        self.nodes.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.nodes.is_empty()
+    }
+
+    pub fn bounds(&self) -> Bounds3 {
+        self.nodes.first().map_or(Bounds3::EMPTY, WideNode::bounds)
+    }
+
+    pub fn memory_bytes(&self) -> usize {
+        self.nodes.len() * std::mem::size_of::<WideNode>()
+    }
+
+    /// Leaf counts, for statistics: `(leaves, items)`.
+    pub fn leaf_statistics(&self) -> (usize, usize) {
+        self.nodes.iter().fold((0, 0), |(leaves, items), node| {
+            let leaf_lanes = (0..4).filter(|lane| node.occupied & (1 << lane) != 0 && node.count[*lane] > 0);
+            leaf_lanes.fold((leaves, items), |(l, i), lane| (l + 1, i + usize::from(node.count[lane])))
+        })
+    }
+
+    /// Visits the item slots of every leaf the ray enters before `t_max`, which `visit`
+    /// may lower. With `near_first`, children are visited nearest entry first and pending
+    /// ones beyond the current `t_max` are skipped.
+    #[inline]
+    pub fn traverse<F>(&self, ray: &Ray, t_max: &mut f32, near_first: bool, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(u32, &mut f32) -> ControlFlow<()>,
+    {
+        if self.nodes.is_empty() {
+            return ControlFlow::Continue(());
+        }
+        let wide = WideRay::new(ray);
+        let mut stack = [(0u32, 0.0f32); STACK_DEPTH];
+        let mut depth = 1usize;
+        while depth > 0 {
+            depth -= 1;
+            let (index, entry) = stack[depth];
+            if entry > *t_max {
+                continue;
+            }
+            let node = &self.nodes[index as usize];
+            let (mut hits, near) = node.hit_by(&wide, *t_max);
+            if hits == 0 {
+                continue;
+            }
+            // Leaves first, in lane order; their hits may shorten t_max for the rest.
+            let mut pending = [(0u32, 0.0f32); 4];
+            let mut pending_count = 0;
+            while hits != 0 {
+                let lane = hits.trailing_zeros() as usize;
+                hits &= hits - 1;
+                let count = u32::from(node.count[lane]);
+                if count > 0 {
+                    let first = node.child[lane];
+                    for slot in first..first + count {
+                        visit(slot, t_max)?;
+                    }
+                } else {
+                    pending[pending_count] = (node.child[lane], near[lane]);
+                    pending_count += 1;
+                }
+            }
+            let pending = &mut pending[..pending_count];
+            if near_first {
+                // Farthest first onto the stack, so the nearest comes off first.
+                pending.sort_unstable_by(|a, b| b.1.total_cmp(&a.1));
+            }
+            for &entry in pending.iter() {
+                // Always true: the tree is at most MEDIAN_DEPTH + 32 levels deep.
+                if depth < STACK_DEPTH {
+                    stack[depth] = entry;
+                    depth += 1;
+                }
+            }
+        }
+        ControlFlow::Continue(())
+    }
+}
+
+fn area(node: &BvhNode) -> f32 {
+    let bounds = node.bounds();
+    let extent = (bounds.max - bounds.min).max(Vec3A::ZERO);
+    2.0 * (extent.x * extent.y + extent.y * extent.z + extent.z * extent.x)
+}
