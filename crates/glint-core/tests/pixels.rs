@@ -260,3 +260,45 @@ fn priorities_decide_which_overlapping_medium_owns_the_overlap() {
     assert_color(glass_wins.film.pixel(0, 0), [0.81; 3]);
     assert_eq!((glass_wins.stats.rays.refracted, glass_wins.stats.rays.continued), (2, 2));
 }
+
+/// Slabs made by CSG, seen straight through against a white background.
+fn through_csg(operation: glint_core::geometry::CsgOperation, parts: [(glam::Vec3, glam::Vec3); 2]) -> RenderOutput {
+    use glint_core::geometry::{Csg, Primitive};
+    let mut builder = SceneBuilder::new(camera([0.0, 0.0, -5.0], [0.0, 0.0, 0.0]));
+    builder.environment(Environment { background: Color::WHITE, ..Environment::default() });
+    let glass = builder.add_material(clear(0.8, 1.5));
+    let children = parts
+        .map(|(min, max)| Primitive::new(Shape::Box(AxisBox::new(min.into(), max.into())), Transform::IDENTITY))
+        .to_vec();
+    let csg = Csg::new(operation, children).unwrap();
+    builder.add_object("csg", Shape::Csg(csg), Transform::IDENTITY, glass, true).unwrap();
+    one_pixel(builder, |_| {})
+}
+
+#[test]
+fn csg_solids_are_one_medium_entered_and_left_at_their_own_surfaces() {
+    use glam::Vec3;
+    use glint_core::geometry::CsgOperation;
+    // The intersection of z <= 1 and z >= 0 is a slab: in (0.8), out (0.8): 0.64.
+    let slab = through_csg(
+        CsgOperation::Intersection,
+        [
+            (Vec3::new(-5.0, -5.0, -5.0), Vec3::new(5.0, 5.0, 1.0)),
+            (Vec3::new(-5.0, -5.0, 0.0), Vec3::new(5.0, 5.0, 5.0)),
+        ],
+    );
+    assert_color(slab.film.pixel(0, 0), [0.64; 3]);
+    assert_eq!(slab.stats.rays.refracted, 2);
+    // A box minus its middle third is two walls: four interfaces, 0.8^4 = 0.4096, each a
+    // real boundary between glass and air (the turned normals of the carved faces make the
+    // media stack leave at z = 1 and enter again at z = 2).
+    let walls = through_csg(
+        CsgOperation::Difference,
+        [
+            (Vec3::new(-5.0, -5.0, 0.0), Vec3::new(5.0, 5.0, 3.0)),
+            (Vec3::new(-6.0, -6.0, 1.0), Vec3::new(6.0, 6.0, 2.0)),
+        ],
+    );
+    assert_color(walls.film.pixel(0, 0), [0.4096; 3]);
+    assert_eq!((walls.stats.rays.refracted, walls.stats.rays.continued), (4, 0));
+}

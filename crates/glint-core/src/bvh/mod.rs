@@ -9,7 +9,7 @@ mod node;
 mod wide;
 
 pub use build::{BuildItem, BuildOptions};
-pub use node::{BvhNode, RayBoxTest};
+pub use node::BvhNode;
 pub use wide::WideTree;
 
 use crate::math::{Bounds3, Ray};
@@ -77,5 +77,57 @@ impl Bvh {
             let order = &self.order;
             self.tree.traverse(ray, t_max, near_first, &mut |slot, t_max: &mut f32| visit(order[slot as usize], t_max))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Vec3A;
+
+    /// Unit boxes on a 6 x 6 x 6 grid, touching face to face.
+    fn grid() -> Vec<Bounds3> {
+        (0..216)
+            .map(|i| {
+                let corner = Vec3A::new((i % 6) as f32, ((i / 6) % 6) as f32, (i / 36) as f32);
+                Bounds3::new(corner, corner + Vec3A::ONE)
+            })
+            .collect()
+    }
+
+    fn visited(bvh: &Bvh, ray: &Ray) -> Vec<u32> {
+        let mut found = Vec::new();
+        let _ = bvh.traverse(ray, &mut f32::INFINITY.clone(), false, &mut |item, _| {
+            found.push(item);
+            ControlFlow::Continue(())
+        });
+        found.sort_unstable();
+        found
+    }
+
+    #[test]
+    fn axis_parallel_rays_on_shared_faces_reach_every_box_they_touch() {
+        let boxes = grid();
+        let items = boxes.iter().enumerate().map(|(i, &bounds)| BuildItem { bounds, index: i as u32 }).collect();
+        let bvh = Bvh::build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 2 });
+        // Along x at y = 2 and z = 3 exactly: on the faces and edges shared by four rows of
+        // boxes (direction components exactly zero, origins exactly on slab planes).
+        let ray = Ray::new(Vec3A::new(-1.0, 2.0, 3.0), Vec3A::X);
+        let touched: Vec<u32> = boxes
+            .iter()
+            .enumerate()
+            .filter(|(_, b)| b.min.y <= 2.0 && b.max.y >= 2.0 && b.min.z <= 3.0 && b.max.z >= 3.0)
+            .map(|(i, _)| i as u32)
+            .collect();
+        assert_eq!(touched.len(), 24);
+        let found = visited(&bvh, &ray);
+        for item in &touched {
+            assert!(found.contains(item), "box {item} missed");
+        }
+        // Beside the grid, parallel to it: nothing, and no NaN turning into a hit.
+        assert!(visited(&bvh, &Ray::new(Vec3A::new(-1.0, 6.5, 3.0), Vec3A::X)).is_empty());
+        assert!(visited(&bvh, &Ray::new(Vec3A::new(-1.0, 2.0, -0.5), Vec3A::X)).is_empty());
+        // Pointing away from the grid: nothing.
+        assert!(visited(&bvh, &Ray::new(Vec3A::new(-1.0, 2.0, 3.0), -Vec3A::X)).is_empty());
     }
 }

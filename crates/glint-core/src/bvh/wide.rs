@@ -78,14 +78,27 @@ impl WideNode {
 
     /// The slab test of all four children: a bit per child the ray enters in `(0, t_max)`,
     /// and the entry distances.
+    ///
+    /// With `PARALLEL`, the ray has a direction component that is exactly zero and its
+    /// reciprocal is infinite: a slab plane through the origin then gives `0 * inf`, NaN,
+    /// which is opened to the whole line (pbrt-v4, section 6.1.2), so a box the ray only
+    /// touches along a face or an edge is still entered. Without, no NaN can arise.
     #[inline]
-    fn hit_by(&self, ray: &WideRay, t_max: f32) -> (u32, Vec4) {
-        let tx0 = (self.min_x - ray.origin_x) * ray.inverse_x;
-        let tx1 = (self.max_x - ray.origin_x) * ray.inverse_x;
-        let ty0 = (self.min_y - ray.origin_y) * ray.inverse_y;
-        let ty1 = (self.max_y - ray.origin_y) * ray.inverse_y;
-        let tz0 = (self.min_z - ray.origin_z) * ray.inverse_z;
-        let tz1 = (self.max_z - ray.origin_z) * ray.inverse_z;
+    fn hit_by<const PARALLEL: bool>(&self, ray: &WideRay, t_max: f32) -> (u32, Vec4) {
+        let slab = |min: Vec4, max: Vec4, origin: Vec4, inverse: Vec4| {
+            let (t0, t1) = ((min - origin) * inverse, (max - origin) * inverse);
+            if PARALLEL {
+                (
+                    Vec4::select(t0.is_nan_mask(), Vec4::NEG_INFINITY, t0),
+                    Vec4::select(t1.is_nan_mask(), Vec4::INFINITY, t1),
+                )
+            } else {
+                (t0, t1)
+            }
+        };
+        let (tx0, tx1) = slab(self.min_x, self.max_x, ray.origin_x, ray.inverse_x);
+        let (ty0, ty1) = slab(self.min_y, self.max_y, ray.origin_y, ray.inverse_y);
+        let (tz0, tz1) = slab(self.min_z, self.max_z, ray.origin_z, ray.inverse_z);
         let near = tx0.min(tx1).max(ty0.min(ty1)).max(tz0.min(tz1)).max(Vec4::ZERO);
         let far = tx0.max(tx1).min(ty0.max(ty1)).min(tz0.max(tz1)) * ROUNDING_WIDENING;
         let far = far.min(Vec4::splat(t_max));
@@ -94,9 +107,7 @@ impl WideNode {
     }
 }
 
-/// A ray prepared for the four-wide slab test. Zero direction components are replaced by a
-/// tiny value first (Embree's "safe reciprocal"), so no slab test computes `0 * inf`: a ray
-/// parallel to a slab gets a huge but finite interval instead of a NaN.
+/// A ray prepared for the four-wide slab test.
 #[derive(Clone, Copy, Debug)]
 struct WideRay {
     origin_x: Vec4,
@@ -105,22 +116,22 @@ struct WideRay {
     inverse_x: Vec4,
     inverse_y: Vec4,
     inverse_z: Vec4,
+    /// Some direction component is exactly zero (its reciprocal is infinite).
+    parallel: bool,
 }
 
 impl WideRay {
     #[inline]
     fn new(ray: &Ray) -> Self {
-        let safe = |d: f32| {
-            let d = if d.abs() < 1e-30 { 1e-30f32.copysign(d) } else { d };
-            Vec4::splat(1.0 / d)
-        };
+        let d = ray.direction;
         Self {
             origin_x: Vec4::splat(ray.origin.x),
             origin_y: Vec4::splat(ray.origin.y),
             origin_z: Vec4::splat(ray.origin.z),
-            inverse_x: safe(ray.direction.x),
-            inverse_y: safe(ray.direction.y),
-            inverse_z: safe(ray.direction.z),
+            inverse_x: Vec4::splat(1.0 / d.x),
+            inverse_y: Vec4::splat(1.0 / d.y),
+            inverse_z: Vec4::splat(1.0 / d.z),
+            parallel: d.x == 0.0 || d.y == 0.0 || d.z == 0.0,
         }
     }
 }
@@ -210,6 +221,26 @@ impl WideTree {
             return ControlFlow::Continue(());
         }
         let wide = WideRay::new(ray);
+        // Rays parallel to an axis are rare (but every shadow feeler of a sun straight
+        // overhead is one): they take the NaN-safe slab test, the rest the plain one.
+        if wide.parallel {
+            self.walk::<true, F>(&wide, t_max, near_first, visit)
+        } else {
+            self.walk::<false, F>(&wide, t_max, near_first, visit)
+        }
+    }
+
+    #[inline]
+    fn walk<const PARALLEL: bool, F>(
+        &self,
+        wide: &WideRay,
+        t_max: &mut f32,
+        near_first: bool,
+        visit: &mut F,
+    ) -> ControlFlow<()>
+    where
+        F: FnMut(u32, &mut f32) -> ControlFlow<()>,
+    {
         let mut stack = [(0u32, 0.0f32); STACK_DEPTH];
         let mut depth = 1usize;
         while depth > 0 {
@@ -219,7 +250,7 @@ impl WideTree {
                 continue;
             }
             let node = &self.nodes[index as usize];
-            let (mut hits, near) = node.hit_by(&wide, *t_max);
+            let (mut hits, near) = node.hit_by::<PARALLEL>(wide, *t_max);
             if hits == 0 {
                 continue;
             }
