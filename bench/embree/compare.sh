@@ -10,7 +10,8 @@
 # rejects and retries a run that overlapped foreign CPU load; the table says which runs it rejected.
 # Environment: GLINT (default target/release/glint, not rebuilt here), QUIET_RUN (default
 # /work/shared/tools/quiet_run.py; when missing, the runs are not gated and the output says so),
-# OUT (default bench/.cache/embree-compare: the raw results), RAYS (default bench/.cache/rays).
+# QUIET_TRIES (default 8: attempts per run), OUT (default bench/.cache/embree-compare: the raw
+# results), RAYS (default bench/.cache/rays).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
@@ -18,6 +19,7 @@ glint=${GLINT:-target/release/glint}
 quiet=${QUIET_RUN:-/work/shared/tools/quiet_run.py}
 out=${OUT:-bench/.cache/embree-compare}
 rays=${RAYS:-bench/.cache/rays}
+tries=${QUIET_TRIES:-8}
 python=bench/.cache/embree-venv/bin/python
 
 bash bench/embree/setup.sh
@@ -30,13 +32,19 @@ if [ ! -x "$glint" ]; then
 fi
 
 mkdir -p "$out"
-rm -f "$out"/*.out "$out"/*.out.attempts
+rm -f "$out"/*.out "$out"/*.out.attempts "$out"/*.log "$out"/table.txt
 
 gated() { # gated NAME CMD...: runs CMD through quiet_run, its JSON into $out/NAME.out
   local name=$1; shift
   if [ -f "$quiet" ]; then
-    if ! python3 "$quiet" --out "$out/$name.out" -- "$@" 2>>"$out/$name.log"; then
-      echo "compare: quiet_run accepted no attempt of $name (see $out/$name.out.attempts, $out/$name.log)" >&2
+    if ! python3 "$quiet" --out "$out/$name.out" --tries "$tries" -- "$@" 2>>"$out/$name.log"; then
+      echo "compare: quiet_run accepted none of $tries attempts of $name:" >&2
+      python3 -c 'import json,sys
+for line in open(sys.argv[1]):
+    a = json.loads(line)["quiet_run"]
+    print("  attempt %(attempt)s rejected: foreign load %(foreign_cpus).2f CPUs, rc %(rc)s" % a)' \
+        "$out/$name.out.attempts" >&2 || true
+      echo "compare: the machine is busy; try again later, or raise QUIET_TRIES (details: $out/$name.log)" >&2
       return 1
     fi
   else
@@ -45,11 +53,11 @@ gated() { # gated NAME CMD...: runs CMD through quiet_run, its JSON into $out/NA
   fi
 }
 
-echo "compare: glint bench (gated)..." >&2
+echo "compare: glint bench..." >&2
 gated glint "$glint" bench --json --export-rays "$rays"
 threads=$(python3 -c 'import json,sys; print(" ".join(str(r["threads"]) for r in json.loads(open(sys.argv[1]).read().splitlines()[-1])["runs"]))' "$out/glint.out")
 for n in $threads; do
-  echo "compare: Embree, $n thread(s) (gated)..." >&2
+  echo "compare: Embree, $n thread(s)..." >&2
   gated "embree-$n" "$python" bench/embree/embree_bench.py --worker --threads "$n" --rays "$rays"
 done
 python3 bench/embree/compare_table.py "$out" | tee "$out/table.txt"
