@@ -162,7 +162,9 @@ fn measure(scene: &Scene, rays: &[Ray], query: Query, repeat: usize) -> f64 {
         let hits: usize = rays
             .par_chunks(CHUNK)
             .map(|chunk| match query {
-                Query::Closest => chunk.iter().filter(|ray| scene.closest_hit(ray, f32::INFINITY).is_some()).count(),
+                // The intersection query (object and t), as rtcIntersect1 returns it; the
+                // renderer's closest_hit adds the surface record on top.
+                Query::Closest => chunk.iter().filter(|ray| scene.nearest(ray, f32::INFINITY).is_some()).count(),
                 Query::Occluded => chunk.iter().filter(|ray| scene.occluded(ray, f32::INFINITY)).count(),
             })
             .sum();

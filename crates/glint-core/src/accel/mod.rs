@@ -50,6 +50,13 @@ impl Aggregate {
 
     /// The nearest hit with `0 < t < t_max`.
     pub fn closest_hit(&self, ray: &Ray, t_max: f32) -> Option<SurfaceHit> {
+        self.nearest(ray, t_max)
+            .map(|(index, candidate)| self.primitives[index as usize].surface_hit(ray, &candidate, index))
+    }
+
+    /// Which primitive is hit nearest with `0 < t < t_max`, and where on it, without the
+    /// surface record: what a ray tracing library's intersection query returns.
+    pub fn nearest(&self, ray: &Ray, t_max: f32) -> Option<(u32, Candidate)> {
         let mut nearest: Option<(u32, Candidate)> = None;
         let mut t_nearest = t_max;
         let mut test = |index: u32, t_limit: &mut f32| {
@@ -63,7 +70,7 @@ impl Aggregate {
             let _ = test(index, &mut t_nearest);
         }
         let _ = self.bvh.traverse(ray, &mut t_nearest, true, &mut test);
-        nearest.map(|(index, candidate)| self.primitives[index as usize].surface_hit(ray, &candidate, index))
+        nearest
     }
 
     /// Calls `visit(primitive, candidate)` for every hit with `0 < t < t_max`, in no

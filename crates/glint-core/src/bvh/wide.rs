@@ -36,6 +36,17 @@ const _: () = assert!(std::mem::size_of::<WideNode>() == 128);
 /// wide tree is no deeper than the binary one (`MEDIAN_DEPTH + 32` levels).
 const STACK_DEPTH: usize = 3 * (super::build::MEDIAN_DEPTH + 32) + 1;
 
+/// Traversal clears its stack for every ray, so a small tree should not pay for the deepest
+/// one's: a tree of up to 5 levels (the top level of most scenes) gets 16 entries, one of up to
+/// 21 (a mesh of millions of triangles: the dragon's has 13) 64, deeper ones all they need.
+const TINY_STACK: usize = 16;
+const SHALLOW_STACK: usize = 64;
+
+/// The levels a stack of `entries` can hold: three pending children a level, plus the root.
+const fn levels_for(entries: usize) -> usize {
+    (entries - 1) / 3
+}
+
 /// `1 + 2 gamma(3)`: far distances are widened by this so rounding never culls a box the ray
 /// touches (pbrt-v4, section 6.8.2).
 const ROUNDING_WIDENING: f32 = 1.0 + 2.0 * (3.0 * f32::EPSILON * 0.5) / (1.0 - 3.0 * f32::EPSILON * 0.5);
@@ -140,26 +151,30 @@ impl WideRay {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct WideTree {
     nodes: Vec<WideNode>,
+    /// Levels from the root to the deepest node.
+    levels: usize,
 }
 
 impl WideTree {
     /// Collapses a binary tree (depth first, relative second-child offsets).
     pub fn collapse(binary: &[BvhNode]) -> Self {
-        let mut tree = Self { nodes: Vec::with_capacity(binary.len() / 3 + 1) };
+        let mut tree = Self { nodes: Vec::with_capacity(binary.len() / 3 + 1), levels: 0 };
         if let Some(root) = binary.first() {
             if root.is_leaf() {
                 let mut node = WideNode::empty();
                 node.set(0, root.bounds(), root.offset(), root.count() as u16);
                 tree.nodes.push(node);
+                tree.levels = 1;
             } else {
-                tree.add(binary, 0);
+                tree.add(binary, 0, 1);
             }
         }
         tree
     }
 
-    /// Adds the wide node for binary interior node `index`; returns its index.
-    fn add(&mut self, binary: &[BvhNode], index: usize) -> u32 {
+    /// Adds the wide node for binary interior node `index` at `level`; returns its index.
+    fn add(&mut self, binary: &[BvhNode], index: usize, level: usize) -> u32 {
+        self.levels = self.levels.max(level);
         let children = |i: usize| [i + 1, i + binary[i].offset() as usize];
         let mut lanes: Vec<usize> = children(index).to_vec();
         // Pull up the grandchildren of the largest interior child until there are four.
@@ -178,8 +193,11 @@ impl WideTree {
         self.nodes.push(WideNode::empty());
         for (lane, &child) in lanes.iter().enumerate() {
             let node = &binary[child];
-            let (target, count) =
-                if node.is_leaf() { (node.offset(), node.count() as u16) } else { (self.add(binary, child), 0) };
+            let (target, count) = if node.is_leaf() {
+                (node.offset(), node.count() as u16)
+            } else {
+                (self.add(binary, child, level + 1), 0)
+            };
             self.nodes[here].set(lane, node.bounds(), target, count);
         }
         here as u32
@@ -187,6 +205,11 @@ impl WideTree {
 
     pub fn len(&self) -> usize {
         self.nodes.len()
+    }
+
+    /// Levels from the root to the deepest node.
+    pub fn levels(&self) -> usize {
+        self.levels
     }
 
     pub fn is_empty(&self) -> bool {
@@ -223,15 +246,19 @@ impl WideTree {
         let wide = WideRay::new(ray);
         // Rays parallel to an axis are rare (but every shadow feeler of a sun straight
         // overhead is one): they take the NaN-safe slab test, the rest the plain one.
-        if wide.parallel {
-            self.walk::<true, F>(&wide, t_max, near_first, visit)
-        } else {
-            self.walk::<false, F>(&wide, t_max, near_first, visit)
+        let (tiny, shallow) = (self.levels <= levels_for(TINY_STACK), self.levels <= levels_for(SHALLOW_STACK));
+        match (wide.parallel, tiny, shallow) {
+            (false, true, _) => self.walk::<false, TINY_STACK, F>(&wide, t_max, near_first, visit),
+            (false, false, true) => self.walk::<false, SHALLOW_STACK, F>(&wide, t_max, near_first, visit),
+            (false, false, false) => self.walk::<false, STACK_DEPTH, F>(&wide, t_max, near_first, visit),
+            (true, true, _) => self.walk::<true, TINY_STACK, F>(&wide, t_max, near_first, visit),
+            (true, false, true) => self.walk::<true, SHALLOW_STACK, F>(&wide, t_max, near_first, visit),
+            (true, false, false) => self.walk::<true, STACK_DEPTH, F>(&wide, t_max, near_first, visit),
         }
     }
 
     #[inline]
-    fn walk<const PARALLEL: bool, F>(
+    fn walk<const PARALLEL: bool, const STACK: usize, F>(
         &self,
         wide: &WideRay,
         t_max: &mut f32,
@@ -241,7 +268,7 @@ impl WideTree {
     where
         F: FnMut(u32, &mut f32) -> ControlFlow<()>,
     {
-        let mut stack = [(0u32, 0.0f32); STACK_DEPTH];
+        let mut stack = [(0u32, 0.0f32); STACK];
         let mut depth = 1usize;
         while depth > 0 {
             depth -= 1;
@@ -277,8 +304,8 @@ impl WideTree {
                 pending.sort_unstable_by(|a, b| b.1.total_cmp(&a.1));
             }
             for &entry in pending.iter() {
-                // Always true: the tree is at most MEDIAN_DEPTH + 32 levels deep.
-                if depth < STACK_DEPTH {
+                // Always true: STACK holds three entries for every level of this tree.
+                if depth < STACK {
                     stack[depth] = entry;
                     depth += 1;
                 }

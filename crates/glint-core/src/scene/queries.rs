@@ -12,6 +12,13 @@ impl Scene {
         self.aggregate.closest_hit(ray, t_max)
     }
 
+    /// The nearest hit's object and parameter `t` with `0 < t < t_max`, without building the
+    /// surface record (for benchmarks against ray tracing libraries' intersection queries).
+    #[inline]
+    pub fn nearest(&self, ray: &Ray, t_max: f32) -> Option<(ObjectId, f32)> {
+        self.aggregate.nearest(ray, t_max).map(|(index, candidate)| (ObjectId(index), candidate.t))
+    }
+
     /// What fraction of light gets through along a shadow feeler, `0 < t < t_max`.
     ///
     /// Seed: the feeler never spawns rays and never needs the closest hit. An opaque
