@@ -1,4 +1,4 @@
-use super::cylinder::{nearest, visit_all};
+use super::cylinder::{cap, nearest, visit_all};
 use super::{Candidate, Intersect, LocalHit};
 use crate::math::float::gamma;
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
@@ -92,10 +92,10 @@ impl Intersect for Cone {
 
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let travel = ray.direction * candidate.t;
-        let mut point = ray.origin + travel;
+        let point = ray.origin + travel;
         // The root was found in f64; the point carries the f32 evaluation's error, widened
         // for the conversion of t.
-        let mut point_error = gamma(5) * (ray.origin.abs() + travel.abs());
+        let point_error = gamma(5) * (ray.origin.abs() + travel.abs());
         if candidate.part == SIDE {
             // The gradient of x^2 + z^2 - r(y)^2: (x, -k r(y), z).
             let normal = Vec3A::new(point.x, -self.slope() * self.radius_at(point.y), point.z);
@@ -108,10 +108,7 @@ impl Intersect for Cone {
                 uv: Vec2::new(u, point.y / self.height),
             };
         }
-        let (y, normal) = if candidate.part == BOTTOM { (0.0, -Vec3A::Y) } else { (self.height, Vec3A::Y) };
-        point.y = y;
-        point_error.y = 0.0;
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::new(point.x, point.z) }
+        cap(point, point_error, candidate.part == TOP, self.height)
     }
 
     fn bounds(&self) -> Bounds3 {

@@ -93,10 +93,7 @@ impl Intersect for Cylinder {
                 uv: Vec2::new(u, point.y / self.height),
             };
         }
-        let (y, normal) = if candidate.part == BOTTOM { (0.0, -Vec3A::Y) } else { (self.height, Vec3A::Y) };
-        point.y = y;
-        point_error.y = 0.0;
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::new(point.x, point.z) }
+        cap(point, point_error, candidate.part == TOP, self.height)
     }
 
     fn bounds(&self) -> Bounds3 {
@@ -110,6 +107,16 @@ impl Intersect for Cylinder {
     fn contains(&self, p: Vec3A) -> bool {
         self.capped && p.y > 0.0 && p.y < self.height && p.x * p.x + p.z * p.z < self.radius * self.radius
     }
+}
+
+/// The surface of an end cap at `y = 0` (bottom) or `y = height` (top) of a shape around the
+/// y axis: the point snapped onto the cap's plane, which removes its error along y.
+#[inline]
+pub(super) fn cap(mut point: Vec3A, mut point_error: Vec3A, top: bool, height: f32) -> LocalHit {
+    let (y, normal) = if top { (height, Vec3A::Y) } else { (0.0, -Vec3A::Y) };
+    point.y = y;
+    point_error.y = 0.0;
+    LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::new(point.x, point.z) }
 }
 
 /// The nearest of a shape's hits with `0 < t < t_max`.

@@ -199,6 +199,18 @@ impl Intersect for Shape {
     }
 }
 
+/// Visits the one hit of a shape that has at most one (a flat shape).
+#[inline]
+fn visit_one<F>(hit: Option<Candidate>, visit: &mut F) -> ControlFlow<()>
+where
+    F: FnMut(Candidate) -> ControlFlow<()>,
+{
+    match hit {
+        Some(candidate) => visit(candidate),
+        None => ControlFlow::Continue(()),
+    }
+}
+
 /// Visits the hits of a shape that has at most two, already ordered `near <= far`.
 #[inline]
 fn visit_pair<F>(near: Candidate, far: Candidate, t_max: f32, visit: &mut F) -> ControlFlow<()>

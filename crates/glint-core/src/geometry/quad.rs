@@ -1,4 +1,4 @@
-use super::{Candidate, Intersect, LocalHit};
+use super::{Candidate, Intersect, LocalHit, visit_one};
 use crate::math::float::gamma;
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::ops::ControlFlow;
@@ -44,10 +44,7 @@ impl Intersect for Quad {
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
-        match self.intersect(ray, t_max) {
-            Some(candidate) => visit(candidate),
-            None => ControlFlow::Continue(()),
-        }
+        visit_one(self.intersect(ray, t_max), visit)
     }
 
     fn surface(&self, _ray: &Ray, candidate: &Candidate) -> LocalHit {

@@ -1,5 +1,5 @@
 use super::watertight::WatertightRay;
-use super::{Candidate, Intersect, LocalHit};
+use super::{Candidate, Intersect, LocalHit, visit_one};
 use crate::math::float::gamma;
 use crate::math::{Bounds3, Ray, Transform, Vec2, Vec3A};
 use std::ops::ControlFlow;
@@ -50,10 +50,7 @@ impl Intersect for Triangle {
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
-        match self.intersect(ray, t_max) {
-            Some(candidate) => visit(candidate),
-            None => ControlFlow::Continue(()),
-        }
+        visit_one(self.intersect(ray, t_max), visit)
     }
 
     fn surface(&self, _ray: &Ray, candidate: &Candidate) -> LocalHit {
