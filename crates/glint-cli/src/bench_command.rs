@@ -3,6 +3,7 @@
 
 use crate::Failure;
 use crate::cli::BenchArgs;
+use glint_core::bvh::TraversalStats;
 use glint_core::camera::Camera;
 use glint_core::geometry::{Shape, TriangleMesh};
 use glint_core::material::Material;
@@ -164,8 +165,14 @@ fn measure(scene: &Scene, rays: &[Ray], query: Query, repeat: usize) -> f64 {
             .map(|chunk| match query {
                 // The intersection query (object and t), as rtcIntersect1 returns it; the
                 // renderer's closest_hit adds the surface record on top.
-                Query::Closest => chunk.iter().filter(|ray| scene.nearest(ray, f32::INFINITY).is_some()).count(),
-                Query::Occluded => chunk.iter().filter(|ray| scene.occluded(ray, f32::INFINITY)).count(),
+                Query::Closest => {
+                    let mut stats = TraversalStats::default();
+                    chunk.iter().filter(|ray| scene.nearest(ray, f32::INFINITY, &mut stats).is_some()).count()
+                }
+                Query::Occluded => {
+                    let mut stats = TraversalStats::default();
+                    chunk.iter().filter(|ray| scene.occluded(ray, f32::INFINITY, &mut stats)).count()
+                }
             })
             .sum();
         std::hint::black_box(hits);
@@ -185,9 +192,13 @@ impl Checks {
     fn of(scene: &Scene, primary: &[Ray], random: &[Ray]) -> Self {
         let count = |rays: &[Ray], hit: &(dyn Fn(&Ray) -> bool + Sync)| rays.par_iter().filter(|ray| hit(ray)).count();
         Self {
-            primary_hits: count(primary, &|ray| scene.closest_hit(ray, f32::INFINITY).is_some()),
-            random_hits: count(random, &|ray| scene.closest_hit(ray, f32::INFINITY).is_some()),
-            occluded: count(random, &|ray| scene.occluded(ray, f32::INFINITY)),
+            primary_hits: count(primary, &|ray| {
+                scene.closest_hit(ray, f32::INFINITY, &mut TraversalStats::default()).is_some()
+            }),
+            random_hits: count(random, &|ray| {
+                scene.closest_hit(ray, f32::INFINITY, &mut TraversalStats::default()).is_some()
+            }),
+            occluded: count(random, &|ray| scene.occluded(ray, f32::INFINITY, &mut TraversalStats::default())),
         }
     }
 }

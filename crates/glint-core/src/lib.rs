@@ -6,13 +6,14 @@
 //! interpenetrating transparent objects. [`integrator::Tracer::trace`] is that pseudo code.
 //!
 //! Modules are ordered `math -> bvh -> geometry -> accel -> texture -> material -> {light,
-//! camera} -> scene -> integrator -> film -> render`; each uses only modules to its left. This crate
-//! reads no files and writes to no terminal: scenes come in as values, images go out as a
-//! [`film::Film`].
+//! camera} -> scene -> integrator -> film -> render -> explain`; each uses only modules to its
+//! left. This crate reads no files and writes to no terminal: scenes come in as values,
+//! images go out as a [`film::Film`].
 
 pub mod accel;
 pub mod bvh;
 pub mod camera;
+pub mod explain;
 pub mod film;
 pub mod geometry;
 pub mod integrator;

@@ -2,6 +2,7 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
+use glint_core::bvh::TraversalStats;
 use glint_core::geometry::{Intersect, MeshData, Primitive, Shape, TriangleMesh};
 use glint_core::math::{Ray, Transform, Vec3A};
 use glint_core::scene::SceneBuilder;
@@ -101,9 +102,15 @@ proptest! {
                     primitive.intersect(&ray, f32::INFINITY).map(|hit| hit.t)
                 })
                 .min_by(f32::total_cmp);
-            let found = scene.closest_hit(&ray, f32::INFINITY).map(|hit| hit.t);
+            let mut stats = TraversalStats::default();
+            let found = scene.closest_hit(&ray, f32::INFINITY, &mut stats).map(|hit| hit.t);
             prop_assert_eq!(found, expected);
-            prop_assert_eq!(scene.occluded(&ray, f32::INFINITY), expected.is_some());
+            // A hit needs at least one triangle tested, inside at least one mesh node.
+            if found.is_some() {
+                prop_assert!(stats.items >= 1 && stats.nodes >= 1, "{stats:?}");
+            }
+            let occluded = scene.occluded(&ray, f32::INFINITY, &mut TraversalStats::default());
+            prop_assert_eq!(occluded, expected.is_some());
         }
     }
 }

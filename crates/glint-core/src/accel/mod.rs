@@ -6,7 +6,7 @@
 //! occlusion). Bounded primitives sit in a [`Bvh`]; unbounded ones (planes) are few and are
 //! tested on every ray.
 
-use crate::bvh::{BuildItem, BuildOptions, Bvh};
+use crate::bvh::{BuildItem, BuildOptions, Bvh, TraversalCounter};
 use crate::geometry::{Candidate, Primitive, SurfaceHit};
 use crate::math::Ray;
 use std::ops::ControlFlow;
@@ -48,72 +48,102 @@ impl Aggregate {
         &self.bvh
     }
 
-    /// The nearest hit with `0 < t < t_max`.
-    pub fn closest_hit(&self, ray: &Ray, t_max: f32) -> Option<SurfaceHit> {
-        self.nearest(ray, t_max)
+    /// The nearest hit with `0 < t < t_max`, counting the traversal's work into `stats`.
+    pub fn closest_hit<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<SurfaceHit> {
+        self.nearest(ray, t_max, stats)
             .map(|(index, candidate)| self.primitives[index as usize].surface_hit(ray, &candidate, index))
     }
 
     /// Which primitive is hit nearest with `0 < t < t_max`, and where on it, without the
     /// surface record: what a ray tracing library's intersection query returns.
-    pub fn nearest(&self, ray: &Ray, t_max: f32) -> Option<(u32, Candidate)> {
+    pub fn nearest<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<(u32, Candidate)> {
         let mut nearest: Option<(u32, Candidate)> = None;
         let mut t_nearest = t_max;
+        let mut inner = C::default();
         let mut test = |index: u32, t_limit: &mut f32| {
-            if let Some(candidate) = self.primitives[index as usize].intersect(ray, *t_limit) {
+            if let Some(candidate) = self.primitives[index as usize].intersect_counted(ray, *t_limit, &mut inner) {
                 *t_limit = candidate.t;
                 nearest = Some((index, candidate));
             }
             ControlFlow::Continue(())
         };
         for &index in &self.unbounded {
+            stats.add(0, 1);
             let _ = test(index, &mut t_nearest);
         }
-        let _ = self.bvh.traverse(ray, &mut t_nearest, true, &mut test);
+        let _ = self.bvh.traverse(ray, &mut t_nearest, true, stats, &mut test);
+        stats.merge_from(&inner);
         nearest
     }
 
     /// Calls `visit(primitive, candidate)` for every hit with `0 < t < t_max`, in no
     /// particular order, until it breaks.
-    pub fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, mut visit: F) -> ControlFlow<()>
+    pub fn for_each_hit<C: TraversalCounter, F>(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        stats: &mut C,
+        mut visit: F,
+    ) -> ControlFlow<()>
     where
         F: FnMut(u32, &Candidate) -> ControlFlow<()>,
     {
+        let mut inner = C::default();
         let mut test = |index: u32, t_limit: &mut f32| {
-            self.primitives[index as usize].for_each_hit(ray, *t_limit, &mut |candidate| visit(index, &candidate))
+            self.primitives[index as usize]
+                .for_each_hit_counted(ray, *t_limit, &mut inner, &mut |candidate| visit(index, &candidate))
         };
         let mut limit = t_max;
+        let mut flow = ControlFlow::Continue(());
         for &index in &self.unbounded {
-            test(index, &mut limit)?;
+            stats.add(0, 1);
+            if test(index, &mut limit).is_break() {
+                flow = ControlFlow::Break(());
+                break;
+            }
         }
-        self.bvh.traverse(ray, &mut limit, false, &mut test)
+        if flow.is_continue() {
+            flow = self.bvh.traverse(ray, &mut limit, false, stats, &mut test);
+        }
+        stats.merge_from(&inner);
+        flow
     }
 
     /// Whether any primitive that `counts` accepts is hit with `0 < t < t_max`; stops at
     /// the first one found.
-    pub fn any_hit<F>(&self, ray: &Ray, t_max: f32, counts: F) -> bool
+    pub fn any_hit<C: TraversalCounter, F>(&self, ray: &Ray, t_max: f32, stats: &mut C, counts: F) -> bool
     where
         F: Fn(u32) -> bool,
     {
+        let mut inner = C::default();
         let mut test = |index: u32, t_limit: &mut f32| {
-            if counts(index) && self.primitives[index as usize].occluded(ray, *t_limit) {
+            if counts(index) && self.primitives[index as usize].occluded_counted(ray, *t_limit, &mut inner) {
                 ControlFlow::Break(())
             } else {
                 ControlFlow::Continue(())
             }
         };
         let mut limit = t_max;
+        let mut found = false;
         for &index in &self.unbounded {
+            stats.add(0, 1);
             if test(index, &mut limit).is_break() {
-                return true;
+                found = true;
+                break;
             }
         }
-        self.bvh.traverse(ray, &mut limit, false, &mut test).is_break()
+        if !found {
+            found = self.bvh.traverse(ray, &mut limit, false, stats, &mut test).is_break();
+        }
+        stats.merge_from(&inner);
+        found
     }
 }
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::bvh::TraversalStats;
     use crate::geometry::{Plane, Shape, Sphere};
     use crate::math::{Transform, Vec3A};
 
@@ -146,15 +176,17 @@ mod tests {
             let target = Vec3A::new((step % 23) as f32, 0.0, ((step * 3) % 21) as f32);
             let ray = Ray::new(origin, (target - origin).normalize());
             let expected = brute_force_closest(&aggregate, &ray);
-            let found = aggregate.closest_hit(&ray, f32::INFINITY).map(|hit| (hit.primitive, hit.t));
+            let stats = &mut TraversalStats::default();
+            let found = aggregate.closest_hit(&ray, f32::INFINITY, stats).map(|hit| (hit.primitive, hit.t));
             assert_eq!(found, expected, "ray {step}");
             let mut all = 0;
-            let _ = aggregate.for_each_hit(&ray, f32::INFINITY, |_, _| {
+            let _ = aggregate.for_each_hit(&ray, f32::INFINITY, stats, |_, _| {
                 all += 1;
                 ControlFlow::Continue(())
             });
             assert_eq!(all > 0, expected.is_some());
-            assert_eq!(aggregate.any_hit(&ray, f32::INFINITY, |_| true), expected.is_some());
+            assert_eq!(aggregate.any_hit(&ray, f32::INFINITY, stats, |_| true), expected.is_some());
+            assert!(stats.nodes > 0 && stats.items > 0);
         }
     }
 }

@@ -12,6 +12,55 @@ pub use build::{BuildItem, BuildOptions};
 pub use node::BvhNode;
 pub use wide::WideTree;
 
+/// What traversals cost: nodes visited and items tested (objects at the top level,
+/// triangles inside meshes). Summed per kind of ray into the render statistics.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct TraversalStats {
+    /// Four-wide nodes whose children's boxes were tested.
+    pub nodes: u64,
+    /// Items (objects, triangles) whose own intersection was tested.
+    pub items: u64,
+}
+
+impl TraversalStats {
+    pub fn merge(&mut self, other: &TraversalStats) {
+        self.nodes += other.nodes;
+        self.items += other.items;
+    }
+}
+
+/// Where traversals count their work. Traversals are generic over it, so a render that
+/// does not ask for the figures passes [`Uncounted`] and its counting compiles away.
+pub trait TraversalCounter: Default {
+    fn add(&mut self, nodes: u64, items: u64);
+    fn merge_from(&mut self, other: &Self);
+}
+
+impl TraversalCounter for TraversalStats {
+    #[inline(always)]
+    fn add(&mut self, nodes: u64, items: u64) {
+        self.nodes += nodes;
+        self.items += items;
+    }
+
+    #[inline(always)]
+    fn merge_from(&mut self, other: &Self) {
+        self.merge(other);
+    }
+}
+
+/// Counts nothing.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Uncounted;
+
+impl TraversalCounter for Uncounted {
+    #[inline(always)]
+    fn add(&mut self, _nodes: u64, _items: u64) {}
+
+    #[inline(always)]
+    fn merge_from(&mut self, _other: &Self) {}
+}
+
 use crate::math::{Bounds3, Ray};
 use std::ops::ControlFlow;
 
@@ -67,15 +116,24 @@ impl Bvh {
     /// are visited first, which lets a closest-hit search cull more. Stops when `visit`
     /// breaks.
     #[inline]
-    pub fn traverse<F>(&self, ray: &Ray, t_max: &mut f32, near_first: bool, visit: &mut F) -> ControlFlow<()>
+    pub fn traverse<C: TraversalCounter, F>(
+        &self,
+        ray: &Ray,
+        t_max: &mut f32,
+        near_first: bool,
+        stats: &mut C,
+        visit: &mut F,
+    ) -> ControlFlow<()>
     where
         F: FnMut(u32, &mut f32) -> ControlFlow<()>,
     {
         if self.order.is_empty() {
-            self.tree.traverse(ray, t_max, near_first, visit)
+            self.tree.traverse(ray, t_max, near_first, stats, visit)
         } else {
             let order = &self.order;
-            self.tree.traverse(ray, t_max, near_first, &mut |slot, t_max: &mut f32| visit(order[slot as usize], t_max))
+            self.tree.traverse(ray, t_max, near_first, stats, &mut |slot, t_max: &mut f32| {
+                visit(order[slot as usize], t_max)
+            })
         }
     }
 }
@@ -97,7 +155,7 @@ mod tests {
 
     fn visited(bvh: &Bvh, ray: &Ray) -> Vec<u32> {
         let mut found = Vec::new();
-        let _ = bvh.traverse(ray, &mut f32::INFINITY.clone(), false, &mut |item, _| {
+        let _ = bvh.traverse(ray, &mut f32::INFINITY.clone(), false, &mut TraversalStats::default(), &mut |item, _| {
             found.push(item);
             ControlFlow::Continue(())
         });

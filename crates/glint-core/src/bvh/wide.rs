@@ -7,6 +7,7 @@
 //! slab test covers all four, and the tree has half the levels: for incoherent rays, which
 //! pay a cache miss per level, that is what counts.
 
+use super::TraversalCounter;
 use super::node::BvhNode;
 use crate::math::{Bounds3, Ray, Vec3A};
 use glam::{BVec4A, Vec4};
@@ -236,7 +237,14 @@ impl WideTree {
     /// may lower. With `near_first`, children are visited nearest entry first and pending
     /// ones beyond the current `t_max` are skipped.
     #[inline]
-    pub fn traverse<F>(&self, ray: &Ray, t_max: &mut f32, near_first: bool, visit: &mut F) -> ControlFlow<()>
+    pub fn traverse<C: TraversalCounter, F>(
+        &self,
+        ray: &Ray,
+        t_max: &mut f32,
+        near_first: bool,
+        stats: &mut C,
+        visit: &mut F,
+    ) -> ControlFlow<()>
     where
         F: FnMut(u32, &mut f32) -> ControlFlow<()>,
     {
@@ -248,21 +256,22 @@ impl WideTree {
         // overhead is one): they take the NaN-safe slab test, the rest the plain one.
         let (tiny, shallow) = (self.levels <= levels_for(TINY_STACK), self.levels <= levels_for(SHALLOW_STACK));
         match (wide.parallel, tiny, shallow) {
-            (false, true, _) => self.walk::<false, TINY_STACK, F>(&wide, t_max, near_first, visit),
-            (false, false, true) => self.walk::<false, SHALLOW_STACK, F>(&wide, t_max, near_first, visit),
-            (false, false, false) => self.walk::<false, STACK_DEPTH, F>(&wide, t_max, near_first, visit),
-            (true, true, _) => self.walk::<true, TINY_STACK, F>(&wide, t_max, near_first, visit),
-            (true, false, true) => self.walk::<true, SHALLOW_STACK, F>(&wide, t_max, near_first, visit),
-            (true, false, false) => self.walk::<true, STACK_DEPTH, F>(&wide, t_max, near_first, visit),
+            (false, true, _) => self.walk::<false, TINY_STACK, C, F>(&wide, t_max, near_first, stats, visit),
+            (false, false, true) => self.walk::<false, SHALLOW_STACK, C, F>(&wide, t_max, near_first, stats, visit),
+            (false, false, false) => self.walk::<false, STACK_DEPTH, C, F>(&wide, t_max, near_first, stats, visit),
+            (true, true, _) => self.walk::<true, TINY_STACK, C, F>(&wide, t_max, near_first, stats, visit),
+            (true, false, true) => self.walk::<true, SHALLOW_STACK, C, F>(&wide, t_max, near_first, stats, visit),
+            (true, false, false) => self.walk::<true, STACK_DEPTH, C, F>(&wide, t_max, near_first, stats, visit),
         }
     }
 
     #[inline]
-    fn walk<const PARALLEL: bool, const STACK: usize, F>(
+    fn walk<const PARALLEL: bool, const STACK: usize, C: TraversalCounter, F>(
         &self,
         wide: &WideRay,
         t_max: &mut f32,
         near_first: bool,
+        stats: &mut C,
         visit: &mut F,
     ) -> ControlFlow<()>
     where
@@ -270,48 +279,58 @@ impl WideTree {
     {
         let mut stack = [(0u32, 0.0f32); STACK];
         let mut depth = 1usize;
-        while depth > 0 {
-            depth -= 1;
-            let (index, entry) = stack[depth];
-            if entry > *t_max {
-                continue;
-            }
-            let node = &self.nodes[index as usize];
-            let (mut hits, near) = node.hit_by::<PARALLEL>(wide, *t_max);
-            if hits == 0 {
-                continue;
-            }
-            // Leaves first, in lane order; their hits may shorten t_max for the rest.
-            let mut pending = [(0u32, 0.0f32); 4];
-            let mut pending_count = 0;
-            while hits != 0 {
-                let lane = hits.trailing_zeros() as usize;
-                hits &= hits - 1;
-                let count = u32::from(node.count[lane]);
-                if count > 0 {
-                    let first = node.child[lane];
-                    for slot in first..first + count {
-                        visit(slot, t_max)?;
+        // Counted in locals, which stay in registers, and added to `stats` once.
+        let (mut nodes, mut items) = (0u64, 0u64);
+        let flow = 'walk: {
+            while depth > 0 {
+                depth -= 1;
+                let (index, entry) = stack[depth];
+                if entry > *t_max {
+                    continue;
+                }
+                let node = &self.nodes[index as usize];
+                nodes += 1;
+                let (mut hits, near) = node.hit_by::<PARALLEL>(wide, *t_max);
+                if hits == 0 {
+                    continue;
+                }
+                // Leaves first, in lane order; their hits may shorten t_max for the rest.
+                let mut pending = [(0u32, 0.0f32); 4];
+                let mut pending_count = 0;
+                while hits != 0 {
+                    let lane = hits.trailing_zeros() as usize;
+                    hits &= hits - 1;
+                    let count = u32::from(node.count[lane]);
+                    if count > 0 {
+                        let first = node.child[lane];
+                        for slot in first..first + count {
+                            items += 1;
+                            if visit(slot, t_max).is_break() {
+                                break 'walk ControlFlow::Break(());
+                            }
+                        }
+                    } else {
+                        pending[pending_count] = (node.child[lane], near[lane]);
+                        pending_count += 1;
                     }
-                } else {
-                    pending[pending_count] = (node.child[lane], near[lane]);
-                    pending_count += 1;
+                }
+                let pending = &mut pending[..pending_count];
+                if near_first {
+                    // Farthest first onto the stack, so the nearest comes off first.
+                    pending.sort_unstable_by(|a, b| b.1.total_cmp(&a.1));
+                }
+                for &entry in pending.iter() {
+                    // Always true: STACK holds three entries for every level of this tree.
+                    if depth < STACK {
+                        stack[depth] = entry;
+                        depth += 1;
+                    }
                 }
             }
-            let pending = &mut pending[..pending_count];
-            if near_first {
-                // Farthest first onto the stack, so the nearest comes off first.
-                pending.sort_unstable_by(|a, b| b.1.total_cmp(&a.1));
-            }
-            for &entry in pending.iter() {
-                // Always true: STACK holds three entries for every level of this tree.
-                if depth < STACK {
-                    stack[depth] = entry;
-                    depth += 1;
-                }
-            }
-        }
-        ControlFlow::Continue(())
+            ControlFlow::Continue(())
+        };
+        stats.add(nodes, items);
+        flow
     }
 }
 

@@ -1,7 +1,10 @@
-//! The image being made: linear RGB per pixel, and the tiles it is rendered in.
+//! The image being made: linear RGB per pixel, the tiles it is rendered in, and the layers
+//! a render can split it into.
 
+mod layers;
 mod tile;
 
+pub use layers::{LayerPixel, LayeredFilm};
 pub use tile::{Tile, tiles};
 
 use crate::math::Color;

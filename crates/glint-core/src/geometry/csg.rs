@@ -10,6 +10,7 @@
 //! leaving follow the (turned) normals.
 
 use super::{Candidate, Intersect, LocalHit, Primitive};
+use crate::bvh::{TraversalCounter, Uncounted};
 use crate::math::{Bounds3, Ray, Vec3A};
 use std::ops::ControlFlow;
 
@@ -89,29 +90,36 @@ impl Csg {
     ///
     /// The visitor is a trait object, not a generic: a CSG's children may be CSGs, and a
     /// generic visitor wrapping itself at each level would have no finite type.
-    fn visit_kept(
+    fn visit_kept<C: TraversalCounter>(
         &self,
         ray: &Ray,
         t_max: f32,
+        stats: &mut C,
         visit: &mut dyn FnMut(Candidate) -> ControlFlow<()>,
     ) -> ControlFlow<()> {
         for (index, child) in self.children.iter().enumerate() {
-            child.for_each_hit(ray, t_max, &mut |candidate| match self.keeps(index, ray.at(candidate.t)) {
-                Some(turned) => {
-                    let part = index as u32 | if turned { TURNED } else { 0 };
-                    visit(Candidate { t: candidate.t, part, u: 0.0, v: 0.0 })
-                }
-                None => ControlFlow::Continue(()),
-            })?;
+            child.for_each_hit_counted(
+                ray,
+                t_max,
+                stats,
+                &mut |candidate| match self.keeps(index, ray.at(candidate.t)) {
+                    Some(turned) => {
+                        let part = index as u32 | if turned { TURNED } else { 0 };
+                        visit(Candidate { t: candidate.t, part, u: 0.0, v: 0.0 })
+                    }
+                    None => ControlFlow::Continue(()),
+                },
+            )?;
         }
         ControlFlow::Continue(())
     }
 }
 
-impl Intersect for Csg {
-    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
+impl Csg {
+    /// The nearest kept hit, counting the parts' traversal work into `stats`.
+    pub fn intersect_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<Candidate> {
         let mut nearest: Option<Candidate> = None;
-        let _ = self.visit_kept(ray, t_max, &mut |candidate| {
+        let _ = self.visit_kept(ray, t_max, stats, &mut |candidate| {
             if nearest.is_none_or(|best| candidate.t < best.t) {
                 nearest = Some(candidate);
             }
@@ -120,11 +128,31 @@ impl Intersect for Csg {
         nearest
     }
 
+    /// Every kept hit, counting the parts' traversal work into `stats`.
+    pub fn for_each_hit_counted<C: TraversalCounter, F>(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        stats: &mut C,
+        visit: &mut F,
+    ) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate) -> ControlFlow<()>,
+    {
+        self.visit_kept(ray, t_max, stats, visit)
+    }
+}
+
+impl Intersect for Csg {
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
+        self.intersect_counted(ray, t_max, &mut Uncounted)
+    }
+
     fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
-        self.visit_kept(ray, t_max, visit)
+        self.visit_kept(ray, t_max, &mut Uncounted, visit)
     }
 
     /// The child's own surface at the hit. The child's candidate (a mesh's triangle, a

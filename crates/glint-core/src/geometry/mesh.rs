@@ -6,7 +6,7 @@ use super::mesh_data::{MeshData, MeshError, MeshReport};
 use super::triangle::barycentric_surface;
 use super::watertight::WatertightRay;
 use super::{Candidate, Intersect, LocalHit};
-use crate::bvh::{BuildItem, BuildOptions, Bvh};
+use crate::bvh::{BuildItem, BuildOptions, Bvh, TraversalCounter, Uncounted};
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::ops::ControlFlow;
 use std::time::{Duration, Instant};
@@ -143,12 +143,13 @@ impl PartialEq for TriangleMesh {
     }
 }
 
-impl Intersect for TriangleMesh {
-    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
+impl TriangleMesh {
+    /// The nearest hit, counting the traversal's work into `stats`.
+    pub fn intersect_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<Candidate> {
         let prepared = WatertightRay::new(ray);
         let mut nearest = None;
         let mut limit = t_max;
-        let _ = self.bvh.traverse(ray, &mut limit, true, &mut |triangle, limit: &mut f32| {
+        let _ = self.bvh.traverse(ray, &mut limit, true, stats, &mut |triangle, limit: &mut f32| {
             let [p0, p1, p2] = self.corners(triangle);
             if let Some((t, u, v)) = prepared.intersect(p0, p1, p2, *limit) {
                 *limit = t;
@@ -159,13 +160,20 @@ impl Intersect for TriangleMesh {
         nearest
     }
 
-    fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>
+    /// Every hit, counting the traversal's work into `stats`.
+    pub fn for_each_hit_counted<C: TraversalCounter, F>(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        stats: &mut C,
+        visit: &mut F,
+    ) -> ControlFlow<()>
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
         let prepared = WatertightRay::new(ray);
         let mut limit = t_max;
-        self.bvh.traverse(ray, &mut limit, false, &mut |triangle, limit: &mut f32| {
+        self.bvh.traverse(ray, &mut limit, false, stats, &mut |triangle, limit: &mut f32| {
             let [p0, p1, p2] = self.corners(triangle);
             match prepared.intersect(p0, p1, p2, *limit) {
                 Some((t, u, v)) => visit(Candidate { t, part: triangle, u, v }),
@@ -174,11 +182,12 @@ impl Intersect for TriangleMesh {
         })
     }
 
-    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+    /// Any hit, counting the traversal's work into `stats`.
+    pub fn occluded_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> bool {
         let prepared = WatertightRay::new(ray);
         let mut limit = t_max;
         self.bvh
-            .traverse(ray, &mut limit, false, &mut |triangle, limit: &mut f32| {
+            .traverse(ray, &mut limit, false, stats, &mut |triangle, limit: &mut f32| {
                 let [p0, p1, p2] = self.corners(triangle);
                 if prepared.intersect(p0, p1, p2, *limit).is_some() {
                     ControlFlow::Break(())
@@ -187,6 +196,23 @@ impl Intersect for TriangleMesh {
                 }
             })
             .is_break()
+    }
+}
+
+impl Intersect for TriangleMesh {
+    fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
+        self.intersect_counted(ray, t_max, &mut Uncounted)
+    }
+
+    fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate) -> ControlFlow<()>,
+    {
+        self.for_each_hit_counted(ray, t_max, &mut Uncounted, visit)
+    }
+
+    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        self.occluded_counted(ray, t_max, &mut Uncounted)
     }
 
     fn surface(&self, _ray: &Ray, candidate: &Candidate) -> LocalHit {

@@ -1,4 +1,5 @@
 use super::{Candidate, Intersect, Shape};
+use crate::bvh::{TraversalCounter, Uncounted};
 use crate::math::{Bounds3, Ray, Transform, Vec2, Vec3A};
 use std::ops::ControlFlow;
 
@@ -83,16 +84,30 @@ impl Primitive {
     /// The nearest hit with `0 < t < t_max`; `t` is a parameter of the world ray.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
+        self.intersect_counted(ray, t_max, &mut Uncounted)
+    }
+
+    /// [`Primitive::intersect`], counting the work of meshes' and CSGs' traversals.
+    #[inline]
+    pub fn intersect_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<Candidate> {
         let (shape_ray, shift) = self.shape_ray(ray);
-        let candidate = self.shape.intersect(&shape_ray, t_max - shift)?;
+        let candidate = match &self.shape {
+            Shape::Mesh(mesh) => mesh.intersect_counted(&shape_ray, t_max - shift, stats),
+            Shape::Csg(csg) => csg.intersect_counted(&shape_ray, t_max - shift, stats),
+            shape => shape.intersect(&shape_ray, t_max - shift),
+        }?;
         Some(Candidate { t: candidate.t + shift, ..candidate })
     }
 
-    /// Whether anything is hit with `0 < t < t_max`.
+    /// Whether anything is hit with `0 < t < t_max`, counting traversal work.
     #[inline]
-    pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+    pub fn occluded_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> bool {
         let (shape_ray, shift) = self.shape_ray(ray);
-        self.shape.occluded(&shape_ray, t_max - shift)
+        match &self.shape {
+            Shape::Mesh(mesh) => mesh.occluded_counted(&shape_ray, t_max - shift, stats),
+            Shape::Csg(csg) => csg.intersect_counted(&shape_ray, t_max - shift, stats).is_some(),
+            shape => shape.occluded(&shape_ray, t_max - shift),
+        }
     }
 
     #[inline]
@@ -100,10 +115,28 @@ impl Primitive {
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
+        self.for_each_hit_counted(ray, t_max, &mut Uncounted, visit)
+    }
+
+    /// [`Primitive::for_each_hit`], counting the work of meshes' and CSGs' traversals.
+    #[inline]
+    pub fn for_each_hit_counted<C: TraversalCounter, F>(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        stats: &mut C,
+        visit: &mut F,
+    ) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate) -> ControlFlow<()>,
+    {
         let (shape_ray, shift) = self.shape_ray(ray);
-        self.shape.for_each_hit(&shape_ray, t_max - shift, &mut |candidate| {
-            visit(Candidate { t: candidate.t + shift, ..candidate })
-        })
+        let mut shifted = |candidate: Candidate| visit(Candidate { t: candidate.t + shift, ..candidate });
+        match &self.shape {
+            Shape::Mesh(mesh) => mesh.for_each_hit_counted(&shape_ray, t_max - shift, stats, &mut shifted),
+            Shape::Csg(csg) => csg.for_each_hit_counted(&shape_ray, t_max - shift, stats, &mut shifted),
+            shape => shape.for_each_hit(&shape_ray, t_max - shift, &mut shifted),
+        }
     }
 
     /// Whether a world-space point is inside the volume this primitive encloses.

@@ -1,3 +1,6 @@
+use super::recorder::RayKind;
+use crate::bvh::TraversalStats;
+
 /// Deepest recursion level a render may ask for.
 pub const MAX_DEPTH_LIMIT: u32 = 64;
 
@@ -22,6 +25,22 @@ pub struct RayCounters {
     pub media_overflows: u64,
     /// Samples whose colour came out NaN or infinite and were replaced by black.
     pub non_finite_samples: u64,
+    /// Camera, reflected and refracted rays that hit a surface: the tree's hit nodes.
+    pub hits: u64,
+    /// Shadow feelers that reached their light unobstructed, partly, or not at all.
+    pub shadow_free: u64,
+    pub shadow_attenuated: u64,
+    pub shadow_blocked: u64,
+    /// Traversal work (nodes, items tested) of each kind of ray; false-hit continuations
+    /// count with the ray they continue.
+    pub camera_traversal: TraversalStats,
+    pub reflected_traversal: TraversalStats,
+    pub refracted_traversal: TraversalStats,
+    pub shadow_traversal: TraversalStats,
+    /// The most camera, reflected and refracted rays one pixel's samples traced, and the
+    /// pixels counted (for the average).
+    pub most_tree_rays_per_pixel: u64,
+    pub pixels: u64,
 }
 
 impl Default for RayCounters {
@@ -38,6 +57,16 @@ impl Default for RayCounters {
             deepest: 0,
             media_overflows: 0,
             non_finite_samples: 0,
+            hits: 0,
+            shadow_free: 0,
+            shadow_attenuated: 0,
+            shadow_blocked: 0,
+            camera_traversal: TraversalStats::default(),
+            reflected_traversal: TraversalStats::default(),
+            refracted_traversal: TraversalStats::default(),
+            shadow_traversal: TraversalStats::default(),
+            most_tree_rays_per_pixel: 0,
+            pixels: 0,
         }
     }
 }
@@ -62,6 +91,31 @@ impl RayCounters {
         self.deepest = self.deepest.max(other.deepest);
         self.media_overflows += other.media_overflows;
         self.non_finite_samples += other.non_finite_samples;
+        self.hits += other.hits;
+        self.shadow_free += other.shadow_free;
+        self.shadow_attenuated += other.shadow_attenuated;
+        self.shadow_blocked += other.shadow_blocked;
+        self.camera_traversal.merge(&other.camera_traversal);
+        self.reflected_traversal.merge(&other.reflected_traversal);
+        self.refracted_traversal.merge(&other.refracted_traversal);
+        self.shadow_traversal.merge(&other.shadow_traversal);
+        self.most_tree_rays_per_pixel = self.most_tree_rays_per_pixel.max(other.most_tree_rays_per_pixel);
+        self.pixels += other.pixels;
+    }
+
+    /// Camera, reflected and refracted rays: the nodes of the ray trees.
+    pub fn tree_rays(&self) -> u64 {
+        self.camera + self.reflected + self.refracted
+    }
+
+    /// Where a ray of `kind` adds its traversal work.
+    #[inline]
+    pub fn traversal_of(&mut self, kind: RayKind) -> &mut TraversalStats {
+        match kind {
+            RayKind::Camera => &mut self.camera_traversal,
+            RayKind::Reflected => &mut self.reflected_traversal,
+            RayKind::Refracted => &mut self.refracted_traversal,
+        }
     }
 
     /// Counts a tree ray (camera, reflected or refracted) starting at `depth`.

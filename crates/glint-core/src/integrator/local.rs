@@ -3,6 +3,8 @@
 
 use super::Tracer;
 use super::counters::RayCounters;
+use super::recorder::{FeelerOutcome, LightContribution, TraceRecorder};
+use crate::bvh::Uncounted;
 use crate::light::LightTarget;
 use crate::material::{Material, SpecularModel};
 use crate::math::optics::reflect;
@@ -28,40 +30,69 @@ impl Tracer<'_> {
 
     /// "For each light source: if not in shadow (generate shadow ray to determine if in
     /// shadow), add ambient (due to light source), reflected and specular local illumination."
-    pub(super) fn direct_light(
+    pub(super) fn direct_light<R: TraceRecorder>(
         &self,
         at: &ShadingPoint,
         material: &Material,
         surface_color: Color,
         counters: &mut RayCounters,
+        recorder: &mut R,
     ) -> Color {
         let mut color = Color::BLACK;
-        for light in self.scene.lights() {
+        for (index, light) in self.scene.lights().iter().enumerate() {
             let Some(sample) = light.illuminate(at.point) else { continue };
             let n_dot_l = at.shading_normal.dot(sample.to_light);
             let light_ambient = light.ambient() * material.ambient * surface_color;
             let lights_surface = n_dot_l > 0.0 && !sample.radiance.is_black();
+            let mut contribution = LightContribution {
+                light: index,
+                feeler: None,
+                ambient: Color::BLACK,
+                diffuse: Color::BLACK,
+                specular: Color::BLACK,
+            };
             if !lights_surface && light_ambient.is_black() {
                 // Nothing this light could add: save the feeler.
+                recorder.light(&contribution);
                 continue;
             }
-            let through = self.shadow_feeler(at, sample.target, counters);
-            if through.is_black() {
-                continue; // In shadow: only the ambient terms remain.
+            let through = self.shadow_feeler::<R>(at, sample.target, counters);
+            let outcome = if through.is_black() {
+                counters.shadow_blocked += 1;
+                FeelerOutcome::Blocked
+            } else if through == Color::WHITE {
+                counters.shadow_free += 1;
+                FeelerOutcome::Free
+            } else {
+                counters.shadow_attenuated += 1;
+                FeelerOutcome::Attenuated(through)
+            };
+            contribution.feeler = Some(outcome);
+            // In shadow only the ambient terms remain: the global one, added before.
+            if outcome != FeelerOutcome::Blocked {
+                contribution.ambient = through * light_ambient;
+                if lights_surface {
+                    let arriving = through * sample.radiance;
+                    contribution.diffuse = arriving * (surface_color * (material.diffuse * n_dot_l));
+                    contribution.specular = arriving * (material.specular * highlight(material, at, sample.to_light));
+                }
+                color += contribution.ambient;
+                color += contribution.diffuse;
+                color += contribution.specular;
             }
-            color += through * light_ambient;
-            if lights_surface {
-                let diffuse = surface_color * (material.diffuse * n_dot_l);
-                let highlight = material.specular * highlight(material, at, sample.to_light);
-                color += through * sample.radiance * (diffuse + highlight);
-            }
+            recorder.light(&contribution);
         }
         color
     }
 
     /// One shadow feeler to a light: what fraction of its light arrives.
     #[inline]
-    fn shadow_feeler(&self, at: &ShadingPoint, target: LightTarget, counters: &mut RayCounters) -> Color {
+    fn shadow_feeler<R: TraceRecorder>(
+        &self,
+        at: &ShadingPoint,
+        target: LightTarget,
+        counters: &mut RayCounters,
+    ) -> Color {
         counters.shadow += 1;
         let (feeler, t_max): (Ray, f32) = match target {
             LightTarget::Point(position) => {
@@ -71,7 +102,11 @@ impl Tracer<'_> {
                 (spawn_ray(at.point, at.point_error, at.geometric_normal, to_light), f32::INFINITY)
             }
         };
-        self.scene.transmittance(&feeler, t_max)
+        if R::COUNT_TRAVERSAL {
+            self.scene.transmittance(&feeler, t_max, &mut counters.shadow_traversal)
+        } else {
+            self.scene.transmittance(&feeler, t_max, &mut Uncounted)
+        }
     }
 }
 

@@ -7,10 +7,15 @@
 mod counters;
 mod local;
 pub mod media;
+mod recorder;
 
 pub use counters::{MAX_DEPTH_LIMIT, RayCounters};
 pub use media::{MEDIA_STACK_CAPACITY, MediaStack, Transition};
+pub use recorder::{
+    CountTraversal, FeelerOutcome, HitRecord, Interface, LightContribution, NoRecorder, RayKind, TraceRecorder,
+};
 
+use crate::bvh::Uncounted;
 use crate::geometry::SurfaceHit;
 use crate::math::optics::{reflect, refract};
 use crate::math::{Color, Ray, spawn_ray};
@@ -56,10 +61,13 @@ impl Default for TracerOptions {
 /// What a ray carries down the ray tree.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RayState {
+    pub kind: RayKind,
     /// Depth in the tree: camera rays are 0, their children 1, and so on.
     pub depth: u32,
-    /// The product of the reflective and transparency coefficients on the way here: how
-    /// much of what this ray finds reaches the pixel.
+    /// What the parent multiplies this ray's colour by (reflective or transparency).
+    pub coefficient: Color,
+    /// The product of the coefficients on the way here: how much of what this ray finds
+    /// reaches the pixel.
     pub weight: Color,
     /// The media the ray is inside.
     pub media: MediaStack,
@@ -68,7 +76,7 @@ pub struct RayState {
 impl RayState {
     /// A camera ray starting inside `media`.
     pub fn camera(media: MediaStack) -> Self {
-        Self { depth: 0, weight: Color::WHITE, media }
+        Self { kind: RayKind::Camera, depth: 0, coefficient: Color::WHITE, weight: Color::WHITE, media }
     }
 }
 
@@ -89,6 +97,8 @@ struct Found {
     media: MediaStack,
     /// What the surface separates, when it bounds a transparent medium.
     transition: Option<Transition>,
+    /// False hits passed on the way.
+    false_hits: u32,
 }
 
 /// What the transparent part of a material does at a hit.
@@ -108,21 +118,33 @@ impl<'scene> Tracer<'scene> {
         MediaStack::from_interiors(&self.scene.interiors_containing(self.scene.camera().position()))
     }
 
-    /// The colour seen along `ray`.
-    pub fn trace(&self, ray: &Ray, state: &RayState, counters: &mut RayCounters) -> Color {
+    /// The colour seen along `ray`, reporting the ray tree to `recorder`.
+    pub fn trace<R: TraceRecorder>(
+        &self,
+        ray: &Ray,
+        state: &RayState,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
         let depth = state.depth;
         counters.tree_ray(depth);
+        recorder.ray(state.kind, depth, ray, state.coefficient);
         let environment = self.scene.environment();
 
         // "Get the nearest positive intersection - populate hitInfo."
         // "Halt ... when the ray intersects no objects in the scene": the background.
-        let Some(found) = self.nearest_hit(ray, &state.media, counters) else {
+        let Some(found) = self.nearest_hit::<R>(ray, state, counters) else {
+            recorder.missed(environment.background);
+            recorder.done(environment.background);
             return environment.background;
         };
         let hit = &found.hit;
+        counters.hits += 1;
 
         // "Get the material definition for hit."
-        let material = self.scene.material_at(ObjectId(hit.primitive), hit.part);
+        let object = ObjectId(hit.primitive);
+        let material_id = self.scene.material_id_at(object, hit.part);
+        let material = &self.scene.materials()[material_id.0 as usize];
 
         // Seed: "when the ray is inside the object, reverse the sign of the normal".
         let inside = !hit.is_front_face(ray.direction);
@@ -134,24 +156,39 @@ impl<'scene> Tracer<'scene> {
             shading_normal: hit.shading_normal * flip,
             to_viewer: -ray.direction,
         };
+        recorder.hit(&HitRecord {
+            surface: hit,
+            object,
+            material: material_id,
+            inside,
+            normal: at.shading_normal,
+            false_hits: found.false_hits,
+        });
 
         // Seed: "normally do not add any local color contribution" at a hit from inside.
         let mut color = Color::BLACK;
-        if !(inside && material.is_transparent() && !self.options.shade_inside) {
+        let shaded = !(inside && material.is_transparent() && !self.options.shade_inside);
+        if shaded {
             let surface_color = material.color.evaluate(&TextureContext { object_point: hit.object_point, uv: hit.uv });
             // "Add emissive and ambient component to color."
-            color += self.emissive_and_ambient(material, surface_color);
+            let emissive_and_ambient = self.emissive_and_ambient(material, surface_color);
+            recorder.local(true, surface_color, emissive_and_ambient);
+            color += emissive_and_ambient;
             // "For each light source ... add ambient (due to light source), reflected and
             // specular local illumination to color."
-            color += self.direct_light(&at, material, surface_color, counters);
+            color += self.direct_light(&at, material, surface_color, counters, recorder);
+        } else {
+            recorder.local(false, Color::BLACK, Color::BLACK);
         }
 
         // "if (recursionLevel == maxRecursion) return color"
         if depth >= self.options.max_depth {
+            recorder.depth_limit();
+            recorder.done(color);
             return color;
         }
 
-        let transmission = self.transmission(ray, &found, &at, material.is_transparent());
+        let transmission = self.transmission(ray, &found, &at, material.is_transparent(), recorder);
         let mut reflected_weight = material.reflective;
         if let Transmission::TotalInternalReflection = transmission {
             counters.total_internal_reflections += 1;
@@ -162,34 +199,38 @@ impl<'scene> Tracer<'scene> {
 
         // "if (material is reflective): reflectedRay = build reflected ray;
         //  color += material reflective coefficient * TraceRay(reflectedRay)"
-        if let Some(child) = self.child(state, reflected_weight, found.media, counters) {
+        if let Some(child) = self.child(state, RayKind::Reflected, reflected_weight, found.media, counters, recorder) {
             let direction = reflect(ray.direction, at.shading_normal).normalize();
             let reflected = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
             counters.reflected += 1;
-            color += reflected_weight * self.trace(&reflected, &child, counters);
+            color += reflected_weight * self.trace(&reflected, &child, counters, recorder);
         }
 
         // "if (material is transparent) if (not total internal reflection):
         //  refractedRay = build refracted ray;
         //  color += material transparency coefficient * TraceRay(refractedRay)"
         if let Transmission::Refracted { ray: refracted, media } = transmission {
-            if let Some(child) = self.child(state, material.transparency, media, counters) {
+            if let Some(child) = self.child(state, RayKind::Refracted, material.transparency, media, counters, recorder)
+            {
                 counters.refracted += 1;
-                color += material.transparency * self.trace(&refracted, &child, counters);
+                color += material.transparency * self.trace(&refracted, &child, counters, recorder);
             }
         }
+        recorder.done(color);
         color
     }
 
-    /// The state of a child ray weighted by `coefficient`, or `None` when it could add
-    /// nothing visible: the coefficient is zero, or the weight has fallen below the cutoff.
+    /// The state of a child ray of `kind` weighted by `coefficient`, or `None` when it could
+    /// add nothing visible: the coefficient is zero, or the weight has fallen below the cutoff.
     #[inline]
-    fn child(
+    fn child<R: TraceRecorder>(
         &self,
         parent: &RayState,
+        kind: RayKind,
         coefficient: Color,
         media: MediaStack,
         counters: &mut RayCounters,
+        recorder: &mut R,
     ) -> Option<RayState> {
         if coefficient.is_black() {
             return None;
@@ -197,22 +238,28 @@ impl<'scene> Tracer<'scene> {
         let weight = parent.weight * coefficient;
         if weight.max_channel() < self.options.min_weight {
             counters.pruned += 1;
+            recorder.pruned(kind, weight);
             return None;
         }
-        Some(RayState { depth: parent.depth + 1, weight, media })
+        Some(RayState { kind, depth: parent.depth + 1, coefficient, weight, media })
     }
 
     /// The nearest hit that is a real surface. Surfaces of a medium inside a higher-priority
     /// medium are false hits (Schmidt and Budge 2002): the ray goes on through them, keeping
     /// count of the media it enters and leaves.
-    fn nearest_hit(&self, ray: &Ray, media: &MediaStack, counters: &mut RayCounters) -> Option<Found> {
+    #[inline]
+    fn nearest_hit<R: TraceRecorder>(&self, ray: &Ray, state: &RayState, counters: &mut RayCounters) -> Option<Found> {
         let outside_ior = self.scene.environment().outside_ior;
         let mut ray = *ray;
-        let mut media = *media;
-        for _ in 0..MAX_FALSE_HITS {
-            let hit = self.scene.closest_hit(&ray, f32::INFINITY)?;
+        let mut media = state.media;
+        for false_hits in 0..MAX_FALSE_HITS {
+            let hit = if R::COUNT_TRAVERSAL {
+                self.scene.closest_hit(&ray, f32::INFINITY, counters.traversal_of(state.kind))
+            } else {
+                self.scene.closest_hit(&ray, f32::INFINITY, &mut Uncounted)
+            }?;
             let Some(interior) = self.scene.interior_of(ObjectId(hit.primitive)) else {
-                return Some(Found { hit, media, transition: None });
+                return Some(Found { hit, media, transition: None, false_hits });
             };
             let transition = if hit.is_front_face(ray.direction) {
                 media.enter(interior, outside_ior)
@@ -223,7 +270,7 @@ impl<'scene> Tracer<'scene> {
                 counters.media_overflows += 1;
             }
             if !transition.is_false_hit {
-                return Some(Found { hit, media, transition: Some(transition) });
+                return Some(Found { hit, media, transition: Some(transition), false_hits });
             }
             counters.continued += 1;
             media = transition.after;
@@ -234,16 +281,36 @@ impl<'scene> Tracer<'scene> {
 
     /// The refracted ray by the seed's formula, or total internal reflection. An open
     /// surface (a triangle) bounds no medium: light passes it unbent, as through a film.
-    fn transmission(&self, ray: &Ray, found: &Found, at: &ShadingPoint, is_transparent: bool) -> Transmission {
+    #[inline]
+    fn transmission<R: TraceRecorder>(
+        &self,
+        ray: &Ray,
+        found: &Found,
+        at: &ShadingPoint,
+        is_transparent: bool,
+        recorder: &mut R,
+    ) -> Transmission {
         if !is_transparent {
             return Transmission::None;
         }
         let (direction, media) = match &found.transition {
-            Some(transition) => match refract(ray.direction, at.shading_normal, transition.mu1 / transition.mu2) {
-                Some(direction) => (direction.normalize(), transition.after),
-                None => return Transmission::TotalInternalReflection,
-            },
-            None => (ray.direction, found.media),
+            Some(transition) => {
+                let (mu1, mu2) = (transition.mu1, transition.mu2);
+                match refract(ray.direction, at.shading_normal, mu1 / mu2) {
+                    Some(direction) => {
+                        recorder.interface(Interface::Refraction { mu1, mu2 });
+                        (direction.normalize(), transition.after)
+                    }
+                    None => {
+                        recorder.interface(Interface::TotalInternalReflection { mu1, mu2 });
+                        return Transmission::TotalInternalReflection;
+                    }
+                }
+            }
+            None => {
+                recorder.interface(Interface::ThinSheet);
+                (ray.direction, found.media)
+            }
         };
         let refracted = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
         Transmission::Refracted { ray: refracted, media }

@@ -4,20 +4,25 @@
 //! its coordinates, so thread count and tile order never change a bit (DESIGN.md
 //! principle 9).
 
+mod layers;
 mod sampler;
 mod stats;
 
+pub use layers::{LayeredOutput, layer_pixel, render_layers};
 pub use sampler::sample_offset;
 pub use stats::RenderStats;
 
 use crate::camera::FilmRays;
 use crate::film::{Film, Tile, tiles};
-use crate::integrator::{MAX_DEPTH_LIMIT, MediaStack, RayCounters, RayState, Tracer, TracerOptions};
+use crate::integrator::{
+    CountTraversal, MAX_DEPTH_LIMIT, MediaStack, NoRecorder, RayCounters, RayState, TraceRecorder, Tracer,
+    TracerOptions,
+};
 use crate::math::Color;
 use crate::scene::Scene;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// The largest width or height glint renders.
 pub const MAX_IMAGE_SIDE: u32 = 16_384;
@@ -36,6 +41,8 @@ pub struct RenderSettings {
     pub tile_size: u32,
     /// Worker threads; `None` uses rayon's pool (one per core).
     pub threads: Option<usize>,
+    /// Count BVH nodes and items per kind of ray into the statistics (costs a few percent).
+    pub count_traversal: bool,
 }
 
 impl Default for RenderSettings {
@@ -47,6 +54,7 @@ impl Default for RenderSettings {
             tracer: TracerOptions::default(),
             tile_size: 16,
             threads: None,
+            count_traversal: false,
         }
     }
 }
@@ -143,36 +151,58 @@ impl<'scene> PixelRenderer<'scene> {
     /// The colour of pixel `(x, y)`: the mean of its samples. The one function both a
     /// render and anything explaining a pixel call.
     pub fn pixel(&self, x: u32, y: u32, counters: &mut RayCounters) -> Color {
-        let count = self.samples_per_axis * self.samples_per_axis;
+        self.pixel_recorded(x, y, counters, &mut NoRecorder)
+    }
+
+    /// [`Self::pixel`], reporting every sample's ray tree to `recorder`, in sample order.
+    pub fn pixel_recorded<R: TraceRecorder>(
+        &self,
+        x: u32,
+        y: u32,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
+        let count = self.samples_per_pixel();
+        let tree_rays_before = counters.tree_rays();
         let mut sum = Color::BLACK;
         for index in 0..count {
-            sum += self.sample(x, y, index, counters);
+            sum += self.sample_recorded(x, y, index, counters, recorder);
         }
+        let tree_rays = counters.tree_rays() - tree_rays_before;
+        counters.most_tree_rays_per_pixel = counters.most_tree_rays_per_pixel.max(tree_rays);
+        counters.pixels += 1;
         sum / count as f32
+    }
+
+    pub fn samples_per_pixel(&self) -> u32 {
+        self.samples_per_axis * self.samples_per_axis
     }
 
     /// One sample of pixel `(x, y)`.
     pub fn sample(&self, x: u32, y: u32, index: u32, counters: &mut RayCounters) -> Color {
+        self.sample_recorded(x, y, index, counters, &mut NoRecorder)
+    }
+
+    /// [`Self::sample`], reporting its ray tree to `recorder`. A sample whose colour is not
+    /// finite counts as black; the recorder has seen the colour the tree returned.
+    pub fn sample_recorded<R: TraceRecorder>(
+        &self,
+        x: u32,
+        y: u32,
+        index: u32,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
         let (dx, dy) = sample_offset(x, y, index, self.samples_per_axis);
         let ray = self.rays.ray(x as f32 + dx, y as f32 + dy);
         counters.camera += 1;
-        let color = self.tracer.trace(&ray, &RayState::camera(self.camera_media), counters);
+        let color = self.tracer.trace(&ray, &RayState::camera(self.camera_media), counters, recorder);
         if color.is_finite() {
             color
         } else {
             counters.non_finite_samples += 1;
             Color::BLACK
         }
-    }
-
-    fn tile(&self, tile: &Tile, counters: &mut RayCounters) -> Vec<Color> {
-        let mut pixels = Vec::with_capacity(tile.pixel_count());
-        for y in tile.y0..tile.y1 {
-            for x in tile.x0..tile.x1 {
-                pixels.push(self.pixel(x, y, counters));
-            }
-        }
-        pixels
     }
 }
 
@@ -198,42 +228,80 @@ pub fn render(
 fn render_in_current_pool(scene: &Scene, settings: &RenderSettings, observer: &dyn RenderObserver) -> RenderOutput {
     let start = Instant::now();
     let renderer = PixelRenderer::new(scene, settings);
+    let traced = if settings.count_traversal {
+        trace_tiles(settings, observer, |x, y, counters| renderer.pixel_recorded(x, y, counters, &mut CountTraversal))
+    } else {
+        trace_tiles(settings, observer, |x, y, counters| renderer.pixel(x, y, counters))
+    };
+    let mut film = Film::new(settings.width, settings.height);
+    for (tile, pixels) in traced.tiles.iter().zip(&traced.pixels) {
+        if let Some(pixels) = pixels {
+            film.write_tile(tile, pixels);
+        }
+    }
+    let stats = traced.stats(settings, start.elapsed());
+    RenderOutput { film, stats, stopped: traced.stopped }
+}
+
+/// Every tile's pixels (`None` for tiles the observer stopped), and the summed counters.
+pub(crate) struct TracedTiles<P> {
+    pub tiles: Vec<Tile>,
+    pub pixels: Vec<Option<Vec<P>>>,
+    pub rays: RayCounters,
+    pub stopped: bool,
+}
+
+impl<P> TracedTiles<P> {
+    pub fn stats(&self, settings: &RenderSettings, elapsed: Duration) -> RenderStats {
+        RenderStats {
+            rays: self.rays.clone(),
+            width: settings.width,
+            height: settings.height,
+            samples_per_pixel: settings.samples_per_axis * settings.samples_per_axis,
+            threads: rayon::current_num_threads(),
+            tiles: self.tiles.len(),
+            elapsed,
+        }
+    }
+}
+
+/// Runs `shade` on every pixel, tile by tile on the current rayon pool. Counters are summed
+/// in tile order, so they are as reproducible as the pixels.
+pub(crate) fn trace_tiles<P, F>(settings: &RenderSettings, observer: &dyn RenderObserver, shade: F) -> TracedTiles<P>
+where
+    P: Send,
+    F: Fn(u32, u32, &mut RayCounters) -> P + Sync,
+{
     let tiles = tiles(settings.width, settings.height, settings.tile_size);
     let finished = AtomicUsize::new(0);
-    let results: Vec<Option<(Vec<Color>, RayCounters)>> = tiles
+    let results: Vec<Option<(Vec<P>, RayCounters)>> = tiles
         .par_iter()
         .map(|tile| {
             if observer.should_stop() {
                 return None;
             }
             let mut counters = RayCounters::default();
-            let pixels = renderer.tile(tile, &mut counters);
+            let mut pixels = Vec::with_capacity(tile.pixel_count());
+            for y in tile.y0..tile.y1 {
+                for x in tile.x0..tile.x1 {
+                    pixels.push(shade(x, y, &mut counters));
+                }
+            }
             let done = finished.fetch_add(1, Ordering::Relaxed) + 1;
             observer.tile_finished(done, tiles.len());
             Some((pixels, counters))
         })
         .collect();
-
-    let mut film = Film::new(settings.width, settings.height);
+    let stopped = results.iter().any(Option::is_none);
     let mut rays = RayCounters::default();
-    let mut stopped = false;
-    for (tile, result) in tiles.iter().zip(&results) {
-        match result {
-            Some((pixels, counters)) => {
-                film.write_tile(tile, pixels);
-                rays.merge(counters);
-            }
-            None => stopped = true,
-        }
-    }
-    let stats = RenderStats {
-        rays,
-        width: settings.width,
-        height: settings.height,
-        samples_per_pixel: settings.samples_per_axis * settings.samples_per_axis,
-        threads: rayon::current_num_threads(),
-        tiles: tiles.len(),
-        elapsed: start.elapsed(),
-    };
-    RenderOutput { film, stats, stopped }
+    let pixels = results
+        .into_iter()
+        .map(|result| {
+            result.map(|(pixels, counters)| {
+                rays.merge(&counters);
+                pixels
+            })
+        })
+        .collect();
+    TracedTiles { tiles, pixels, rays, stopped }
 }

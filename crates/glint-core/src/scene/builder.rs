@@ -24,6 +24,7 @@ pub struct SceneBuilder {
     camera: Camera,
     environment: Environment,
     materials: Vec<Material>,
+    material_names: Vec<String>,
     primitives: Vec<Primitive>,
     objects: Vec<SceneObject>,
     lights: Vec<Light>,
@@ -35,6 +36,7 @@ impl SceneBuilder {
             camera,
             environment: Environment::default(),
             materials: Vec::new(),
+            material_names: Vec::new(),
             primitives: Vec::new(),
             objects: Vec::new(),
             lights: Vec::new(),
@@ -47,7 +49,14 @@ impl SceneBuilder {
     }
 
     pub fn add_material(&mut self, material: Material) -> MaterialId {
+        let name = format!("material {}", self.materials.len());
+        self.add_named_material(name, material)
+    }
+
+    /// Adds a material with the name explanations will show for it.
+    pub fn add_named_material(&mut self, name: impl Into<String>, material: Material) -> MaterialId {
         self.materials.push(material);
+        self.material_names.push(name.into());
         MaterialId((self.materials.len() - 1) as u32)
     }
 
@@ -117,6 +126,7 @@ impl SceneBuilder {
             objects: self.objects,
             interiors,
             materials: self.materials,
+            material_names: self.material_names,
             lights: self.lights,
             camera: self.camera,
             environment: self.environment,

@@ -65,6 +65,8 @@ pub struct Scene {
     objects: Vec<SceneObject>,
     interiors: Vec<Option<Interior>>,
     materials: Vec<Material>,
+    /// What the scene file calls each material, for explanations.
+    material_names: Vec<String>,
     lights: Vec<Light>,
     camera: Camera,
     environment: Environment,
@@ -113,13 +115,22 @@ impl Scene {
     /// The material at a part of an object (a mesh face's own material).
     #[inline]
     pub fn material_at(&self, object: ObjectId, part: u32) -> &Material {
+        &self.materials[self.material_id_at(object, part).0 as usize]
+    }
+
+    /// Which material is at a part of an object.
+    #[inline]
+    pub fn material_id_at(&self, object: ObjectId, part: u32) -> MaterialId {
         let entry = self.object(object);
-        let slot = self.primitives()[object.0 as usize].material_slot(part);
-        let id = match slot {
+        match self.primitives()[object.0 as usize].material_slot(part) {
             0 => entry.material,
             slot => entry.more_materials.get(usize::from(slot) - 1).copied().unwrap_or(entry.material),
-        };
-        &self.materials[id.0 as usize]
+        }
+    }
+
+    /// The material's name in the scene file (`material N` for one added without a name).
+    pub fn material_name(&self, material: MaterialId) -> &str {
+        self.material_names.get(material.0 as usize).map_or("", String::as_str)
     }
 
     /// The medium inside an object, if it is closed and transparent.

@@ -1,22 +1,24 @@
 //! The three ray queries (DESIGN.md principle 4).
 
 use super::{Interior, ObjectId, Scene};
+use crate::bvh::TraversalCounter;
 use crate::geometry::SurfaceHit;
 use crate::math::{Color, Ray, Vec3A};
 use std::ops::ControlFlow;
 
 impl Scene {
     /// The nearest hit with `0 < t < t_max`: for camera, reflected and refracted rays.
+    /// Each query adds its traversal work to `stats`.
     #[inline]
-    pub fn closest_hit(&self, ray: &Ray, t_max: f32) -> Option<SurfaceHit> {
-        self.aggregate.closest_hit(ray, t_max)
+    pub fn closest_hit<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<SurfaceHit> {
+        self.aggregate.closest_hit(ray, t_max, stats)
     }
 
     /// The nearest hit's object and parameter `t` with `0 < t < t_max`, without building the
     /// surface record (for benchmarks against ray tracing libraries' intersection queries).
     #[inline]
-    pub fn nearest(&self, ray: &Ray, t_max: f32) -> Option<(ObjectId, f32)> {
-        self.aggregate.nearest(ray, t_max).map(|(index, candidate)| (ObjectId(index), candidate.t))
+    pub fn nearest<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<(ObjectId, f32)> {
+        self.aggregate.nearest(ray, t_max, stats).map(|(index, candidate)| (ObjectId(index), candidate.t))
     }
 
     /// What fraction of light gets through along a shadow feeler, `0 < t < t_max`.
@@ -30,9 +32,9 @@ impl Scene {
     /// Where transparent objects overlap, the surface of the lower-priority one inside the
     /// higher-priority one is no interface at all (Schmidt and Budge 2002) and is not
     /// counted; it is recognised by testing the point against the higher-priority volumes.
-    pub fn transmittance(&self, ray: &Ray, t_max: f32) -> Color {
+    pub fn transmittance<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Color {
         let mut through = Color::WHITE;
-        let _ = self.aggregate.for_each_hit(ray, t_max, |primitive, candidate| {
+        let _ = self.aggregate.for_each_hit(ray, t_max, stats, |primitive, candidate| {
             if !self.object(ObjectId(primitive)).casts_shadow {
                 return ControlFlow::Continue(());
             }
@@ -54,8 +56,8 @@ impl Scene {
 
     /// Whether anything that casts shadows is hit with `0 < t < t_max`, stopping at the
     /// first hit found (pure any-hit).
-    pub fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        self.aggregate.any_hit(ray, t_max, |primitive| self.object(ObjectId(primitive)).casts_shadow)
+    pub fn occluded<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> bool {
+        self.aggregate.any_hit(ray, t_max, stats, |primitive| self.object(ObjectId(primitive)).casts_shadow)
     }
 
     fn is_inside_higher_priority(&self, point: Vec3A, interior: &Interior) -> bool {

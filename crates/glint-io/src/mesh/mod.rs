@@ -14,9 +14,9 @@ use std::path::{Path, PathBuf};
 #[derive(Clone, Debug)]
 pub struct LoadedMesh {
     pub data: MeshData,
-    /// `materials[slot]` for each material slot of `data.face_slots`; empty when the file
-    /// names no materials.
-    pub materials: Vec<Material>,
+    /// `materials[slot]` for each material slot of `data.face_slots`, with the file's name
+    /// for it; empty when the file names no materials.
+    pub materials: Vec<(String, Material)>,
 }
 
 /// Why a mesh file could not be loaded.

@@ -60,9 +60,10 @@ pub(super) fn parse(bytes: &[u8], directory: &Path) -> Result<LoadedMesh, Failur
     }
     data.normals = has_normals.then_some(normals);
     data.uvs = has_uvs.then_some(uvs);
-    let mut slot_materials: Vec<Material> = materials.iter().map(mtl::material).collect();
+    let mut slot_materials: Vec<(String, Material)> =
+        materials.iter().map(|material| (material.name.clone(), mtl::material(material))).collect();
     if uses_default {
-        slot_materials.push(Material::default());
+        slot_materials.push(("default".to_string(), Material::default()));
     }
     if slot_materials.len() > 1 {
         data.face_slots = Some(slots);
@@ -149,7 +150,9 @@ mod tests {
         assert_eq!(loaded.data.triangles.len(), 2);
         assert_eq!(loaded.materials.len(), 2);
         assert_eq!(loaded.data.face_slots, Some(vec![0, 1]));
-        assert!(loaded.materials[1].is_reflective());
+        assert_eq!(loaded.materials[0].0, "red");
+        assert_eq!(loaded.materials[1].0, "mirror");
+        assert!(loaded.materials[1].1.is_reflective());
         std::fs::remove_dir_all(&directory).unwrap();
     }
 

@@ -38,7 +38,7 @@ pub struct GeometryBuilder<'a> {
 pub struct Built {
     pub shape: Shape,
     pub world_from_object: Transform,
-    pub file_materials: Vec<Material>,
+    pub file_materials: Vec<(String, Material)>,
 }
 
 impl<'a> GeometryBuilder<'a> {

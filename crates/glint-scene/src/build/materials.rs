@@ -63,14 +63,14 @@ impl<'dto> Materials<'dto> {
                 }
             },
         };
-        let id = builder.add_material(material);
+        let id = builder.add_named_material(name, material);
         self.ids.insert(name.to_string(), id);
         Some(id)
     }
 
     /// The material of an object that names none.
     pub fn default_id(&mut self, builder: &mut SceneBuilder) -> MaterialId {
-        *self.default_id.get_or_insert_with(|| builder.add_material(Material::default()))
+        *self.default_id.get_or_insert_with(|| builder.add_named_material("default", Material::default()))
     }
 
     /// An inline material: its base resolved, its keys applied.

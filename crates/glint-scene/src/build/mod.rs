@@ -45,7 +45,8 @@ pub fn build(dto: &SceneDto, directory: &Path, diagnostics: &mut Diagnostics) ->
             MaterialRef::Default => Some(None),
             MaterialRef::Named { name, span } => materials.id_of(name, span, &mut builder, diagnostics).map(Some),
             MaterialRef::Inline(dto) => {
-                materials.inline(dto, diagnostics).map(|material| Some(builder.add_material(material)))
+                let name = format!("{} (inline)", object.name);
+                materials.inline(dto, diagnostics).map(|material| Some(builder.add_named_material(name, material)))
             }
         };
         let Some((description, placement)) = &object.geometry else { continue };
@@ -54,9 +55,11 @@ pub fn build(dto: &SceneDto, directory: &Path, diagnostics: &mut Diagnostics) ->
         // An object's own material wins; without one, a mesh file's materials, else the default.
         let slots = match material {
             Some(id) => vec![id],
-            None if !built.file_materials.is_empty() => {
-                built.file_materials.into_iter().map(|material| builder.add_material(material)).collect()
-            }
+            None if !built.file_materials.is_empty() => built
+                .file_materials
+                .into_iter()
+                .map(|(name, material)| builder.add_named_material(name, material))
+                .collect(),
             None => vec![materials.default_id(&mut builder)],
         };
         let added = builder.add_object_with_slots(

@@ -1,0 +1,118 @@
+//! What the tracer tells whoever watches it build a ray tree.
+//!
+//! [`super::Tracer::trace`] is generic over a [`TraceRecorder`]; rendering passes
+//! [`NoRecorder`], whose empty methods compile away, and anything that explains a pixel passes
+//! one that keeps the events. Both run the same code, so an explained pixel is the rendered one
+//! bit for bit.
+
+use crate::geometry::SurfaceHit;
+use crate::math::{Color, Ray, Vec3A};
+use crate::scene::{MaterialId, ObjectId};
+
+/// The kinds of ray in the seed's tree: the camera's, and R (reflected) and T (transmitted)
+/// edges; shadow feelers (L) are the [`LightContribution`]s of a hit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum RayKind {
+    Camera,
+    Reflected,
+    Refracted,
+}
+
+impl RayKind {
+    pub fn letter(self) -> &'static str {
+        match self {
+            RayKind::Camera => "camera",
+            RayKind::Reflected => "R",
+            RayKind::Refracted => "T",
+        }
+    }
+}
+
+/// What a shadow feeler found on its way to a light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FeelerOutcome {
+    /// Nothing in the way.
+    Free,
+    /// Only partially transparent surfaces: this much got through.
+    Attenuated(Color),
+    /// An opaque surface: only the ambient terms remain.
+    Blocked,
+}
+
+/// What one light added at a hit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LightContribution {
+    /// Index of the light in the scene.
+    pub light: usize,
+    /// `None` when no feeler was sent (the light is behind the surface, or gives nothing).
+    pub feeler: Option<FeelerOutcome>,
+    /// The seed's "ambient due to light source", as added.
+    pub ambient: Color,
+    /// Lambert diffuse, as added.
+    pub diffuse: Color,
+    /// The highlight, as added.
+    pub specular: Color,
+}
+
+/// A hit as the tracer sees it.
+#[derive(Clone, Copy, Debug)]
+pub struct HitRecord<'a> {
+    pub surface: &'a SurfaceHit,
+    pub object: ObjectId,
+    pub material: MaterialId,
+    /// The ray arrived from inside the object (the normal was flipped).
+    pub inside: bool,
+    /// The shading normal, facing the incoming ray.
+    pub normal: Vec3A,
+    /// Surfaces passed through as false hits on the way here.
+    pub false_hits: u32,
+}
+
+/// What a transparent surface did to the transmitted share of light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Interface {
+    /// Refraction from index `mu1` into `mu2`.
+    Refraction { mu1: f32, mu2: f32 },
+    /// Total internal reflection going from `mu1` into `mu2`: no refracted ray.
+    TotalInternalReflection { mu1: f32, mu2: f32 },
+    /// An open surface: light passes unbent.
+    ThinSheet,
+}
+
+/// Receives the events of one ray tree, depth first, in the order they happen: `ray`, then
+/// `missed`, or `hit`, `local`, a `light` per light, then `depth_limit` or (`interface`,
+/// `pruned` and the children's events), and `done` with what the ray returned.
+pub trait TraceRecorder {
+    /// Whether the tracer counts BVH nodes and items per kind of ray into the
+    /// [`super::RayCounters`]. A constant, so a recorder that does not want them pays nothing.
+    const COUNT_TRAVERSAL: bool = false;
+
+    /// A ray of `kind` starts at `depth`; its colour will be multiplied by `coefficient`.
+    fn ray(&mut self, _kind: RayKind, _depth: u32, _ray: &Ray, _coefficient: Color) {}
+    fn missed(&mut self, _background: Color) {}
+    fn hit(&mut self, _hit: &HitRecord) {}
+    /// The local colour at the hit: `shaded` is false where the seed says to add none
+    /// (inside a transparent object).
+    fn local(&mut self, _shaded: bool, _surface_color: Color, _emissive_and_ambient: Color) {}
+    fn light(&mut self, _light: &LightContribution) {}
+    fn interface(&mut self, _interface: Interface) {}
+    /// A child ray of `kind` was not traced: its weight was below the cutoff.
+    fn pruned(&mut self, _kind: RayKind, _weight: Color) {}
+    /// The hit is at the seed's maxRecursion: it spawns no reflected or refracted ray.
+    fn depth_limit(&mut self) {}
+    fn done(&mut self, _color: Color) {}
+}
+
+/// Records nothing: what rendering uses.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NoRecorder;
+
+impl TraceRecorder for NoRecorder {}
+
+/// Records nothing but has the tracer count traversal work: what a render with statistics uses.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CountTraversal;
+
+impl TraceRecorder for CountTraversal {
+    const COUNT_TRAVERSAL: bool = true;
+}
