@@ -6,13 +6,18 @@
 //! the requested name.
 
 pub mod atomic;
+mod bitmap_font;
 mod exr_file;
+pub mod heat_map;
+pub mod layers_file;
 pub mod mesh;
 pub mod metrics;
 mod png_file;
 mod ppm_file;
 pub mod srgb;
 
+pub use heat_map::{HeatScale, heat_map_with_legend};
+pub use layers_file::{encode_layers_exr, write_layer_pngs, write_layers_exr};
 pub use png_file::{Rgb8Image, read_png};
 
 use glint_core::film::Film;

@@ -30,6 +30,16 @@ pub(crate) fn encode(film: &Film) -> Result<Vec<u8>, String> {
     Ok(out)
 }
 
+/// An 8-bit RGB image as PNG bytes, the codes as they are (no transfer curve applied).
+pub(crate) fn encode_rgb8(image: &Rgb8Image) -> Result<Vec<u8>, String> {
+    let bytes: Vec<u8> = image.pixels.iter().flatten().copied().collect();
+    let mut out = Vec::new();
+    PngEncoder::new(&mut out)
+        .write_image(&bytes, image.width, image.height, image::ExtendedColorType::Rgb8)
+        .map_err(|error| error.to_string())?;
+    Ok(out)
+}
+
 /// Reads a PNG as 8-bit RGB (dropping alpha, expanding grey).
 pub fn read_png(path: &Path) -> Result<Rgb8Image, String> {
     let decoded = image::open(path).map_err(|error| format!("cannot read `{}`: {error}", path.display()))?;
