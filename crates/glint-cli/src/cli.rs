@@ -1,4 +1,4 @@
-//! The command line: `glint [render|check|presets] ...`.
+//! The command line: `glint [render|explain|check|presets|diff|bench] ...`.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -18,6 +18,8 @@ pub struct Cli {
 pub enum Command {
     /// Render a scene to PNG, OpenEXR or PPM.
     Render(RenderArgs),
+    /// Show the ray tree of one pixel: every ray, hit, shadow feeler and what each added.
+    Explain(ExplainArgs),
     /// Validate scene files without rendering; report every error.
     Check(CheckArgs),
     /// List the ready materials and the named refractive indices.
@@ -65,17 +67,10 @@ pub struct DiffArgs {
     pub min_psnr: Option<f64>,
 }
 
-#[derive(Debug, Args, Default)]
-pub struct RenderArgs {
-    /// Scene file (.toml or .json); without one, the built-in scene.
-    pub scene: Option<PathBuf>,
-
-    /// Output image; the format follows the extension (.png, .exr, .ppm).
-    /// [default: the scene's name with .png, in the current directory; glint.png for the
-    /// built-in scene]
-    #[arg(short, long, value_name = "FILE")]
-    pub output: Option<PathBuf>,
-
+/// The options that decide what a pixel is: shared by `render` and `explain`, so a pixel
+/// means the same in both.
+#[derive(Debug, Args, Default, Clone)]
+pub struct ImageArgs {
     /// Image width in pixels (overrides the scene's [render] width).
     #[arg(short = 'W', long, value_name = "PIXELS")]
     pub width: Option<u32>,
@@ -96,6 +91,21 @@ pub struct RenderArgs {
     /// branch to the depth limit) [default: the scene's, else 0.001].
     #[arg(long, value_name = "WEIGHT")]
     pub min_weight: Option<f32>,
+}
+
+#[derive(Debug, Args, Default)]
+pub struct RenderArgs {
+    /// Scene file (.toml or .json); without one, the built-in scene.
+    pub scene: Option<PathBuf>,
+
+    /// Output image; the format follows the extension (.png, .exr, .ppm).
+    /// [default: the scene's name with .png, in the current directory; glint.png for the
+    /// built-in scene]
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+
+    #[command(flatten)]
+    pub image: ImageArgs,
 
     /// Worker threads [default: one per core].
     #[arg(short, long, value_name = "N")]
@@ -105,9 +115,75 @@ pub struct RenderArgs {
     #[arg(short, long)]
     pub quiet: bool,
 
-    /// Print render statistics to standard output: rays by kind and depth, time, speed.
+    /// Print render statistics to standard output: rays by kind and depth, tree sizes,
+    /// shadow feelers, BVH work per ray, the n + 2 cost.
     #[arg(long, value_name = "FORMAT", num_args = 0..=1, require_equals = true, default_missing_value = "table")]
     pub stats: Option<StatsFormat>,
+
+    /// Also write the layers: emissive+ambient, diffuse, specular, reflected, refracted and
+    /// background (they sum to the image), depth, normal, albedo, object id, tree depth and
+    /// rays per pixel. `exr` writes one multi-layer OpenEXR beside the image (NAME.layers.exr),
+    /// `png` one PNG per layer (NAME.LAYER.png).
+    #[arg(long, value_name = "FORMAT", num_args = 0..=1, require_equals = true, default_missing_value = "exr")]
+    pub layers: Option<LayersFormat>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum LayersFormat {
+    Exr,
+    Png,
+}
+
+#[derive(Debug, Args)]
+pub struct ExplainArgs {
+    /// Scene file (.toml or .json); without one, the built-in scene.
+    pub scene: Option<PathBuf>,
+
+    /// The pixel to explain, as X,Y from the top-left corner (0,0).
+    #[arg(short, long, value_name = "X,Y", value_parser = parse_pixel)]
+    pub pixel: (u32, u32),
+
+    /// Which of the pixel's samples to show, counting from 0 [default: the first].
+    #[arg(long, value_name = "K", default_value_t = 0)]
+    pub sample: u32,
+
+    #[command(flatten)]
+    pub image: ImageArgs,
+
+    /// Output format.
+    #[arg(short, long, value_enum, default_value_t = ExplainFormat::Text)]
+    pub format: ExplainFormat,
+
+    /// For --format svg: the plane the scene is drawn on.
+    #[arg(long, value_enum, default_value_t = crate::explain::svg::View::Top)]
+    pub view: crate::explain::svg::View,
+
+    /// Write to this file instead of standard output.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ExplainFormat {
+    /// An indented tree, one paragraph per ray.
+    Text,
+    /// Every number of the tree (schema: docs/explain-schema.md).
+    Json,
+    /// Graphviz: `dot -Tpng` draws the tree as in the seed's figure.
+    Dot,
+    /// The rays drawn into a view of the scene (see --view).
+    Svg,
+}
+
+/// `12,34` as (12, 34).
+fn parse_pixel(text: &str) -> Result<(u32, u32), String> {
+    let (x, y) = text.split_once(',').ok_or_else(|| format!("expected X,Y (like 400,300), not `{text}`"))?;
+    let number = |part: &str| {
+        part.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("`{}` is not a pixel coordinate (a whole number from 0)", part.trim()))
+    };
+    Ok((number(x)?, number(y)?))
 }
 
 #[derive(Debug, Args)]

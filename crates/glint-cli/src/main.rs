@@ -5,9 +5,12 @@ mod builtin;
 mod check_command;
 mod cli;
 mod diff_command;
+mod explain;
+mod explain_command;
 mod presets_command;
 mod progress;
 mod render_command;
+mod scene_input;
 mod stats_report;
 
 use clap::Parser;
@@ -28,6 +31,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         None => render_command::run(&cli::RenderArgs::default()),
         Some(Command::Render(args)) => render_command::run(&args),
+        Some(Command::Explain(args)) => explain_command::run(&args),
         Some(Command::Check(args)) => check_command::run(&args),
         Some(Command::Diff(args)) => diff_command::run(&args),
         Some(Command::Bench(args)) => bench_command::run(&args),

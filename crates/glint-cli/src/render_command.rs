@@ -1,20 +1,16 @@
-use crate::cli::{RenderArgs, StatsFormat};
+use crate::cli::{LayersFormat, RenderArgs, StatsFormat};
 use crate::progress::TileProgress;
-use crate::{Failure, builtin, stats_report};
+use crate::{Failure, builtin, scene_input, stats_report};
 use glint_core::film::tiles;
-use glint_core::render::render;
+use glint_core::render::{RenderSettings, RenderStats, render, render_layers};
+use glint_io::layers_file::{write_layer_pngs, write_layers_exr};
 use glint_io::{ImageFormat, write_image};
-use glint_scene::{LoadError, LoadedScene, SceneFormat, SourceFile, load_file, load_str};
+use glint_scene::LoadedScene;
 use std::path::{Path, PathBuf};
 
 pub fn run(args: &RenderArgs) -> Result<(), Failure> {
-    let (loaded, default_output) = match &args.scene {
-        Some(path) => (load_file(path), default_output_for(path)),
-        None => {
-            (load_str(SourceFile::new(builtin::NAME, builtin::TEXT), SceneFormat::Toml), PathBuf::from(builtin::OUTPUT))
-        }
-    };
-    let loaded = loaded.map_err(load_failure)?;
+    let loaded = scene_input::load(args.scene.as_deref())?;
+    let default_output = args.scene.as_deref().map_or_else(|| PathBuf::from(builtin::OUTPUT), default_output_for);
     let output = args.output.clone().unwrap_or(default_output);
     if ImageFormat::from_path(&output).is_none() {
         return Err(Failure::Input(format!(
@@ -22,41 +18,18 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
             output.display()
         )));
     }
-    render_and_write(&loaded, args, &output)
-}
-
-fn render_and_write(loaded: &LoadedScene, args: &RenderArgs, output: &Path) -> Result<(), Failure> {
-    let mut settings = loaded.built.settings.clone();
-    if let Some(width) = args.width {
-        settings.width = width;
-    }
-    if let Some(height) = args.height {
-        settings.height = height;
-    }
-    if let Some(samples) = args.samples {
-        settings.samples_per_axis = samples;
-    }
-    if let Some(depth) = args.max_depth {
-        settings.tracer.max_depth = depth;
-    }
-    if let Some(weight) = args.min_weight {
-        settings.tracer.min_weight = weight;
-    }
+    let mut settings = scene_input::settings(&loaded, &args.image)?;
     if let Some(threads) = args.threads {
         if threads == 0 {
             return Err(Failure::Input("glint: error: --threads must be at least 1".to_string()));
         }
         settings.threads = Some(threads);
     }
-    settings.validate().map_err(|error| Failure::Input(format!("glint: error: {error}")))?;
-
-    let progress = TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), args.quiet);
-    let rendered =
-        render(&loaded.built.scene, &settings, &progress).map_err(|error| Failure::Runtime(error.to_string()))?;
-    progress.finish();
-    write_image(output, &rendered.film).map_err(|error| Failure::Runtime(error.to_string()))?;
-
-    let stats = &rendered.stats;
+    settings.count_traversal = args.stats.is_some();
+    let stats = match args.layers {
+        None => render_image(&loaded, &settings, args.quiet, &output)?,
+        Some(format) => render_with_layers(&loaded, &settings, args.quiet, &output, format)?,
+    };
     if !args.quiet {
         eprintln!(
             "glint: wrote {} ({}x{}, {} samples per pixel, {:.2} s, {:.1} Mrays/s)",
@@ -69,11 +42,60 @@ fn render_and_write(loaded: &LoadedScene, args: &RenderArgs, output: &Path) -> R
         );
     }
     match args.stats {
-        Some(StatsFormat::Table) => print!("{}", stats_report::table(stats, loaded.format)),
-        Some(StatsFormat::Json) => println!("{}", stats_report::json(stats, loaded.format)),
+        Some(StatsFormat::Table) => {
+            print!("{}", stats_report::table(&stats, loaded.format, loaded.built.scene.lights().len()))
+        }
+        Some(StatsFormat::Json) => {
+            println!("{}", stats_report::json(&stats, loaded.format, loaded.built.scene.lights().len()))
+        }
         None => {}
     }
     Ok(())
+}
+
+fn render_image(
+    loaded: &LoadedScene,
+    settings: &RenderSettings,
+    quiet: bool,
+    output: &Path,
+) -> Result<RenderStats, Failure> {
+    let progress = TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), quiet);
+    let rendered =
+        render(&loaded.built.scene, settings, &progress).map_err(|error| Failure::Runtime(error.to_string()))?;
+    progress.finish();
+    write_image(output, &rendered.film).map_err(|error| Failure::Runtime(error.to_string()))?;
+    Ok(rendered.stats)
+}
+
+/// Renders the layers, writes the image from their beauty (the same pixels a plain render
+/// makes), then the layers beside it.
+fn render_with_layers(
+    loaded: &LoadedScene,
+    settings: &RenderSettings,
+    quiet: bool,
+    output: &Path,
+    format: LayersFormat,
+) -> Result<RenderStats, Failure> {
+    let progress = TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), quiet);
+    let rendered =
+        render_layers(&loaded.built.scene, settings, &progress).map_err(|error| Failure::Runtime(error.to_string()))?;
+    progress.finish();
+    let layers = &rendered.layers;
+    write_image(output, &layers.film_of(|pixel| pixel.beauty)).map_err(|error| Failure::Runtime(error.to_string()))?;
+    let written = match format {
+        LayersFormat::Exr => {
+            let path = output.with_extension("layers.exr");
+            write_layers_exr(&path, layers).map(|()| vec![path])
+        }
+        LayersFormat::Png => write_layer_pngs(output, layers),
+    }
+    .map_err(|error| Failure::Runtime(error.to_string()))?;
+    if !quiet {
+        for path in written {
+            eprintln!("glint: wrote {}", path.display());
+        }
+    }
+    Ok(rendered.stats)
 }
 
 /// `scenes/diamond.toml` renders to `diamond.png` in the current directory.
@@ -82,11 +104,4 @@ fn default_output_for(scene: &Path) -> PathBuf {
     let mut name = stem;
     name.push(".png");
     PathBuf::from(name)
-}
-
-fn load_failure(error: LoadError) -> Failure {
-    match error {
-        LoadError::Invalid(report) => Failure::Input(report.to_string()),
-        other => Failure::Input(format!("glint: error: {other}")),
-    }
 }

@@ -1,8 +1,62 @@
 //! `--stats`: what the render did, as a table for people or JSON for scripts.
 
+use glint_core::bvh::TraversalStats;
 use glint_core::render::RenderStats;
 use glint_scene::SceneFormat;
 use std::fmt::Write;
+
+/// What a course asks of a render, worked out from the counters.
+struct Derived {
+    /// Mean and largest number of tree rays (camera, R, T) per pixel.
+    mean_tree: f64,
+    largest_tree: u64,
+    /// Shares of the shadow feelers.
+    free: f64,
+    attenuated: f64,
+    blocked: f64,
+    /// Rays spawned per hit (feelers, R and T), against the seed's n + 2.
+    spawned_per_hit: f64,
+    bound_per_hit: usize,
+}
+
+impl Derived {
+    fn of(stats: &RenderStats, lights: usize) -> Self {
+        let rays = &stats.rays;
+        let share = |count: u64| if rays.shadow > 0 { count as f64 / rays.shadow as f64 } else { 0.0 };
+        Self {
+            mean_tree: if rays.pixels > 0 { rays.tree_rays() as f64 / rays.pixels as f64 } else { 0.0 },
+            largest_tree: rays.most_tree_rays_per_pixel,
+            free: share(rays.shadow_free),
+            attenuated: share(rays.shadow_attenuated),
+            blocked: share(rays.shadow_blocked),
+            spawned_per_hit: if rays.hits > 0 {
+                (rays.shadow + rays.reflected + rays.refracted) as f64 / rays.hits as f64
+            } else {
+                0.0
+            },
+            bound_per_hit: lights + 2,
+        }
+    }
+}
+
+/// Per ray of a kind: BVH nodes visited and items (objects, triangles) tested.
+fn per_ray(traversal: &TraversalStats, rays: u64) -> (f64, f64) {
+    if rays == 0 {
+        return (0.0, 0.0);
+    }
+    (traversal.nodes as f64 / rays as f64, traversal.items as f64 / rays as f64)
+}
+
+/// The kinds of ray with their traversal work: label, rays, work.
+fn traversal_rows(stats: &RenderStats) -> [(&'static str, u64, TraversalStats); 4] {
+    let rays = &stats.rays;
+    [
+        ("camera", rays.camera, rays.camera_traversal),
+        ("reflected (R)", rays.reflected, rays.reflected_traversal),
+        ("refracted (T)", rays.refracted, rays.refracted_traversal),
+        ("shadow feelers (L)", rays.shadow, rays.shadow_traversal),
+    ]
+}
 
 /// Rows of the ray table: label and count.
 fn ray_rows(stats: &RenderStats) -> [(&'static str, u64); 5] {
@@ -16,12 +70,13 @@ fn ray_rows(stats: &RenderStats) -> [(&'static str, u64); 5] {
     ]
 }
 
-/// Depths that have rays, for the by-depth table.
-fn depth_rows(stats: &RenderStats) -> impl Iterator<Item = (usize, u64)> + '_ {
-    stats.rays.by_depth.iter().copied().enumerate().take(stats.rays.deepest as usize + 1)
+/// Depths that have rays, for the by-depth table: depth, all rays, refracted ones.
+fn depth_rows(stats: &RenderStats) -> impl Iterator<Item = (usize, u64, u64)> + '_ {
+    let rays = &stats.rays;
+    (0..=rays.deepest as usize).map(|depth| (depth, rays.by_depth[depth], rays.refracted_by_depth[depth]))
 }
 
-pub fn table(stats: &RenderStats, format: SceneFormat) -> String {
+pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize) -> String {
     let rays = &stats.rays;
     let total = rays.total().max(1) as f64;
     let mut out = String::new();
@@ -37,11 +92,43 @@ pub fn table(stats: &RenderStats, format: SceneFormat) -> String {
         let _ = writeln!(out, "  {label:<26}{:>10}  {:>5.1}%", group(count), 100.0 * count as f64 / total);
     }
     let _ = writeln!(out, "  {:<26}{:>10}", "total", group(rays.total()));
-    let _ = writeln!(out, "camera, R and T rays by depth");
-    let widest = depth_rows(stats).map(|(_, count)| count).max().unwrap_or(1).max(1);
-    for (depth, count) in depth_rows(stats) {
+    let _ = writeln!(out, "rays by depth   {:>14}  {:>12}  {:>12}", "all", "R", "T");
+    let widest = depth_rows(stats).map(|(_, count, _)| count).max().unwrap_or(1).max(1);
+    for (depth, count, refracted) in depth_rows(stats) {
         let bar = "#".repeat(((count as f64 / widest as f64) * 30.0).round() as usize);
-        let _ = writeln!(out, "  {depth:>2}  {:>14}  {bar}", group(count));
+        let (reflected, refracted) = if depth == 0 { (0, 0) } else { (count - refracted, refracted) };
+        let _ = writeln!(
+            out,
+            "  {depth:>2}  {:>20}  {:>12}  {:>12}  {bar}",
+            group(count),
+            group(reflected),
+            group(refracted)
+        );
+    }
+    let derived = Derived::of(stats, lights);
+    let _ = writeln!(
+        out,
+        "tree rays per pixel         {:.2} on average, {} at most",
+        derived.mean_tree, derived.largest_tree
+    );
+    let _ = writeln!(
+        out,
+        "shadow feelers              {:.1}% free, {:.1}% attenuated, {:.1}% blocked",
+        100.0 * derived.free,
+        100.0 * derived.attenuated,
+        100.0 * derived.blocked
+    );
+    let _ = writeln!(
+        out,
+        "rays spawned per hit        {:.3} (the seed's bound n + 2 = {} with n = {lights} lights)",
+        derived.spawned_per_hit, derived.bound_per_hit
+    );
+    if stats.rays.camera_traversal.nodes > 0 {
+        let _ = writeln!(out, "BVH work per ray            {:>10}  {:>10}", "nodes", "tests");
+        for (label, count, traversal) in traversal_rows(stats) {
+            let (nodes, items) = per_ray(&traversal, count);
+            let _ = writeln!(out, "  {label:<26}{nodes:>10.2}  {items:>10.2}");
+        }
     }
     let _ = writeln!(out, "rays pruned by min_weight   {}", group(rays.pruned));
     let _ = writeln!(out, "total internal reflections  {}", group(rays.total_internal_reflections));
@@ -57,9 +144,27 @@ pub fn table(stats: &RenderStats, format: SceneFormat) -> String {
     out
 }
 
-pub fn json(stats: &RenderStats, format: SceneFormat) -> String {
+pub fn json(stats: &RenderStats, format: SceneFormat, lights: usize) -> String {
     let rays = &stats.rays;
-    let by_depth: Vec<u64> = depth_rows(stats).map(|(_, count)| count).collect();
+    let by_depth: Vec<u64> = depth_rows(stats).map(|(_, count, _)| count).collect();
+    let refracted_by_depth: Vec<u64> = depth_rows(stats).map(|(_, _, refracted)| refracted).collect();
+    let derived = Derived::of(stats, lights);
+    let traversal: serde_json::Map<String, serde_json::Value> = traversal_rows(stats)
+        .into_iter()
+        .zip(["camera", "reflected", "refracted", "shadow"])
+        .map(|((_, count, work), key)| {
+            let (nodes, items) = per_ray(&work, count);
+            (
+                key.to_string(),
+                serde_json::json!({
+                    "nodes": work.nodes,
+                    "tests": work.items,
+                    "nodes_per_ray": nodes,
+                    "tests_per_ray": items,
+                }),
+            )
+        })
+        .collect();
     let value = serde_json::json!({
         "scene_format": format.name(),
         "width": stats.width,
@@ -76,6 +181,16 @@ pub fn json(stats: &RenderStats, format: SceneFormat) -> String {
             "total": rays.total(),
         },
         "rays_by_depth": by_depth,
+        "refracted_by_depth": refracted_by_depth,
+        "hits": rays.hits,
+        "tree_rays_per_pixel": { "mean": derived.mean_tree, "max": derived.largest_tree },
+        "shadow_feelers": {
+            "free": rays.shadow_free,
+            "attenuated": rays.shadow_attenuated,
+            "blocked": rays.shadow_blocked,
+        },
+        "spawned_per_hit": { "measured": derived.spawned_per_hit, "bound": derived.bound_per_hit, "lights": lights },
+        "traversal": if stats.rays.camera_traversal.nodes > 0 { serde_json::Value::Object(traversal) } else { serde_json::Value::Null },
         "pruned": rays.pruned,
         "total_internal_reflections": rays.total_internal_reflections,
         "deepest_level": rays.deepest,

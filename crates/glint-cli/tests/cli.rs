@@ -88,9 +88,42 @@ fn stats_as_json_count_one_camera_ray_per_sample() {
     assert!(stats["rays"]["shadow"].as_u64().unwrap() > 0);
     assert!(stats["rays"]["reflected"].as_u64().unwrap() > 0);
     assert!(stats["rays"]["refracted"].as_u64().unwrap() > 0);
+    // The teaching figures add up: feelers split three ways, tree rays per pixel, n + 2.
+    let count = |value: &serde_json::Value| value.as_u64().unwrap();
+    let feelers = &stats["shadow_feelers"];
+    assert_eq!(
+        count(&feelers["free"]) + count(&feelers["attenuated"]) + count(&feelers["blocked"]),
+        count(&stats["rays"]["shadow"])
+    );
+    assert!(count(&feelers["attenuated"]) > 0, "the glass ball's shadow is attenuated, not black");
+    let tree_rays =
+        count(&stats["rays"]["camera"]) + count(&stats["rays"]["reflected"]) + count(&stats["rays"]["refracted"]);
+    let mean = stats["tree_rays_per_pixel"]["mean"].as_f64().unwrap();
+    assert!((mean - tree_rays as f64 / 1200.0).abs() < 1e-9, "{mean}");
+    assert!(count(&stats["tree_rays_per_pixel"]["max"]) as f64 >= mean);
+    // whitted.toml has two lights: at most n + 2 = 4 rays spawned per hit.
+    assert_eq!(stats["spawned_per_hit"]["bound"], 4);
+    let spawned = stats["spawned_per_hit"]["measured"].as_f64().unwrap();
+    assert!(spawned > 2.0 && spawned <= 4.0, "{spawned}");
+    let hits = count(&stats["hits"]) as f64;
+    assert!(
+        (spawned * hits
+            - (count(&stats["rays"]["shadow"])
+                + count(&stats["rays"]["reflected"])
+                + count(&stats["rays"]["refracted"])) as f64)
+            .abs()
+            < 1e-3 * hits
+    );
+    // Every camera ray visits the top-level tree's root, at least.
+    assert!(stats["traversal"]["camera"]["nodes_per_ray"].as_f64().unwrap() >= 1.0);
+    assert!(stats["traversal"]["shadow"]["tests"].as_u64().unwrap() > 0);
+
     let table = glint(dir.path(), &["render", &example("whitted.toml"), "-W", "40", "-H", "30", "-q", "--stats"]);
     let text = String::from_utf8_lossy(&table.stdout);
-    assert!(text.contains("shadow feelers (L)") && text.contains("Mrays/s"), "{text}");
+    for row in ["shadow feelers (L)", "Mrays/s", "tree rays per pixel", "% attenuated", "n + 2 = 4", "BVH work per ray"]
+    {
+        assert!(text.contains(row), "the table has `{row}`:\n{text}");
+    }
 }
 
 #[test]

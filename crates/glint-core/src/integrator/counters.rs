@@ -18,6 +18,8 @@ pub struct RayCounters {
     pub pruned: u64,
     /// Camera, reflected and refracted rays by the tree depth they start at (camera = 0).
     pub by_depth: [u64; MAX_DEPTH_LIMIT as usize + 1],
+    /// The refracted rays among them (the rest below depth 0 are reflected).
+    pub refracted_by_depth: [u64; MAX_DEPTH_LIMIT as usize + 1],
     pub total_internal_reflections: u64,
     /// The deepest tree level any ray reached.
     pub deepest: u32,
@@ -53,6 +55,7 @@ impl Default for RayCounters {
             continued: 0,
             pruned: 0,
             by_depth: [0; MAX_DEPTH_LIMIT as usize + 1],
+            refracted_by_depth: [0; MAX_DEPTH_LIMIT as usize + 1],
             total_internal_reflections: 0,
             deepest: 0,
             media_overflows: 0,
@@ -87,6 +90,9 @@ impl RayCounters {
         for (mine, theirs) in self.by_depth.iter_mut().zip(other.by_depth.iter()) {
             *mine += theirs;
         }
+        for (mine, theirs) in self.refracted_by_depth.iter_mut().zip(other.refracted_by_depth.iter()) {
+            *mine += theirs;
+        }
         self.total_internal_reflections += other.total_internal_reflections;
         self.deepest = self.deepest.max(other.deepest);
         self.media_overflows += other.media_overflows;
@@ -118,10 +124,14 @@ impl RayCounters {
         }
     }
 
-    /// Counts a tree ray (camera, reflected or refracted) starting at `depth`.
+    /// Counts a tree ray of `kind` starting at `depth`.
     #[inline]
-    pub(crate) fn tree_ray(&mut self, depth: u32) {
-        self.by_depth[depth.min(MAX_DEPTH_LIMIT) as usize] += 1;
+    pub(crate) fn tree_ray(&mut self, kind: RayKind, depth: u32) {
+        let level = depth.min(MAX_DEPTH_LIMIT) as usize;
+        self.by_depth[level] += 1;
+        if kind == RayKind::Refracted {
+            self.refracted_by_depth[level] += 1;
+        }
         self.deepest = self.deepest.max(depth);
     }
 }

@@ -127,7 +127,7 @@ impl<'scene> Tracer<'scene> {
         recorder: &mut R,
     ) -> Color {
         let depth = state.depth;
-        counters.tree_ray(depth);
+        counters.tree_ray(state.kind, depth);
         recorder.ray(state.kind, depth, ray, state.coefficient);
         let environment = self.scene.environment();
 

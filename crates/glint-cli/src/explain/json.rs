@@ -1,0 +1,139 @@
+//! `--format json`: the tree with every number, for tools. The schema is documented in
+//! docs/explain-schema.md; bump [`SCHEMA_VERSION`] with any change a reader would notice.
+
+use super::Explained;
+use glint_core::explain::{HitNode, RayEnd, RayNode};
+use glint_core::integrator::{FeelerOutcome, Interface, LightContribution, RayKind};
+use glint_core::light::Light;
+use glint_core::math::{Color, Vec3A};
+use serde_json::{Value, json};
+
+/// The version of docs/explain-schema.md this writes.
+pub const SCHEMA_VERSION: u32 = 1;
+
+pub fn json(explained: &Explained) -> Value {
+    let explanation = explained.explanation;
+    let settings = explained.settings;
+    let scene = explained.scene;
+    let lights: Vec<Value> = scene.lights().iter().enumerate().map(|(index, light)| light_json(index, light)).collect();
+    json!({
+        "schema": "glint-explain",
+        "version": SCHEMA_VERSION,
+        "scene": explained.scene_name,
+        "image": {
+            "width": settings.width,
+            "height": settings.height,
+            "samples_per_pixel": settings.samples_per_axis * settings.samples_per_axis,
+            "max_depth": settings.tracer.max_depth,
+            "min_weight": settings.tracer.min_weight,
+        },
+        "pixel": {
+            "x": explanation.x,
+            "y": explanation.y,
+            "color": rgb(explanation.pixel_color),
+        },
+        "sample": {
+            "index": explained.sample,
+            "color": explanation.sample_color(explained.sample).map(rgb),
+        },
+        "lights": lights,
+        "tree": explanation.trees.get(explained.sample).map(|tree| node(explained, tree)),
+    })
+}
+
+fn rgb(color: Color) -> Value {
+    json!(color.to_array())
+}
+
+fn vector(vector: Vec3A) -> Value {
+    json!(vector.to_array())
+}
+
+fn kind(kind: RayKind) -> &'static str {
+    match kind {
+        RayKind::Camera => "camera",
+        RayKind::Reflected => "reflected",
+        RayKind::Refracted => "refracted",
+    }
+}
+
+fn light_json(index: usize, light: &Light) -> Value {
+    match light {
+        Light::Point(point) => json!({ "index": index, "kind": "point", "position": vector(point.position) }),
+        Light::Spot(spot) => {
+            json!({ "index": index, "kind": "spot", "position": vector(spot.position), "direction": vector(spot.direction) })
+        }
+        Light::Directional(directional) => {
+            json!({ "index": index, "kind": "directional", "direction": vector(directional.direction) })
+        }
+    }
+}
+
+fn node(explained: &Explained, ray: &RayNode) -> Value {
+    let mut value = json!({
+        "kind": kind(ray.kind),
+        "depth": ray.depth,
+        "origin": vector(ray.origin),
+        "direction": vector(ray.direction),
+        "coefficient": rgb(ray.coefficient),
+        "weight": rgb(ray.weight),
+        "color": rgb(ray.color),
+        "contribution": rgb(ray.own_contribution()),
+        "pruned": ray.pruned.iter().map(|pruned| json!({ "kind": kind(pruned.kind), "weight": rgb(pruned.weight) })).collect::<Vec<_>>(),
+        "children": ray.children.iter().map(|child| node(explained, child)).collect::<Vec<_>>(),
+    });
+    match &ray.end {
+        RayEnd::Missed { background } => {
+            value["end"] = json!("missed");
+            value["background"] = rgb(*background);
+        }
+        RayEnd::Hit(hit) => {
+            value["end"] = json!("hit");
+            value["hit"] = hit_json(explained, hit);
+        }
+    }
+    value
+}
+
+fn hit_json(explained: &Explained, hit: &HitNode) -> Value {
+    let scene = explained.scene;
+    json!({
+        "object": { "index": hit.object.0, "name": scene.object(hit.object).name },
+        "material": { "index": hit.material.0, "name": scene.material_name(hit.material) },
+        "distance": hit.distance,
+        "point": vector(hit.point),
+        "normal": vector(hit.normal),
+        "inside": hit.inside,
+        "false_hits": hit.false_hits,
+        "local": hit.local.map(|local| json!({
+            "surface_color": rgb(local.surface_color),
+            "emissive_and_ambient": rgb(local.emissive_and_ambient),
+        })),
+        "lights": hit.lights.iter().map(light_contribution).collect::<Vec<_>>(),
+        "interface": hit.interface.map(|interface| match interface {
+            Interface::Refraction { mu1, mu2 } => json!({ "kind": "refraction", "mu1": mu1, "mu2": mu2 }),
+            Interface::TotalInternalReflection { mu1, mu2 } => {
+                json!({ "kind": "total_internal_reflection", "mu1": mu1, "mu2": mu2 })
+            }
+            Interface::ThinSheet => json!({ "kind": "thin_sheet" }),
+        }),
+        "at_depth_limit": hit.at_depth_limit,
+    })
+}
+
+fn light_contribution(light: &LightContribution) -> Value {
+    let (feeler, through) = match light.feeler {
+        None => (Value::Null, Value::Null),
+        Some(FeelerOutcome::Free) => (json!("free"), rgb(Color::WHITE)),
+        Some(FeelerOutcome::Attenuated(through)) => (json!("attenuated"), rgb(through)),
+        Some(FeelerOutcome::Blocked) => (json!("blocked"), rgb(Color::BLACK)),
+    };
+    json!({
+        "light": light.light,
+        "feeler": feeler,
+        "transmittance": through,
+        "ambient": rgb(light.ambient),
+        "diffuse": rgb(light.diffuse),
+        "specular": rgb(light.specular),
+    })
+}

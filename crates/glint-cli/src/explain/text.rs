@@ -1,0 +1,146 @@
+//! The default output: the tree as indented text, one paragraph per ray, in the seed's
+//! vocabulary.
+
+use super::{Explained, interface_description, kind_label, light_description, rgb};
+use glint_core::explain::{HitNode, RayEnd, RayNode};
+use glint_core::integrator::FeelerOutcome;
+use std::fmt::Write;
+
+pub fn text(explained: &Explained) -> String {
+    let explanation = explained.explanation;
+    let settings = explained.settings;
+    let samples = explanation.trees.len();
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{}: pixel ({}, {}) of {}x{}, sample {} of {}, max depth {}",
+        explained.scene_name,
+        explanation.x,
+        explanation.y,
+        settings.width,
+        settings.height,
+        explained.sample,
+        samples,
+        settings.tracer.max_depth,
+    );
+    let Some(tree) = explanation.trees.get(explained.sample) else { return out };
+    let sample_color = explanation.sample_color(explained.sample).unwrap_or(tree.color);
+    let _ = writeln!(
+        out,
+        "sample colour {}   pixel colour {} (linear RGB)",
+        rgb(sample_color),
+        rgb(explanation.pixel_color)
+    );
+    let _ = writeln!(out);
+    node(&mut out, explained, tree, "", "");
+    let _ = writeln!(out);
+    summary(&mut out, explained, tree);
+    out
+}
+
+/// One ray and its subtree. `lead` starts the ray's own line, `indent` every line under it.
+fn node(out: &mut String, explained: &Explained, ray: &RayNode, lead: &str, indent: &str) {
+    let weight = ray.weight.max_channel();
+    let head = format!("{lead}{} depth {} weight {weight:.3}", kind_label(ray.kind), ray.depth);
+    let children = !ray.children.is_empty();
+    // Lines under this ray carry a bar while children follow.
+    let body = format!("{indent}{}   ", if children { "│" } else { " " });
+    match &ray.end {
+        RayEnd::Missed { background } => {
+            let _ = writeln!(out, "{head}: hits nothing, background {}", rgb(*background));
+        }
+        RayEnd::Hit(hit) => {
+            let scene = explained.scene;
+            let object = &scene.object(hit.object).name;
+            let material = scene.material_name(hit.material);
+            let side = if hit.inside { " from inside" } else { "" };
+            let _ = writeln!(out, "{head}: hits \"{object}\" ({material}){side} at distance {:.4}", hit.distance);
+            hit_lines(out, explained, hit, &body);
+        }
+    }
+    let _ = writeln!(out, "{body}adds {} to the sample; returns {}", rgb(ray.own_contribution()), rgb(ray.color));
+    for pruned in &ray.pruned {
+        let _ = writeln!(
+            out,
+            "{body}{} not traced: weight {:.5} is below the minimum",
+            kind_label(pruned.kind),
+            pruned.weight.max_channel()
+        );
+    }
+    for (index, child) in ray.children.iter().enumerate() {
+        let last = index + 1 == ray.children.len();
+        let (branch, under) = if last { ("└─ ", "   ") } else { ("├─ ", "│  ") };
+        node(out, explained, child, &format!("{indent}{branch}"), &format!("{indent}{under}"));
+    }
+}
+
+fn hit_lines(out: &mut String, explained: &Explained, hit: &HitNode, body: &str) {
+    match hit.local {
+        Some(local) => {
+            let _ = writeln!(
+                out,
+                "{body}local colour: surface {}, emissive and ambient {}",
+                rgb(local.surface_color),
+                rgb(local.emissive_and_ambient)
+            );
+        }
+        None => {
+            let _ = writeln!(out, "{body}no local colour (seed: none inside a transparent object)");
+        }
+    }
+    for light in &hit.lights {
+        let what = explained.scene.lights().get(light.light).map_or_else(|| "light".to_string(), light_description);
+        let seen = match light.feeler {
+            None => "no feeler sent (faces away, nothing to add)".to_string(),
+            Some(FeelerOutcome::Free) => "visible".to_string(),
+            Some(FeelerOutcome::Blocked) => "blocked (in shadow)".to_string(),
+            Some(FeelerOutcome::Attenuated(through)) => {
+                format!("attenuated to {:.1}% {}", 100.0 * through.max_channel(), rgb(through))
+            }
+        };
+        let _ = write!(out, "{body}L light {} ({what}): {seen}", light.light);
+        if matches!(light.feeler, Some(FeelerOutcome::Free | FeelerOutcome::Attenuated(_))) {
+            let _ = write!(
+                out,
+                "; ambient {} diffuse {} specular {}",
+                rgb(light.ambient),
+                rgb(light.diffuse),
+                rgb(light.specular)
+            );
+        }
+        let _ = writeln!(out);
+    }
+    if let Some(interface) = &hit.interface {
+        let _ = writeln!(out, "{body}{}", interface_description(interface));
+    }
+    if hit.false_hits > 0 {
+        let _ = writeln!(out, "{body}passed {} false hit(s) inside a higher-priority medium", hit.false_hits);
+    }
+    if hit.at_depth_limit {
+        let _ = writeln!(out, "{body}at the depth limit: no reflected or refracted ray");
+    }
+}
+
+/// The tree's size and the seed's cost of n + 2 rays per hit.
+fn summary(out: &mut String, explained: &Explained, tree: &RayNode) {
+    let count = |kind| tree.walk().filter(|node| node.kind == kind).count();
+    let hits = tree.walk().filter(|node| node.hit().is_some()).count();
+    let lights = explained.scene.lights().len();
+    let spawned: usize = tree.walk().map(|node| node.children.len()).sum::<usize>() + tree.feelers();
+    let _ = writeln!(
+        out,
+        "tree: {} rays (camera 1, R {}, T {}), {} hits, {} shadow feelers, deepest level {}",
+        tree.size(),
+        count(glint_core::integrator::RayKind::Reflected),
+        count(glint_core::integrator::RayKind::Refracted),
+        hits,
+        tree.feelers(),
+        tree.walk().map(|node| node.depth).max().unwrap_or(0),
+    );
+    let _ = writeln!(
+        out,
+        "rays spawned at hits: {spawned}; the seed's bound is n + 2 = {} per hit with n = {lights} lights, {} in all",
+        lights + 2,
+        hits * (lights + 2)
+    );
+}
