@@ -143,7 +143,7 @@ pub struct ExplainArgs {
     #[arg(short, long, value_name = "X,Y", value_parser = parse_pixel)]
     pub pixel: (u32, u32),
 
-    /// Which of the pixel's samples to show, counting from 0 [default: the first].
+    /// Which of the pixel's samples to show, counting from 0.
     #[arg(long, value_name = "K", default_value_t = 0)]
     pub sample: u32,
 

@@ -35,11 +35,13 @@ fn help_reads_like_a_unix_tool() {
     let output = glint(dir.path(), &["--help"]);
     assert!(output.status.success());
     let text = String::from_utf8_lossy(&output.stdout);
-    for command in ["render", "check", "presets", "diff"] {
+    for command in ["render", "explain", "check", "presets", "diff"] {
         assert!(text.contains(command), "--help lists `{command}`:\n{text}");
     }
     let render_help = String::from_utf8_lossy(&glint(dir.path(), &["render", "--help"]).stdout).into_owned();
-    for option in ["--output", "--width", "--height", "--samples", "--max-depth", "--threads", "--quiet", "--stats"] {
+    for option in
+        ["--output", "--width", "--height", "--samples", "--max-depth", "--threads", "--quiet", "--stats", "--layers"]
+    {
         assert!(render_help.contains(option), "render --help lists `{option}`");
     }
 }

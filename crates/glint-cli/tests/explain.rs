@@ -1,0 +1,251 @@
+//! `glint explain` and `glint render --layers` as a user runs them: the explained colour is
+//! the rendered pixel, the tree names what the pixel saw, and the layers add up to beauty.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn glint(directory: &Path, arguments: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_glint")).args(arguments).current_dir(directory).output().unwrap()
+}
+
+fn whitted() -> String {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/whitted.toml").to_string_lossy().into_owned()
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// The small whitted image every test here explains: pixel (12, 18) looks into the glass ball.
+const SMALL: [&str; 4] = ["--width", "40", "--height", "30"];
+
+fn explain(directory: &Path, pixel: &str, more: &[&str]) -> Output {
+    let scene = whitted();
+    let mut arguments = vec!["explain", scene.as_str(), "--pixel", pixel];
+    arguments.extend(SMALL);
+    arguments.extend(more);
+    glint(directory, &arguments)
+}
+
+/// Every channel of an EXR file by name.
+fn exr_channels(path: &Path) -> (usize, std::collections::BTreeMap<String, Vec<f32>>) {
+    let image = exr::prelude::read_all_flat_layers_from_file(path).unwrap();
+    let layer = &image.layer_data[0];
+    let width = layer.size.width();
+    let channels = layer
+        .channel_data
+        .list
+        .iter()
+        .map(|channel| {
+            let samples = channel.sample_data.values_as_f32().collect();
+            (channel.name.to_string(), samples)
+        })
+        .collect();
+    (width, channels)
+}
+
+#[test]
+fn the_text_tree_names_the_glass_its_refractions_and_the_seeds_bound() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = explain(dir.path(), "12,18", &[]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    for expected in [
+        "pixel (12, 18) of 40x30, sample 0 of 9, max depth 8",
+        "camera depth 0 weight 1.000: hits \"glass ball\" (glass) at distance 5.857",
+        "refraction 1.00 -> 1.51",
+        "T depth 1 weight 0.959: hits \"glass ball\" (glass) from inside",
+        "no local colour (seed: none inside a transparent object)",
+        "refraction 1.51 -> 1.00",
+        "attenuated to 91.9%",
+        "hits nothing, background (0.220 0.420 0.820)",
+        "tree: 8 rays (camera 1, R 3, T 4), 6 hits, 6 shadow feelers, deepest level 4",
+        "the seed's bound is n + 2 = 4 per hit with n = 2 lights",
+    ] {
+        assert!(text.contains(expected), "missing `{expected}` in:\n{text}");
+    }
+}
+
+#[test]
+fn the_explained_colour_is_the_rendered_pixel_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = whitted();
+    let mut render = vec!["render", scene.as_str(), "--quiet", "-o", "small.exr"];
+    render.extend(SMALL);
+    let output = glint(dir.path(), &render);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let (width, channels) = exr_channels(&dir.path().join("small.exr"));
+    // Through the glass, on the checkerboard, on the mirror ball, and the sky.
+    for (x, y) in [(12, 18), (20, 28), (28, 14), (20, 0)] {
+        let output = explain(dir.path(), &format!("{x},{y}"), &["--format", "json"]);
+        assert!(output.status.success(), "{}", stderr(&output));
+        let json: serde_json::Value = serde_json::from_str(&stdout(&output)).unwrap();
+        assert_eq!(json["schema"], "glint-explain");
+        assert_eq!(json["version"], 1);
+        let explained: Vec<f32> =
+            json["pixel"]["color"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap() as f32).collect();
+        let index = y * width + x;
+        let rendered: Vec<f32> = ["R", "G", "B"].iter().map(|channel| channels[*channel][index]).collect();
+        assert_eq!(
+            explained.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            rendered.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            "pixel ({x}, {y}): explained {explained:?}, rendered {rendered:?}"
+        );
+    }
+}
+
+#[test]
+fn json_nodes_carry_geometry_and_their_contributions_sum_to_the_sample() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = explain(dir.path(), "12,18", &["--format", "json", "--sample", "4"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let json: serde_json::Value = serde_json::from_str(&stdout(&output)).unwrap();
+    assert_eq!(json["sample"]["index"], 4);
+    let tree = &json["tree"];
+    let mut total = [0.0_f64; 3];
+    let mut pending = vec![tree];
+    let mut nodes = 0;
+    while let Some(node) = pending.pop() {
+        nodes += 1;
+        for key in ["origin", "direction", "weight", "color", "contribution"] {
+            assert_eq!(node[key].as_array().map(Vec::len), Some(3), "{key} in {node}");
+        }
+        if node["end"] == "hit" {
+            for key in ["point", "normal"] {
+                assert_eq!(node["hit"][key].as_array().map(Vec::len), Some(3), "{key} in {node}");
+            }
+        }
+        for (sum, value) in total.iter_mut().zip(node["contribution"].as_array().unwrap()) {
+            *sum += value.as_f64().unwrap();
+        }
+        pending.extend(node["children"].as_array().unwrap());
+    }
+    assert!(nodes >= 3, "a ray into glass spawns R and T");
+    let color = tree["color"].as_array().unwrap();
+    for (sum, value) in total.iter().zip(color) {
+        assert!((sum - value.as_f64().unwrap()).abs() < 1e-5, "contributions {total:?} against the sample {color:?}");
+    }
+}
+
+#[test]
+fn dot_has_one_edge_per_ray_and_feeler_labelled_as_in_the_seed() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = explain(dir.path(), "12,18", &["--format", "dot"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let dot = stdout(&output);
+    assert!(dot.starts_with("digraph ray_tree {") && dot.trim_end().ends_with('}'), "{dot}");
+    // The tree of the text test: camera 1, R 3, T 4, and 6 shadow feelers.
+    assert_eq!(dot.matches("[label=\"camera\"]").count(), 1, "{dot}");
+    assert_eq!(dot.matches("[label=\"R\"]").count(), 3, "{dot}");
+    assert_eq!(dot.matches("[label=\"T\"]").count(), 4, "{dot}");
+    assert_eq!(dot.matches("[label=\"L\"").count(), 6, "{dot}");
+    assert_eq!(dot.matches("label=\"background").count(), 2, "{dot}");
+}
+
+#[test]
+fn svg_goes_to_a_file_with_dash_o() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = explain(dir.path(), "12,18", &["--format", "svg", "--view", "side", "-o", "tree.svg"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(stdout(&output).is_empty());
+    let svg = std::fs::read_to_string(dir.path().join("tree.svg")).unwrap();
+    assert!(svg.starts_with("<svg ") && svg.contains("side view") && svg.contains("glass ball"), "{svg}");
+}
+
+#[test]
+fn a_pixel_or_sample_that_does_not_exist_is_an_error_that_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    for (pixel, more, message) in [
+        ("40,0", &[][..], "outside"),
+        ("12,18", &["--sample", "9"][..], "the pixel has 9 samples (0 to 8)"),
+        ("12;18", &[][..], "X,Y"),
+        ("-1,3", &[][..], "X,Y"),
+    ] {
+        let output = explain(dir.path(), pixel, more);
+        assert_eq!(output.status.code(), Some(2), "{pixel} {more:?}: {}", stderr(&output));
+        assert!(stderr(&output).contains(message), "{pixel} {more:?}: {}", stderr(&output));
+        assert!(stdout(&output).is_empty());
+    }
+    let output = explain(dir.path(), "99,99", &["-o", "never.txt"]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(!dir.path().join("never.txt").exists());
+}
+
+#[test]
+fn render_layers_writes_a_multi_layer_exr_whose_parts_sum_to_beauty() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = whitted();
+    let mut render = vec!["render", scene.as_str(), "--quiet", "--layers", "-o", "w.png"];
+    render.extend(SMALL);
+    let output = glint(dir.path(), &render);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(dir.path().join("w.png").exists());
+    let (width, channels) = exr_channels(&dir.path().join("w.layers.exr"));
+    assert_eq!(width, 40);
+    for name in ["normal.X", "depth.Z", "object_id.id", "tree_depth.Y", "rays.Y", "albedo.R"] {
+        assert_eq!(channels[name].len(), 40 * 30, "{name}");
+    }
+    let parts = ["emissive_ambient", "diffuse", "specular", "reflected", "refracted", "background"];
+    for (index, channel) in ["R", "G", "B"].iter().enumerate() {
+        let beauty = &channels[*channel];
+        for pixel in 0..beauty.len() {
+            let sum: f32 = parts.iter().map(|part| channels[&format!("{part}.{channel}")][pixel]).sum();
+            let tolerance = 1e-5 * beauty[pixel].abs().max(1.0);
+            assert!(
+                (sum - beauty[pixel]).abs() <= tolerance,
+                "channel {index} pixel {pixel}: parts {sum} beauty {}",
+                beauty[pixel]
+            );
+        }
+    }
+    // Pixel (12, 18) looks into the glass ball, object 2, and its tree reaches depth 4 or more.
+    let at = 18 * 40 + 12;
+    assert_eq!(channels["object_id.id"][at], 2.0);
+    assert!(channels["tree_depth.Y"][at] >= 4.0);
+    assert!(channels["refracted.G"][at] > 0.3, "the glass shows the sky through it");
+}
+
+#[test]
+fn render_layers_png_writes_one_image_per_layer() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = whitted();
+    let mut render = vec!["render", scene.as_str(), "--quiet", "--layers=png", "-o", "w.png"];
+    render.extend(SMALL);
+    let output = glint(dir.path(), &render);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let mut names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|entry| entry.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    let layers = [
+        "albedo",
+        "background",
+        "beauty",
+        "depth",
+        "diffuse",
+        "emissive_ambient",
+        "normal",
+        "object_id",
+        "rays",
+        "reflected",
+        "refracted",
+        "specular",
+        "tree_depth",
+    ];
+    let mut expected: Vec<String> = layers.iter().map(|layer| format!("w.{layer}.png")).collect();
+    expected.push("w.png".to_string());
+    expected.sort();
+    assert_eq!(names, expected);
+    let beauty = glint_io::read_png(&dir.path().join("w.beauty.png")).unwrap();
+    let image = glint_io::read_png(&dir.path().join("w.png")).unwrap();
+    assert_eq!(beauty, image, "the beauty layer is the image");
+    let rays = glint_io::read_png(&dir.path().join("w.rays.png")).unwrap();
+    assert!(rays.height > 30, "the heat map has a legend bar under the image");
+}
