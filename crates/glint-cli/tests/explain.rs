@@ -249,3 +249,41 @@ fn render_layers_png_writes_one_image_per_layer() {
     let rays = glint_io::read_png(&dir.path().join("w.rays.png")).unwrap();
     assert!(rays.height > 30, "the heat map has a legend bar under the image");
 }
+
+/// The fenced block that follows the first line of `markdown` containing `marker` and opening
+/// with ```text, with trailing spaces trimmed.
+fn text_block_after(markdown: &str, marker: &str) -> Vec<String> {
+    let start = markdown.find(marker).unwrap_or_else(|| panic!("`{marker}` is in the page"));
+    let rest = &markdown[start..];
+    let open = rest.find("```text\n").unwrap() + "```text\n".len();
+    let close = rest[open..].find("```").unwrap();
+    rest[open..open + close].lines().map(|line| line.trim_end().to_string()).collect()
+}
+
+#[test]
+fn docs_ray_tree_shows_what_the_commands_print() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let page = std::fs::read_to_string(root.join("docs/ray-tree.md")).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+
+    let shown = text_block_after(&page, "glint explain examples/whitted.toml --pixel 250,370\n");
+    let output = glint(&root, &["explain", "examples/whitted.toml", "--pixel", "250,370"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let printed: Vec<String> = stdout(&output).lines().map(|line| line.trim_end().to_string()).collect();
+    assert_eq!(shown, printed, "docs/ray-tree.md's text tree is what `glint explain` prints now");
+
+    let shown = text_block_after(&page, "glint render examples/whitted.toml --stats\n");
+    let output = glint(
+        &root,
+        &["render", "examples/whitted.toml", "--stats", "--quiet", "-o", &dir.path().join("w.png").to_string_lossy()],
+    );
+    assert!(output.status.success(), "{}", stderr(&output));
+    let printed: Vec<String> = stdout(&output).lines().map(|line| line.trim_end().to_string()).collect();
+    for line in shown {
+        assert!(
+            printed.contains(&line),
+            "docs/ray-tree.md shows `{line}`, which --stats no longer prints:\n{}",
+            printed.join("\n")
+        );
+    }
+}

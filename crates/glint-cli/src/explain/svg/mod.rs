@@ -25,10 +25,12 @@ use view::Frame;
 const MARGIN: f32 = 20.0;
 const TITLE_HEIGHT: f32 = 56.0;
 const LEGEND_HEIGHT: f32 = 72.0;
+/// The strip under the plot that holds the scale bar.
+const SCALE_BAR_HEIGHT: f32 = 22.0;
 /// The largest plot, in pixels.
 const PLOT_FIT: Vec2 = Vec2::new(760.0, 540.0);
 /// The plot's padding, as a share of the drawn extent.
-const PADDING: f32 = 0.06;
+const PADDING: f32 = 0.1;
 /// How long a unit normal is drawn.
 const NORMAL_PIXELS: f32 = 22.0;
 const FONT: &str = r#"font-size="12""#;
@@ -44,7 +46,10 @@ pub fn svg(explained: &Explained, view: View) -> String {
         scene.primitives().iter().map(|primitive| Outline::of(primitive, view, slice_depth)).collect();
     let frame = frame(scene, tree, view, &outlines);
     let plot = frame.pixel_size();
-    let size = Vec2::new((plot.x + 2.0 * MARGIN).max(800.0), TITLE_HEIGHT + plot.y + MARGIN + LEGEND_HEIGHT);
+    let size = Vec2::new(
+        (plot.x + 2.0 * MARGIN).max(800.0),
+        TITLE_HEIGHT + plot.y + SCALE_BAR_HEIGHT + MARGIN + LEGEND_HEIGHT,
+    );
 
     let mut markup = Markup::default();
     markup.rect(Vec2::ZERO, size, r#"fill="white""#);
@@ -74,7 +79,7 @@ pub fn svg(explained: &Explained, view: View) -> String {
         let at = Vec2::new(frame.top_left.x + 6.0, frame.top_left.y + plot.y - 8.0);
         markup.text(at, &note, &format!(r#"{SMALL_FONT} fill="{}""#, style::QUIET_TEXT));
     }
-    legend(&mut markup, Vec2::new(MARGIN, TITLE_HEIGHT + plot.y + MARGIN));
+    legend(&mut markup, Vec2::new(MARGIN, TITLE_HEIGHT + plot.y + SCALE_BAR_HEIGHT + MARGIN));
     markup.finish(size, &title_text(explained, view))
 }
 
@@ -431,18 +436,16 @@ fn scale_bar(markup: &mut Markup, frame: &Frame) {
         .map(|step| step * power)
         .find(|length| *length >= wanted * 0.7)
         .unwrap_or(power);
-    let right = frame.top_left + frame.pixel_size() - Vec2::new(12.0, 12.0);
+    // Under the plot's bottom-right corner, outside the drawing, so it never covers a ray.
+    let right = frame.top_left + frame.pixel_size() + Vec2::new(0.0, 14.0);
     let left = right - Vec2::new(length * frame.scale, 0.0);
     let bar = format!(r#"stroke="{}" stroke-width="1.5""#, style::TEXT);
     markup.line(left, right, &bar);
     markup.line(left - Vec2::new(0.0, 4.0), left + Vec2::new(0.0, 4.0), &bar);
     markup.line(right - Vec2::new(0.0, 4.0), right + Vec2::new(0.0, 4.0), &bar);
     let label = format!("{} {}", trim_number(length), if length == 1.0 { "unit" } else { "units" });
-    markup.text(
-        (left + right) * 0.5 - Vec2::new(0.0, 6.0),
-        &label,
-        &format!(r#"{SMALL_FONT} fill="{}" text-anchor="middle""#, style::TEXT),
-    );
+    let label_style = format!(r#"{SMALL_FONT} fill="{}" text-anchor="end""#, style::TEXT);
+    markup.text(left + Vec2::new(-8.0, 4.0), &label, &label_style);
 }
 
 /// `2`, `0.5`, `0.02`: a round length without trailing zeros.
