@@ -30,7 +30,8 @@ fn shape() -> impl Strategy<Value = Shape> {
             .prop_map(Shape::Triangle),
         (0.05f32..3.0, 0.05f32..5.0, any::<bool>()).prop_map(|(radius, height, capped)| Shape::Cylinder(Cylinder {
             radius,
-            height,
+            bottom: 0.0,
+            top: height,
             capped
         })),
         (0.0f32..3.0, 0.0f32..3.0, 0.05f32..5.0, any::<bool>())
@@ -91,7 +92,7 @@ fn surface_point(shape: &Shape, aim: Vec3A) -> Vec3A {
             let angle = aim.x * std::f32::consts::PI;
             Vec3A::new(
                 cylinder.radius * angle.cos(),
-                (aim.y * 0.5 + 0.5) * cylinder.height,
+                cylinder.bottom + (aim.y * 0.5 + 0.5) * (cylinder.top - cylinder.bottom),
                 cylinder.radius * angle.sin(),
             )
         }

@@ -13,7 +13,19 @@ pub enum CameraError {
     FieldOfView(f32),
 }
 
-/// A pinhole camera. `fov` is the vertical field of view in degrees.
+/// How wide a camera sees.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FieldOfView {
+    /// The angle from the top edge of the image to the bottom (glint's and POV-Ray's `fov`
+    /// is horizontal; glint's scene format gives the vertical one).
+    VerticalDegrees(f32),
+    /// The angle across the longer side of the image, as The Ray Tracer Challenge's camera
+    /// (chapter 7) defines `field_of_view`: `half_view = tan(fov / 2)` is half the width of a
+    /// landscape image at distance 1, half the height of a portrait one.
+    LongerSideRadians(f32),
+}
+
+/// A pinhole camera.
 ///
 /// The view is left-handed, as in POV-Ray and The Ray Tracer Challenge, so their scenes
 /// look the same here: with `up` along +y and the camera looking along +z, +x is to the
@@ -24,17 +36,32 @@ pub struct Camera {
     forward: Vec3A,
     right: Vec3A,
     up: Vec3A,
-    vertical_fov_degrees: f32,
+    field_of_view: FieldOfView,
 }
 
 impl Camera {
+    /// A camera at `position` looking at `target`, `vertical_fov_degrees` from the top of
+    /// the image to the bottom.
     pub fn look_at(position: Vec3A, target: Vec3A, up: Vec3A, vertical_fov_degrees: f32) -> Result<Self, CameraError> {
-        if !(vertical_fov_degrees > 0.0 && vertical_fov_degrees < 180.0) {
-            return Err(CameraError::FieldOfView(vertical_fov_degrees));
+        Self::looking(position, target, up, FieldOfView::VerticalDegrees(vertical_fov_degrees))
+    }
+
+    /// A camera at `position` looking at `target` that sees `field_of_view`.
+    pub fn looking(position: Vec3A, target: Vec3A, up: Vec3A, field_of_view: FieldOfView) -> Result<Self, CameraError> {
+        let degrees = match field_of_view {
+            FieldOfView::VerticalDegrees(degrees) => degrees,
+            FieldOfView::LongerSideRadians(radians) => radians.to_degrees(),
+        };
+        if !(degrees > 0.0 && degrees < 180.0) {
+            return Err(CameraError::FieldOfView(degrees));
         }
         let forward = (target - position).try_normalize().ok_or(CameraError::LooksAtItself)?;
         let right = up.cross(forward).try_normalize().ok_or(CameraError::UpParallelToView)?;
-        Ok(Self { position, forward, right, up: forward.cross(right), vertical_fov_degrees })
+        Ok(Self { position, forward, right, up: forward.cross(right), field_of_view })
+    }
+
+    pub fn field_of_view(&self) -> FieldOfView {
+        self.field_of_view
     }
 
     pub fn position(&self) -> Vec3A {
@@ -43,8 +70,17 @@ impl Camera {
 
     /// The rays of a film `width` x `height` pixels.
     pub fn film_rays(&self, width: u32, height: u32) -> FilmRays {
-        let half_height = (self.vertical_fov_degrees.to_radians() * 0.5).tan();
-        let half_width = half_height * width as f32 / height as f32;
+        let aspect = width as f32 / height as f32;
+        let (half_width, half_height) = match self.field_of_view {
+            FieldOfView::VerticalDegrees(degrees) => {
+                let half_height = (degrees.to_radians() * 0.5).tan();
+                (half_height * aspect, half_height)
+            }
+            FieldOfView::LongerSideRadians(radians) => {
+                let half_view = (radians * 0.5).tan();
+                if aspect >= 1.0 { (half_view, half_view / aspect) } else { (half_view * aspect, half_view) }
+            }
+        };
         FilmRays {
             origin: self.position,
             top_left: self.forward - half_width * self.right + half_height * self.up,
@@ -103,5 +139,24 @@ mod tests {
         assert_eq!(Camera::look_at(Vec3A::ONE, Vec3A::ONE, Vec3A::Y, 45.0), Err(CameraError::LooksAtItself));
         assert_eq!(Camera::look_at(Vec3A::ZERO, Vec3A::Y, Vec3A::Y, 45.0), Err(CameraError::UpParallelToView));
         assert_eq!(Camera::look_at(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, 180.0), Err(CameraError::FieldOfView(180.0)));
+    }
+
+    #[test]
+    fn the_book_s_field_of_view_spans_the_longer_side() {
+        // The Ray Tracer Challenge, chapter 7: a 200 x 125 camera with a field of view of
+        // pi / 2 has pixels 0.01 wide, so its corner pixel (0, 0) looks 0.995 left and 0.62
+        // up at distance 1 (half width 1, half height 0.625, minus half a pixel).
+        let book = FieldOfView::LongerSideRadians(std::f32::consts::FRAC_PI_2);
+        for (width, height) in [(200, 125), (125, 200)] {
+            let camera = Camera::looking(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, book).unwrap();
+            let corner = camera.film_rays(width, height).ray(0.5, 0.5).direction;
+            let (across, up) = if width > height { (0.995, 0.62) } else { (0.62, 0.995) };
+            assert_relative_eq!(corner.x / corner.z, -across, epsilon = 1e-5);
+            assert_relative_eq!(corner.y / corner.z, up, epsilon = 1e-5);
+        }
+        // The book's "ray through the center of the canvas" of a 201 x 101 camera.
+        let camera = Camera::looking(Vec3A::ZERO, -Vec3A::Z, Vec3A::Y, book).unwrap();
+        let centre = camera.film_rays(201, 101).ray(100.5, 50.5);
+        assert_relative_eq!(centre.direction.z, -1.0);
     }
 }

@@ -108,7 +108,8 @@ impl Intersect for Cone {
                 uv: Vec2::new(u, point.y / self.height),
             };
         }
-        cap(point, point_error, candidate.part == TOP, self.height)
+        let y = if candidate.part == TOP { self.height } else { 0.0 };
+        cap(point, point_error, candidate.part == TOP, y)
     }
 
     fn bounds(&self) -> Bounds3 {

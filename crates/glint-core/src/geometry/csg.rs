@@ -250,10 +250,12 @@ mod tests {
     #[test]
     fn a_hollow_tube_turns_the_inner_normals_outward_of_the_material() {
         // A cup: a capped cylinder (r 1, height 2) minus a narrower one from y = 0.2 up past the rim.
-        let outer =
-            Primitive::new(Shape::Cylinder(Cylinder { radius: 1.0, height: 2.0, capped: true }), Transform::IDENTITY);
+        let outer = Primitive::new(
+            Shape::Cylinder(Cylinder { radius: 1.0, bottom: 0.0, top: 2.0, capped: true }),
+            Transform::IDENTITY,
+        );
         let inner = Primitive::new(
-            Shape::Cylinder(Cylinder { radius: 0.8, height: 3.0, capped: true }),
+            Shape::Cylinder(Cylinder { radius: 0.8, bottom: 0.0, top: 3.0, capped: true }),
             Transform::translation(Vec3A::new(0.0, 0.2, 0.0)),
         );
         let cup = Csg::new(CsgOperation::Difference, vec![outer, inner]).unwrap();

@@ -5,13 +5,15 @@ use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::f32::consts::TAU;
 use std::ops::ControlFlow;
 
-/// A finite cylinder around the object-space y axis, from `y = 0` to `y = height`; a
-/// transform places it (the scene gives its start and end points). Capped, it is closed;
-/// open, it is a tube.
+/// A cylinder around the object-space y axis, from `y = bottom` to `y = top`; a transform
+/// places it (glint's scenes give its start and end points, so `bottom` is 0 there). Capped,
+/// it is closed; open, it is a tube. Either end may be infinite (The Ray Tracer Challenge's
+/// default cylinder is infinite both ways), and an infinite end has no cap.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Cylinder {
     pub radius: f32,
-    pub height: f32,
+    pub bottom: f32,
+    pub top: f32,
     pub capped: bool,
 }
 
@@ -38,7 +40,7 @@ impl Cylinder {
                 if let Some((t0, t1)) = quadratic(a, half_b, c) {
                     for (slot, t) in [t0, t1].into_iter().enumerate() {
                         let y = o.y + t * d.y;
-                        if (0.0..=self.height).contains(&y) {
+                        if (self.bottom..=self.top).contains(&y) {
                             found[slot] = Some(Candidate { t, part: SIDE, u: 0.0, v: 0.0 });
                         }
                     }
@@ -46,7 +48,10 @@ impl Cylinder {
             }
         }
         if self.capped && d.y != 0.0 {
-            for (slot, (part, y)) in [(BOTTOM, 0.0), (TOP, self.height)].into_iter().enumerate() {
+            for (slot, (part, y)) in [(BOTTOM, self.bottom), (TOP, self.top)].into_iter().enumerate() {
+                if !y.is_finite() {
+                    continue;
+                }
                 let t = (y - o.y) / d.y;
                 let (x, z) = (o.x + t * d.x, o.z + t * d.z);
                 if x * x + z * z <= self.radius * self.radius {
@@ -90,30 +95,43 @@ impl Intersect for Cylinder {
                 point_error,
                 normal,
                 shading_normal: normal,
-                uv: Vec2::new(u, point.y / self.height),
+                uv: Vec2::new(u, self.along(point.y)),
             };
         }
-        cap(point, point_error, candidate.part == TOP, self.height)
+        let y = if candidate.part == TOP { self.top } else { self.bottom };
+        cap(point, point_error, candidate.part == TOP, y)
     }
 
     fn bounds(&self) -> Bounds3 {
-        Bounds3::new(Vec3A::new(-self.radius, 0.0, -self.radius), Vec3A::new(self.radius, self.height, self.radius))
+        Bounds3::new(
+            Vec3A::new(-self.radius, self.bottom, -self.radius),
+            Vec3A::new(self.radius, self.top, self.radius),
+        )
     }
 
     fn is_closed(&self) -> bool {
-        self.capped
+        self.capped && self.bottom.is_finite() && self.top.is_finite()
     }
 
     fn contains(&self, p: Vec3A) -> bool {
-        self.capped && p.y > 0.0 && p.y < self.height && p.x * p.x + p.z * p.z < self.radius * self.radius
+        self.is_closed() && p.y > self.bottom && p.y < self.top && p.x * p.x + p.z * p.z < self.radius * self.radius
     }
 }
 
-/// The surface of an end cap at `y = 0` (bottom) or `y = height` (top) of a shape around the
-/// y axis: the point snapped onto the cap's plane, which removes its error along y.
+impl Cylinder {
+    /// How far up the side `y` is, 0 at the bottom and 1 at the top; `y` itself when an end
+    /// is infinite.
+    fn along(&self, y: f32) -> f32 {
+        let height = self.top - self.bottom;
+        if height.is_finite() && height > 0.0 { (y - self.bottom) / height } else { y }
+    }
+}
+
+/// The surface of an end cap at height `y` of a shape around the y axis, the top one facing
+/// +y: the point snapped onto the cap's plane, which removes its error along y.
 #[inline]
-pub(super) fn cap(mut point: Vec3A, mut point_error: Vec3A, top: bool, height: f32) -> LocalHit {
-    let (y, normal) = if top { (height, Vec3A::Y) } else { (0.0, -Vec3A::Y) };
+pub(super) fn cap(mut point: Vec3A, mut point_error: Vec3A, top: bool, y: f32) -> LocalHit {
+    let normal = if top { Vec3A::Y } else { -Vec3A::Y };
     point.y = y;
     point_error.y = 0.0;
     LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::new(point.x, point.z) }
@@ -144,7 +162,7 @@ mod tests {
     use super::*;
 
     fn unit(capped: bool) -> Cylinder {
-        Cylinder { radius: 1.0, height: 2.0, capped }
+        Cylinder { radius: 1.0, bottom: 0.0, top: 2.0, capped }
     }
 
     #[test]
@@ -176,5 +194,15 @@ mod tests {
             },
         );
         assert_eq!(count, 1);
+    }
+
+    #[test]
+    fn an_infinite_cylinder_has_no_caps_and_no_bounds_along_y() {
+        let endless = Cylinder { radius: 1.0, bottom: f32::NEG_INFINITY, top: f32::INFINITY, capped: true };
+        let across = Ray::new(Vec3A::new(-5.0, 1.0e3, 0.0), Vec3A::X);
+        assert_eq!(endless.intersect(&across, f32::INFINITY).map(|hit| hit.t), Some(4.0));
+        let down = Ray::new(Vec3A::new(0.5, 5.0, 0.0), -Vec3A::Y);
+        assert!(endless.intersect(&down, f32::INFINITY).is_none(), "no cap at an infinite end");
+        assert!(!endless.bounds().is_finite());
     }
 }

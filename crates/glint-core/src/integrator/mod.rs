@@ -4,11 +4,13 @@
 //! the seed's words. A ray carries its depth in the ray tree (camera rays are depth 0) and
 //! the stack of media it is inside.
 
+mod book;
 mod counters;
 mod local;
 pub mod media;
 mod recorder;
 
+pub use book::BOOK_EPSILON;
 pub use counters::{MAX_DEPTH_LIMIT, RayCounters};
 pub use media::{MEDIA_STACK_CAPACITY, MediaStack, Transition};
 pub use recorder::{
@@ -33,9 +35,22 @@ pub enum TirMode {
     Drop,
 }
 
+/// Whose shading rules the tracer follows.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ShadingModel {
+    /// glint's own: the seed's TraceRay with attenuated shadows, a global ambient term,
+    /// emission, and the media stack (see docs/scene-format.md).
+    #[default]
+    Glint,
+    /// The Ray Tracer Challenge's, exactly as the book specifies them, for its YAML scenes
+    /// (see docs/rtc-compat.md and `book.rs`).
+    RayTracerChallenge,
+}
+
 /// Choices that change what the tracer computes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TracerOptions {
+    pub model: ShadingModel,
     /// The seed's maxRecursion: a hit at this depth spawns no reflected or refracted rays.
     pub max_depth: u32,
     pub tir: TirMode,
@@ -54,7 +69,13 @@ pub const DEFAULT_MIN_WEIGHT: f32 = 0.001;
 
 impl Default for TracerOptions {
     fn default() -> Self {
-        Self { max_depth: 8, tir: TirMode::Reflect, shade_inside: false, min_weight: DEFAULT_MIN_WEIGHT }
+        Self {
+            model: ShadingModel::Glint,
+            max_depth: 8,
+            tir: TirMode::Reflect,
+            shade_inside: false,
+            min_weight: DEFAULT_MIN_WEIGHT,
+        }
     }
 }
 
@@ -126,6 +147,9 @@ impl<'scene> Tracer<'scene> {
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
+        if self.options.model == ShadingModel::RayTracerChallenge {
+            return self.trace_book(ray, state, counters, recorder);
+        }
         let depth = state.depth;
         counters.tree_ray(state.kind, depth);
         recorder.ray(state.kind, depth, ray, state.coefficient);
@@ -209,13 +233,12 @@ impl<'scene> Tracer<'scene> {
         // "if (material is transparent) if (not total internal reflection):
         //  refractedRay = build refracted ray;
         //  color += material transparency coefficient * TraceRay(refractedRay)"
-        if let Transmission::Refracted { ray: refracted, media } = transmission {
-            if let Some(child) = self.child(state, RayKind::Refracted, material.transparency, media, counters, recorder)
+        if let Transmission::Refracted { ray: refracted, media } = transmission
+            && let Some(child) = self.child(state, RayKind::Refracted, material.transparency, media, counters, recorder)
             {
                 counters.refracted += 1;
                 color += material.transparency * self.trace(&refracted, &child, counters, recorder);
             }
-        }
         recorder.done(color);
         color
     }

@@ -43,11 +43,10 @@ impl Scene {
                 through = Color::BLACK;
                 return ControlFlow::Break(());
             }
-            if let Some(interior) = self.interior_of(ObjectId(primitive)) {
-                if self.is_inside_higher_priority(ray.at(candidate.t), &interior) {
+            if let Some(interior) = self.interior_of(ObjectId(primitive))
+                && self.is_inside_higher_priority(ray.at(candidate.t), &interior) {
                     return ControlFlow::Continue(());
                 }
-            }
             through *= material.transparency;
             if through.is_black() { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
         });
@@ -58,6 +57,19 @@ impl Scene {
     /// first hit found (pure any-hit).
     pub fn occluded<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> bool {
         self.aggregate.any_hit(ray, t_max, stats, |primitive| self.object(ObjectId(primitive)).casts_shadow)
+    }
+
+    /// Every surface crossing with `0 < t < t_max`, in no order, as the object, the part of
+    /// it that was hit (a mesh's triangle) and `t`: for rules that need the whole list, as The
+    /// Ray Tracer Challenge's refractive indices do.
+    pub fn for_each_crossing<F>(&self, ray: &Ray, t_max: f32, mut visit: F)
+    where
+        F: FnMut(ObjectId, u32, f32),
+    {
+        let _ = self.aggregate.for_each_hit(ray, t_max, &mut crate::bvh::Uncounted, |primitive, candidate| {
+            visit(ObjectId(primitive), candidate.part, candidate.t);
+            ControlFlow::Continue(())
+        });
     }
 
     fn is_inside_higher_priority(&self, point: Vec3A, interior: &Interior) -> bool {

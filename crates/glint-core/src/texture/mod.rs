@@ -5,9 +5,13 @@
 //! object-space point ([`PatternSpace::Solid`]).
 
 mod checker;
+mod gradient;
+mod rings;
 mod stripes;
 
 pub use checker::Checker;
+pub use gradient::Gradient;
+pub use rings::Rings;
 pub use stripes::Stripes;
 
 use crate::math::{Color, Transform, Vec2, Vec3A};
@@ -52,6 +56,8 @@ pub enum Texture {
     Solid(Color),
     Checker(Checker),
     Stripes(Stripes),
+    Gradient(Gradient),
+    Rings(Rings),
 }
 
 impl Texture {
@@ -61,6 +67,8 @@ impl Texture {
             Texture::Solid(color) => *color,
             Texture::Checker(checker) => checker.evaluate(context),
             Texture::Stripes(stripes) => stripes.evaluate(context),
+            Texture::Gradient(gradient) => gradient.evaluate(context),
+            Texture::Rings(rings) => rings.evaluate(context),
         }
     }
 
@@ -68,9 +76,10 @@ impl Texture {
     pub fn is_black(&self) -> bool {
         match self {
             Texture::Solid(color) => color.is_black(),
-            Texture::Checker(Checker { colors, .. }) | Texture::Stripes(Stripes { colors, .. }) => {
-                colors.iter().all(|color| color.is_black())
-            }
+            Texture::Checker(Checker { colors, .. })
+            | Texture::Stripes(Stripes { colors, .. })
+            | Texture::Gradient(Gradient { colors, .. })
+            | Texture::Rings(Rings { colors, .. }) => colors.iter().all(|color| color.is_black()),
         }
     }
 }

@@ -105,7 +105,7 @@ pub fn decode(kind: ShapeKind, fields: &mut Fields, diagnostics: &mut Diagnostic
             let radius = positive(fields, "radius", 1.0, diagnostics);
             let open = fields.optional("open").map_or(Some(false), |n| boolean(n, diagnostics));
             let (placement, height) = along(start?, end?, fields, diagnostics)?;
-            Some((Shape::Cylinder(Cylinder { radius: radius?, height, capped: !open? }), placement))
+            Some((Shape::Cylinder(Cylinder { radius: radius?, bottom: 0.0, top: height, capped: !open? }), placement))
         }
         ShapeKind::Cone => {
             let (start, end) = (

@@ -7,17 +7,24 @@ use crate::decode::values::{Bound, choice, color, number_in, vec3};
 use crate::diagnostic::Diagnostics;
 use crate::document::{Node, Value};
 use glint_core::math::{Transform, Vec3A};
-use glint_core::texture::{Checker, PatternFrame, PatternSpace, Stripes, Texture};
+use glint_core::texture::{Checker, Gradient, PatternFrame, PatternSpace, Rings, Stripes, Texture};
 
 #[derive(Clone, Copy)]
 enum PatternKind {
     Checker,
     Checker3d,
     Stripes,
+    Gradient,
+    Rings,
 }
 
-const PATTERNS: [(&str, PatternKind); 3] =
-    [("checker", PatternKind::Checker), ("checker3d", PatternKind::Checker3d), ("stripes", PatternKind::Stripes)];
+const PATTERNS: [(&str, PatternKind); 5] = [
+    ("checker", PatternKind::Checker),
+    ("checker3d", PatternKind::Checker3d),
+    ("stripes", PatternKind::Stripes),
+    ("gradient", PatternKind::Gradient),
+    ("rings", PatternKind::Rings),
+];
 
 pub fn decode(node: &Node, context: &str, diagnostics: &mut Diagnostics) -> Option<Texture> {
     if !matches!(node.value, Value::Table(_)) {
@@ -41,13 +48,15 @@ pub fn decode(node: &Node, context: &str, diagnostics: &mut Diagnostics) -> Opti
     let kind = kind?;
     let space = match kind {
         PatternKind::Checker => PatternSpace::Surface,
-        PatternKind::Checker3d | PatternKind::Stripes => PatternSpace::Solid,
+        PatternKind::Checker3d | PatternKind::Stripes | PatternKind::Gradient | PatternKind::Rings => PatternSpace::Solid,
     };
     let frame = PatternFrame { space, pattern_from_object: object_from_pattern.inverse() };
     let colors = colors?;
     Some(match kind {
         PatternKind::Checker | PatternKind::Checker3d => Texture::Checker(Checker { colors, frame }),
         PatternKind::Stripes => Texture::Stripes(Stripes { colors, frame }),
+        PatternKind::Gradient => Texture::Gradient(Gradient { colors, frame }),
+        PatternKind::Rings => Texture::Rings(Rings { colors, frame }),
     })
 }
 
