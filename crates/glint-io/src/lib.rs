@@ -52,6 +52,18 @@ impl ImageFormat {
     }
 }
 
+/// How the 8-bit formats (PNG, PPM) store the film's linear colour.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum DisplayEncoding {
+    /// sRGB codes (IEC 61966-2-1), binary PPM (P6): what viewers expect.
+    #[default]
+    Srgb,
+    /// The Ray Tracer Challenge's: the linear value times 255, rounded and clamped, with no
+    /// transfer curve, and PPM as ASCII P3 with lines of at most 70 characters, as the
+    /// book's `canvas_to_ppm` writes it. A student's own tracer writes the same codes.
+    RayTracerChallenge,
+}
+
 /// Why an image could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum WriteError {
@@ -63,20 +75,34 @@ pub enum WriteError {
     Io { path: PathBuf, source: std::io::Error },
 }
 
-/// The encoded bytes of `film` in `format`.
+/// The encoded bytes of `film` in `format`, 8-bit formats in sRGB.
 pub fn encode(film: &Film, format: ImageFormat) -> Result<Vec<u8>, WriteError> {
-    let encoded = match format {
-        ImageFormat::Png => png_file::encode(film),
-        ImageFormat::Exr => exr_file::encode(film),
-        ImageFormat::Ppm => Ok(ppm_file::encode(film)),
+    encode_as(film, format, DisplayEncoding::Srgb)
+}
+
+/// The encoded bytes of `film` in `format`, 8-bit formats as `encoding` says (OpenEXR is
+/// always linear float).
+pub fn encode_as(film: &Film, format: ImageFormat, encoding: DisplayEncoding) -> Result<Vec<u8>, WriteError> {
+    let encoded = match (format, encoding) {
+        (ImageFormat::Png, DisplayEncoding::Srgb) => png_file::encode(film),
+        (ImageFormat::Png, DisplayEncoding::RayTracerChallenge) => png_file::encode_with(film, ppm_file::book_code),
+        (ImageFormat::Exr, _) => exr_file::encode(film),
+        (ImageFormat::Ppm, DisplayEncoding::Srgb) => Ok(ppm_file::encode(film)),
+        (ImageFormat::Ppm, DisplayEncoding::RayTracerChallenge) => Ok(ppm_file::encode_book_ascii(film)),
     };
     encoded.map_err(|reason| WriteError::Encode { format, reason })
 }
 
-/// Writes `film` to `path` in the format its extension names.
+/// Writes `film` to `path` in the format its extension names, 8-bit formats in sRGB.
 pub fn write_image(path: &Path, film: &Film) -> Result<ImageFormat, WriteError> {
+    write_image_as(path, film, DisplayEncoding::Srgb)
+}
+
+/// Writes `film` to `path` in the format its extension names, 8-bit formats as `encoding`
+/// says.
+pub fn write_image_as(path: &Path, film: &Film, encoding: DisplayEncoding) -> Result<ImageFormat, WriteError> {
     let format = ImageFormat::from_path(path).ok_or_else(|| WriteError::UnknownFormat { path: path.to_path_buf() })?;
-    let bytes = encode(film, format)?;
+    let bytes = encode_as(film, format, encoding)?;
     atomic::write_atomically(path, &bytes).map_err(|source| WriteError::Io { path: path.to_path_buf(), source })?;
     Ok(format)
 }

@@ -21,13 +21,13 @@ impl Rgb8Image {
 }
 
 pub(crate) fn encode(film: &Film) -> Result<Vec<u8>, String> {
-    let image = Rgb8Image::from_film(film);
-    let bytes: Vec<u8> = image.pixels.iter().flatten().copied().collect();
-    let mut out = Vec::new();
-    PngEncoder::new(&mut out)
-        .write_image(&bytes, image.width, image.height, image::ExtendedColorType::Rgb8)
-        .map_err(|error| error.to_string())?;
-    Ok(out)
+    encode_rgb8(&Rgb8Image::from_film(film))
+}
+
+/// The film as PNG with each channel mapped to its 8-bit code by `code`.
+pub(crate) fn encode_with(film: &Film, code: fn(f32) -> u8) -> Result<Vec<u8>, String> {
+    let pixels = film.pixels().iter().map(|color| color.to_array().map(code)).collect();
+    encode_rgb8(&Rgb8Image { width: film.width(), height: film.height(), pixels })
 }
 
 /// An 8-bit RGB image as PNG bytes, the codes as they are (no transfer curve applied).
