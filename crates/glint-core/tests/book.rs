@@ -293,3 +293,28 @@ fn color_at_with_mutually_reflective_surfaces_stops_at_the_depth_limit() {
     assert_eq!(explanation.trees[0].size(), 6);
     assert_eq!(explanation.trees[0].walk().map(|node| node.depth).max(), Some(5));
 }
+
+#[test]
+fn layers_of_a_book_scene_sum_to_its_image() {
+    // The transparent, reflective floor over the red ball: surface, Schlick-weighted
+    // reflection and refraction all in one pixel.
+    let half = std::f32::consts::FRAC_1_SQRT_2;
+    let mut builder = looking([0.0, 0.0, -3.0], [0.0, -half, half]);
+    default_world(&mut builder, |_| {}, |_| {});
+    let floor = builder.add_material(Material {
+        reflective: Color::gray(0.5),
+        transparency: Color::gray(0.5),
+        ior: 1.5,
+        ..book_material([1.0, 1.0, 1.0])
+    });
+    builder
+        .add_object("floor", Shape::Plane(Plane), Transform::translation(Vec3A::new(0.0, -1.0, 0.0)), floor, true)
+        .unwrap();
+    ball_under_the_floor(&mut builder);
+    let scene = builder.build();
+    let layers = glint_core::render::render_layers(&scene, &book_settings(1, 1), &Unobserved).unwrap().layers;
+    let pixel = layers.pixel(0, 0);
+    assert_color(pixel.beauty, [0.93391, 0.69643, 0.69243]);
+    assert_color(pixel.sum_of_parts(), pixel.beauty.to_array());
+    assert!(!pixel.reflected.is_black() && !pixel.refracted.is_black());
+}
