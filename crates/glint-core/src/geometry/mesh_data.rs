@@ -58,17 +58,20 @@ impl MeshData {
     pub fn validate(&self) -> Result<(), MeshError> {
         let count = self.positions.len();
         if let Some(normals) = &self.normals
-            && normals.len() != count {
-                return Err(MeshError::CountMismatch { what: "normals", got: normals.len(), expected: count });
-            }
+            && normals.len() != count
+        {
+            return Err(MeshError::CountMismatch { what: "normals", got: normals.len(), expected: count });
+        }
         if let Some(uvs) = &self.uvs
-            && uvs.len() != count {
-                return Err(MeshError::CountMismatch { what: "texture coordinates", got: uvs.len(), expected: count });
-            }
+            && uvs.len() != count
+        {
+            return Err(MeshError::CountMismatch { what: "texture coordinates", got: uvs.len(), expected: count });
+        }
         if let Some(slots) = &self.face_slots
-            && slots.len() != self.triangles.len() {
-                return Err(MeshError::SlotCountMismatch { got: slots.len(), expected: self.triangles.len() });
-            }
+            && slots.len() != self.triangles.len()
+        {
+            return Err(MeshError::SlotCountMismatch { got: slots.len(), expected: self.triangles.len() });
+        }
         if u32::try_from(self.triangles.len()).is_err() {
             return Err(MeshError::TooLarge(self.triangles.len()));
         }

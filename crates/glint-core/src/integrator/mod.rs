@@ -235,10 +235,10 @@ impl<'scene> Tracer<'scene> {
         //  color += material transparency coefficient * TraceRay(refractedRay)"
         if let Transmission::Refracted { ray: refracted, media } = transmission
             && let Some(child) = self.child(state, RayKind::Refracted, material.transparency, media, counters, recorder)
-            {
-                counters.refracted += 1;
-                color += material.transparency * self.trace(&refracted, &child, counters, recorder);
-            }
+        {
+            counters.refracted += 1;
+            color += material.transparency * self.trace(&refracted, &child, counters, recorder);
+        }
         recorder.done(color);
         color
     }

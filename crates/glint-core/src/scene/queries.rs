@@ -44,9 +44,10 @@ impl Scene {
                 return ControlFlow::Break(());
             }
             if let Some(interior) = self.interior_of(ObjectId(primitive))
-                && self.is_inside_higher_priority(ray.at(candidate.t), &interior) {
-                    return ControlFlow::Continue(());
-                }
+                && self.is_inside_higher_priority(ray.at(candidate.t), &interior)
+            {
+                return ControlFlow::Continue(());
+            }
             through *= material.transparency;
             if through.is_black() { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
         });
