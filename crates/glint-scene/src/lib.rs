@@ -1,16 +1,19 @@
-//! glint's scene format: TOML, or JSON with the same schema.
+//! glint's scene format: TOML, or JSON with the same schema; and The Ray Tracer Challenge's
+//! YAML scenes.
 //!
 //! Loading runs three passes (DESIGN.md principle 7): parse the text into a tree that keeps
 //! every value's place; decode and validate it against the schema, collecting every
 //! mistake; build the immutable [`glint_core::scene::Scene`]. Errors come back as a
 //! [`Report`] that prints like a compiler's: file:line:column, the line, a caret, a hint.
+//! The book's YAML is parsed into the same tree and decoded by its own schema (`rtc/`).
 //!
-//! The format is documented in `docs/scene-format.md`.
+//! The formats are documented in `docs/scene-format.md`.
 
 mod build;
 mod decode;
 pub mod diagnostic;
 mod document;
+mod rtc;
 mod schema;
 pub mod source;
 mod suggest;
@@ -26,6 +29,8 @@ use std::path::{Path, PathBuf};
 pub enum SceneFormat {
     Toml,
     Json,
+    /// The YAML scenes of Jamis Buck's "The Ray Tracer Challenge" (2019).
+    RtcYaml,
 }
 
 impl SceneFormat {
@@ -33,18 +38,31 @@ impl SceneFormat {
         match self {
             SceneFormat::Toml => "TOML",
             SceneFormat::Json => "JSON",
+            SceneFormat::RtcYaml => "Ray Tracer Challenge YAML",
         }
     }
 
-    /// The format of a file: by extension, else by its first character (`{` is JSON).
+    /// The format of a file: by extension, else by its text: `{` first is JSON, a first line
+    /// (past blank lines, comments and a `---`) that starts a YAML list (`- `) is the book's
+    /// YAML, anything else TOML.
     pub fn detect(path: &Path, text: &str) -> SceneFormat {
         match path.extension().and_then(|extension| extension.to_str()).map(str::to_ascii_lowercase).as_deref() {
             Some("json" | "jsonc") => SceneFormat::Json,
             Some("toml") => SceneFormat::Toml,
+            Some("yml" | "yaml") => SceneFormat::RtcYaml,
             _ if text.trim_start().starts_with('{') => SceneFormat::Json,
+            _ if starts_a_yaml_list(text) => SceneFormat::RtcYaml,
             _ => SceneFormat::Toml,
         }
     }
+}
+
+/// Whether the first line that says anything starts a YAML sequence. No TOML line starts
+/// with `- `: a key, a `[table]` header or a comment starts every line of TOML.
+fn starts_a_yaml_list(text: &str) -> bool {
+    let mut lines = text.lines().map(str::trim).filter(|line| !line.is_empty() && !line.starts_with('#'));
+    let first = lines.next().filter(|line| *line != "---").or_else(|| lines.next());
+    first.is_some_and(|line| line.starts_with("- ") || line == "-")
 }
 
 /// A loaded scene file.
@@ -92,14 +110,19 @@ pub fn load_file(path: &Path) -> Result<LoadedScene, LoadError> {
 /// Loads a scene from text.
 pub fn load_str(source: SourceFile, format: SceneFormat) -> Result<LoadedScene, LoadError> {
     let mut diagnostics = Diagnostics::default();
-    let root = match format {
-        SceneFormat::Toml => document::parse_toml(&source.text, &mut diagnostics),
-        SceneFormat::Json => document::parse_json(&source.text, &mut diagnostics),
+    let glint_format = |root: document::Node, diagnostics: &mut Diagnostics| {
+        let dto = schema::decode_scene(&root, diagnostics);
+        build::build(&dto, &source.directory, diagnostics)
     };
-    let built = root.and_then(|root| {
-        let dto = schema::decode_scene(&root, &mut diagnostics);
-        build::build(&dto, &source.directory, &mut diagnostics)
-    });
+    let built =
+        match format {
+            SceneFormat::Toml => document::parse_toml(&source.text, &mut diagnostics)
+                .and_then(|root| glint_format(root, &mut diagnostics)),
+            SceneFormat::Json => document::parse_json(&source.text, &mut diagnostics)
+                .and_then(|root| glint_format(root, &mut diagnostics)),
+            SceneFormat::RtcYaml => document::parse_yaml(&source.text, &mut diagnostics)
+                .and_then(|root| rtc::load(&root, &source, &mut diagnostics)),
+        };
     match built {
         Some(built) if diagnostics.is_empty() => Ok(LoadedScene { built, format }),
         _ => Err(LoadError::Invalid(Box::new(Report { source, diagnostics: diagnostics.sorted() }))),

@@ -1,6 +1,6 @@
-//! Every TOML and JSON snippet in docs/ and the README parses (DESIGN.md principle 10). A
-//! TOML snippet without a [camera] is checked inside a minimal scene that has one; mesh paths
-//! are found from examples/, as the examples write them.
+//! Every TOML, JSON and YAML snippet in docs/ and the README parses (DESIGN.md principle 10).
+//! A TOML or YAML snippet without a camera is checked inside a minimal scene that has one;
+//! mesh paths are found from examples/, as the examples write them.
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
@@ -8,6 +8,7 @@ use glint_scene::{LoadError, SceneFormat, SourceFile, load_str};
 use std::path::PathBuf;
 
 const CAMERA: &str = "[camera]\nposition = [0, 1, -5]\nlook_at = [0, 1, 0]\n";
+const YAML_CAMERA: &str = "- add: camera\n  width: 40\n  height: 20\n  field-of-view: 1.0\n  from: [0, 1.5, -5]\n  to: [0, 1, 0]\n  up: [0, 1, 0]\n";
 
 /// The fenced code blocks of a Markdown file: (language, first line number, text).
 fn code_blocks(markdown: &str) -> Vec<(String, usize, String)> {
@@ -44,6 +45,8 @@ fn every_scene_snippet_in_the_docs_parses() {
                 // The camera goes last: a snippet may begin with top-level keys.
                 "toml" => (SceneFormat::Toml, format!("{text}\n{CAMERA}")),
                 "json" => (SceneFormat::Json, text),
+                "yaml" if text.contains("add: camera") => (SceneFormat::RtcYaml, text),
+                "yaml" => (SceneFormat::RtcYaml, format!("{YAML_CAMERA}{text}")),
                 _ => continue,
             };
             let name = format!("{}:{line}", path.display());

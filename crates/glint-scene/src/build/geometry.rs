@@ -6,7 +6,7 @@
 //! and shared, each object placing it with its own transform (instancing: stored once).
 
 use crate::diagnostic::{Diagnostics, Span};
-use crate::schema::{GeometryDto, ObjectDto};
+use crate::schema::{GeometryDto, MeshNormals, ObjectDto};
 use glint_core::geometry::{Csg, Primitive, Shape, TriangleMesh};
 use glint_core::material::Material;
 use glint_core::math::Transform;
@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// One mesh file with one smoothing choice.
-type MeshKey = (PathBuf, bool);
+type MeshKey = (PathBuf, MeshNormals);
 
 #[derive(Default)]
 struct MeshEntry {
@@ -44,11 +44,14 @@ pub struct Built {
 impl<'a> GeometryBuilder<'a> {
     /// Prepares for `objects`, counting how many of them use each mesh file.
     pub fn new(directory: &'a Path, objects: &[ObjectDto]) -> Self {
+        Self::for_geometry(directory, objects.iter().filter_map(|object| object.geometry.as_ref().map(|(g, _)| g)))
+    }
+
+    /// Prepares for the objects made of `geometry`, counting how many use each mesh file.
+    pub fn for_geometry<'g>(directory: &'a Path, geometry: impl IntoIterator<Item = &'g GeometryDto>) -> Self {
         let mut builder = Self { directory, meshes: HashMap::new(), notes: Vec::new() };
-        for object in objects {
-            if let Some((geometry, _)) = &object.geometry {
-                builder.count(geometry);
-            }
+        for description in geometry {
+            builder.count(description);
         }
         builder
     }
@@ -56,8 +59,8 @@ impl<'a> GeometryBuilder<'a> {
     fn count(&mut self, geometry: &GeometryDto) {
         match geometry {
             GeometryDto::Shape(_) => {}
-            GeometryDto::Mesh { file, smooth, .. } => {
-                self.meshes.entry((self.directory.join(file), *smooth)).or_default().uses += 1;
+            GeometryDto::Mesh { file, normals, .. } => {
+                self.meshes.entry((self.directory.join(file), *normals)).or_default().uses += 1;
             }
             GeometryDto::Csg { parts, .. } => {
                 for (part, _) in parts {
@@ -77,7 +80,7 @@ impl<'a> GeometryBuilder<'a> {
             GeometryDto::Shape(shape) => {
                 Some(Built { shape: shape.clone(), world_from_object: placement, file_materials: Vec::new() })
             }
-            GeometryDto::Mesh { file, span, smooth } => self.mesh(file, span, *smooth, placement, diagnostics),
+            GeometryDto::Mesh { file, span, normals } => self.mesh(file, span, *normals, placement, diagnostics),
             GeometryDto::Csg { operation, parts, span } => {
                 let mut primitives = Vec::with_capacity(parts.len());
                 for (part, part_placement) in parts {
@@ -101,12 +104,12 @@ impl<'a> GeometryBuilder<'a> {
         &mut self,
         file: &str,
         span: &Span,
-        smooth: bool,
+        normals: MeshNormals,
         placement: Transform,
         diagnostics: &mut Diagnostics,
     ) -> Option<Built> {
         let path = self.directory.join(file);
-        let entry = self.meshes.entry((path.clone(), smooth)).or_default();
+        let entry = self.meshes.entry((path.clone(), normals)).or_default();
         let loaded = entry.loaded.get_or_insert_with(|| load_mesh(&path).map_err(|error| error.to_string()));
         let loaded = match loaded {
             Ok(loaded) => loaded,
@@ -119,6 +122,11 @@ impl<'a> GeometryBuilder<'a> {
             }
         };
         let file_materials = loaded.materials.clone();
+        let smooth = match normals {
+            MeshNormals::Smooth => true,
+            MeshNormals::Flat => false,
+            MeshNormals::FromFile => loaded.data.normals.is_some(),
+        };
         let built = |data, diagnostics: &mut Diagnostics, notes: &mut Vec<String>| match TriangleMesh::new(data, smooth)
         {
             Ok(mesh) => {

@@ -1,6 +1,6 @@
 //! From a decoded file to a [`Scene`]: names resolved, the camera checked, everything frozen.
 
-mod geometry;
+pub mod geometry;
 mod materials;
 
 use crate::diagnostic::Diagnostics;

@@ -1,13 +1,16 @@
 //! A parsed file as a tree of values that remember where they came from.
 //!
 //! TOML and JSON are parsed into this one tree, so the schema is decoded, and its errors
-//! are reported, by one piece of code for both.
+//! are reported, by one piece of code for both. The Ray Tracer Challenge's YAML is parsed
+//! into it too, so its decoder reuses the same readers and messages.
 
 mod from_json;
 mod from_toml;
+mod from_yaml;
 
 pub use from_json::parse_json;
 pub use from_toml::parse_toml;
+pub use from_yaml::parse_yaml;
 
 use crate::diagnostic::Span;
 
@@ -28,7 +31,7 @@ pub enum Value {
     Table(Vec<Entry>),
     /// TOML dates and times: never valid in a scene, kept so the error can say so.
     Datetime,
-    /// JSON `null`: never valid in a scene either.
+    /// JSON `null`, YAML `null`, `~` or a key without a value: never valid in a scene either.
     Null,
 }
 

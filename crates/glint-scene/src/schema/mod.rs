@@ -13,7 +13,7 @@ mod transform;
 
 pub use camera::CameraDto;
 pub use material::{MaterialBase, MaterialDto};
-pub use object::{GeometryDto, MaterialRef, ObjectDto};
+pub use object::{GeometryDto, MaterialRef, MeshNormals, ObjectDto};
 pub use render::RenderDto;
 
 use crate::decode::Fields;

@@ -21,6 +21,18 @@ pub enum MaterialRef {
     Inline(Box<material::MaterialDto>),
 }
 
+/// How a mesh file's triangles are shaded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MeshNormals {
+    /// Smooth: the file's vertex normals, computed where it has none (`smooth = true`).
+    Smooth,
+    /// Flat: each triangle's own normal (`smooth = false`).
+    Flat,
+    /// Smooth where the file gives normals, flat where it does not, as The Ray Tracer
+    /// Challenge's OBJ reader does (chapter 15, "Smooth Triangles").
+    FromFile,
+}
+
 /// What an object is made of, before meshes are loaded.
 #[derive(Clone, Debug, PartialEq)]
 pub enum GeometryDto {
@@ -29,7 +41,7 @@ pub enum GeometryDto {
     Mesh {
         file: String,
         span: Span,
-        smooth: bool,
+        normals: MeshNormals,
     },
     /// Closed parts, each with its placement in the CSG's space.
     Csg {
@@ -192,8 +204,10 @@ fn decode_geometry(
             let file = fields.required("file", diagnostics);
             let smooth = fields.optional("smooth").map_or(Some(true), |n| boolean(n, diagnostics));
             let path = file.and_then(|n| string(n, diagnostics).map(|path| (path.to_string(), n.span.clone())));
-            path.zip(smooth)
-                .map(|((file, span), smooth)| (GeometryDto::Mesh { file, span, smooth }, Transform::IDENTITY))
+            path.zip(smooth).map(|((file, span), smooth)| {
+                let normals = if smooth { MeshNormals::Smooth } else { MeshNormals::Flat };
+                (GeometryDto::Mesh { file, span, normals }, Transform::IDENTITY)
+            })
         }
         Kind::Csg => decode_csg(fields, context, diagnostics).map(|csg| (csg, Transform::IDENTITY)),
         Kind::Group => None,

@@ -48,7 +48,9 @@ pub fn decode(node: &Node, context: &str, diagnostics: &mut Diagnostics) -> Opti
     let kind = kind?;
     let space = match kind {
         PatternKind::Checker => PatternSpace::Surface,
-        PatternKind::Checker3d | PatternKind::Stripes | PatternKind::Gradient | PatternKind::Rings => PatternSpace::Solid,
+        PatternKind::Checker3d | PatternKind::Stripes | PatternKind::Gradient | PatternKind::Rings => {
+            PatternSpace::Solid
+        }
     };
     let frame = PatternFrame { space, pattern_from_object: object_from_pattern.inverse() };
     let colors = colors?;

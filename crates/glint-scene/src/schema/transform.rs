@@ -96,13 +96,13 @@ fn matrix(node: &Node, diagnostics: &mut Diagnostics) -> Option<Transform> {
     }
     let values: Option<Vec<[f32; 4]>> = values.into_iter().collect();
     let values = values?;
-    if let Some(last) = values.get(3) {
-        if *last != [0.0, 0.0, 0.0, 1.0] {
-            diagnostics
-                .error(rows[3].span.clone(), "the last row of an affine matrix must be [0, 0, 0, 1]")
-                .set_label("projective matrices are not supported");
-            return None;
-        }
+    if let Some(last) = values.get(3)
+        && *last != [0.0, 0.0, 0.0, 1.0]
+    {
+        diagnostics
+            .error(rows[3].span.clone(), "the last row of an affine matrix must be [0, 0, 0, 1]")
+            .set_label("projective matrices are not supported");
+        return None;
     }
     let column = |c: usize| Vec3A::new(values[0][c], values[1][c], values[2][c]);
     let affine = Affine3A::from_cols(column(0), column(1), column(2), column(3));
