@@ -9,3 +9,5 @@ for scene in whitted refractive-indices water-glass diamond coloured-shadows man
     awk -F' *= *' '/^width/ { w = $2 } /^height/ { h = $2 } END { printf "%d", 480 * h / w }' "examples/$scene.toml"
   )" -o "docs/gallery/$scene.png"
 done
+# The Ray Tracer Challenge's scenes, by the book's rules (640 x 400 as the file says).
+./target/release/glint render examples/rtc/glass-and-mirrors.yml -W 480 -H 300 -o docs/gallery/rtc-glass-and-mirrors.png

@@ -4,8 +4,8 @@ use crate::{Failure, builtin, scene_input, stats_report};
 use glint_core::film::tiles;
 use glint_core::render::{RenderSettings, RenderStats, render, render_layers};
 use glint_io::layers_file::{write_layer_pngs, write_layers_exr};
-use glint_io::{ImageFormat, write_image};
-use glint_scene::LoadedScene;
+use glint_io::{DisplayEncoding, ImageFormat, write_image_as};
+use glint_scene::{LoadedScene, SceneFormat};
 use std::path::{Path, PathBuf};
 
 pub fn run(args: &RenderArgs) -> Result<(), Failure> {
@@ -63,7 +63,8 @@ fn render_image(
     let rendered =
         render(&loaded.built.scene, settings, &progress).map_err(|error| Failure::Runtime(error.to_string()))?;
     progress.finish();
-    write_image(output, &rendered.film).map_err(|error| Failure::Runtime(error.to_string()))?;
+    write_image_as(output, &rendered.film, display_encoding(loaded.format))
+        .map_err(|error| Failure::Runtime(error.to_string()))?;
     Ok(rendered.stats)
 }
 
@@ -81,7 +82,8 @@ fn render_with_layers(
         render_layers(&loaded.built.scene, settings, &progress).map_err(|error| Failure::Runtime(error.to_string()))?;
     progress.finish();
     let layers = &rendered.layers;
-    write_image(output, &layers.film_of(|pixel| pixel.beauty)).map_err(|error| Failure::Runtime(error.to_string()))?;
+    write_image_as(output, &layers.film_of(|pixel| pixel.beauty), display_encoding(loaded.format))
+        .map_err(|error| Failure::Runtime(error.to_string()))?;
     let written = match format {
         LayersFormat::Exr => {
             let path = output.with_extension("layers.exr");
@@ -96,6 +98,15 @@ fn render_with_layers(
         }
     }
     Ok(rendered.stats)
+}
+
+/// The Ray Tracer Challenge's scenes are written as the book writes its canvas (8-bit codes
+/// without gamma, ASCII PPM), so a student's own tracer and glint give the same files.
+fn display_encoding(format: SceneFormat) -> DisplayEncoding {
+    match format {
+        SceneFormat::RtcYaml => DisplayEncoding::RayTracerChallenge,
+        SceneFormat::Toml | SceneFormat::Json => DisplayEncoding::Srgb,
+    }
 }
 
 /// `scenes/diamond.toml` renders to `diamond.png` in the current directory.

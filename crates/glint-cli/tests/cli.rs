@@ -167,13 +167,15 @@ fn check_accepts_every_example() {
     let dir = tempfile::tempdir().unwrap();
     let mut arguments = vec!["check".to_string()];
     let models = models_available();
-    for entry in std::fs::read_dir(examples()).unwrap() {
+    let book_scenes = std::fs::read_dir(examples().join("rtc")).unwrap();
+    for entry in std::fs::read_dir(examples()).unwrap().chain(book_scenes) {
         let path = entry.unwrap().path();
         let needs_models = std::fs::read_to_string(&path).unwrap_or_default().contains("bench/.cache/models");
-        if path.extension().is_some_and(|e| e == "toml") && (models || !needs_models) {
+        if path.extension().is_some_and(|e| e == "toml" || e == "yml") && (models || !needs_models) {
             arguments.push(path.to_string_lossy().into_owned());
         }
     }
+    assert!(arguments.iter().any(|argument| argument.ends_with(".yml")), "the book's examples are checked too");
     let arguments: Vec<&str> = arguments.iter().map(String::as_str).collect();
     let output = glint(dir.path(), &arguments);
     assert!(output.status.success(), "{}", stderr(&output));

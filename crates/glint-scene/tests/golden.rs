@@ -38,12 +38,18 @@ fn every_example_matches_its_golden_image() {
     let golden_directory = root().join("tests/golden");
     let mut failures = Vec::new();
     let mut compared = 0;
-    for entry in std::fs::read_dir(root().join("../../examples")).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().and_then(|e| e.to_str()) != Some("toml") || !common::renderable(&path) {
-            continue;
+    let examples = root().join("../../examples");
+    // glint's own scenes, and The Ray Tracer Challenge's (goldens named `rtc-NAME`).
+    let mut scenes: Vec<(String, PathBuf)> = Vec::new();
+    for (directory, extension, prefix) in [(examples.clone(), "toml", ""), (examples.join("rtc"), "yml", "rtc-")] {
+        for entry in std::fs::read_dir(directory).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().and_then(|e| e.to_str()) == Some(extension) && common::renderable(&path) {
+                scenes.push((format!("{prefix}{}", path.file_stem().unwrap().to_string_lossy()), path));
+            }
         }
-        let name = path.file_stem().unwrap().to_string_lossy().into_owned();
+    }
+    for (name, path) in scenes {
         let film = render_small(&path);
         let golden_path = golden_directory.join(format!("{name}.png"));
         if bless {
@@ -62,6 +68,6 @@ fn every_example_matches_its_golden_image() {
             ));
         }
     }
-    assert!(bless || compared >= 6, "only {compared} goldens compared");
+    assert!(bless || compared >= 8, "only {compared} goldens compared");
     assert!(failures.is_empty(), "examples differ from their goldens:\n{}", failures.join("\n"));
 }

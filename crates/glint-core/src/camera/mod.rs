@@ -74,7 +74,7 @@ impl Camera {
         let (half_width, half_height) = match self.field_of_view {
             FieldOfView::VerticalDegrees(degrees) => {
                 let half_height = (degrees.to_radians() * 0.5).tan();
-                (half_height * aspect, half_height)
+                (half_height * width as f32 / height as f32, half_height)
             }
             FieldOfView::LongerSideRadians(radians) => {
                 let half_view = (radians * 0.5).tan();
