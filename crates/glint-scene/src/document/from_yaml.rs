@@ -24,8 +24,16 @@ pub fn parse_yaml(text: &str, diagnostics: &mut Diagnostics) -> Option<Node> {
             Some(root)
         }
         Err(error) => {
-            let span = error.location().map_or(0..0, |location| span_of(location, text));
-            diagnostics.error(span, format!("invalid YAML: {}", message(&error)));
+            let message = message(&error);
+            let mut span = error.location().map_or(0..0, |location| span_of(location, text));
+            // The scanner reports a tab at the start of the scalar or block it was reading;
+            // YAML forbids tabs in indentation (YAML 1.2, section 6.1), so point at the tab.
+            if message.contains("found a tab")
+                && let Some(tab) = text.get(span.start..).and_then(|rest| rest.find('\t'))
+            {
+                span = span.start + tab..span.start + tab + 1;
+            }
+            diagnostics.error(span, format!("invalid YAML: {message}"));
             None
         }
     }

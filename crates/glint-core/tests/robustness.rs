@@ -1,0 +1,116 @@
+//! Numeric robustness as a property: random scenes of every shape under extreme transforms
+//! (scales from 1/1000 to 20, stretched up to 1000:1, sheared by rotation), with random
+//! glass, mirrors and lights, seen by random cameras under both shading models. Every
+//! sample of every pixel must be a finite colour: no NaN or infinity reaches the film, so
+//! none is counted and replaced by black.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
+
+mod common;
+
+use common::{shape, torus, unit_vector, vector};
+use glint_core::camera::Camera;
+use glint_core::geometry::Shape;
+use glint_core::integrator::{ShadingModel, TracerOptions};
+use glint_core::light::{DirectionalLight, Falloff, Light, PointLight};
+use glint_core::material::Material;
+use glint_core::math::{Color, Transform, Vec3A};
+use glint_core::render::{RenderSettings, Unobserved, render};
+use glint_core::scene::{Environment, SceneBuilder};
+use glint_core::texture::Texture;
+use proptest::prelude::*;
+
+/// Scale, rotate, move within 6 units of the origin. Scales run from 0.001 to 20 per axis.
+fn placement() -> impl Strategy<Value = Transform> {
+    (
+        unit_vector(),
+        -3.2f32..3.2,
+        (0.001f32..20.0, 0.001f32..20.0, 0.001f32..20.0),
+        vector(6.0),
+        unit_vector(),
+        -3.2f32..3.2,
+    )
+        .prop_map(|(axis, angle, (sx, sy, sz), offset, second_axis, second_angle)| {
+            // A rotation before the scale and one after it: a general affine map, sheared.
+            Transform::rotation_axis(second_axis, second_angle)
+                .then(&Transform::scale(Vec3A::new(sx, sy, sz)).expect("positive factors"))
+                .then(&Transform::rotation_axis(axis, angle))
+                .then(&Transform::translation(offset))
+        })
+}
+
+fn material() -> impl Strategy<Value = Material> {
+    (0.0f32..1.0, 0.0f32..1.0, 0.0f32..1.0, 1.0f32..3.0, 1.0f32..2000.0, 0.0f32..1.0).prop_map(
+        |(reflective, transparency, diffuse, ior, shininess, specular)| Material {
+            color: Texture::Solid(Color::new(0.9, 0.6, 0.3)),
+            diffuse,
+            specular: Color::gray(specular),
+            shininess,
+            reflective: Color::gray(reflective),
+            transparency: Color::gray(transparency),
+            ior,
+            ..Material::default()
+        },
+    )
+}
+
+fn light() -> impl Strategy<Value = Light> {
+    prop_oneof![
+        (vector(20.0), 0.1f32..3.0).prop_map(|(position, intensity)| Light::Point(PointLight {
+            position,
+            color: Color::WHITE,
+            intensity,
+            falloff: Falloff::None,
+            ambient: Color::gray(0.05),
+        })),
+        (unit_vector(), 0.1f32..3.0).prop_map(|(direction, intensity)| Light::Directional(DirectionalLight {
+            direction,
+            color: Color::WHITE,
+            intensity,
+            ambient: Color::BLACK,
+        })),
+    ]
+}
+
+fn any_shape() -> impl Strategy<Value = Shape> {
+    prop_oneof![4 => shape(), 1 => torus()]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    #[test]
+    fn every_sample_of_a_random_scene_is_finite(
+        objects in prop::collection::vec((any_shape(), placement(), material()), 1..6),
+        lights in prop::collection::vec(light(), 1..3),
+        eye in vector(12.0),
+        target in vector(3.0),
+        fov in 10.0f32..150.0,
+        book in any::<bool>(),
+        max_depth in 0u32..12,
+    ) {
+        prop_assume!((target - eye).length() > 0.1 && (target - eye).normalize().cross(Vec3A::Y).length() > 0.01);
+        let mut builder = SceneBuilder::new(Camera::look_at(eye, target, Vec3A::Y, fov).unwrap());
+        builder.environment(Environment { background: Color::new(0.2, 0.3, 0.5), ..Environment::default() });
+        for light in lights {
+            builder.add_light(light);
+        }
+        for (index, (shape, placement, material)) in objects.into_iter().enumerate() {
+            let material = builder.add_material(material);
+            builder.add_object(format!("object {index}"), shape, placement, material, true).unwrap();
+        }
+        let scene = builder.build();
+        let model = if book { ShadingModel::RayTracerChallenge } else { ShadingModel::Glint };
+        let settings = RenderSettings {
+            width: 12,
+            height: 12,
+            samples_per_axis: 1,
+            tracer: TracerOptions { model, max_depth, min_weight: 0.0, ..TracerOptions::default() },
+            threads: Some(1),
+            ..RenderSettings::default()
+        };
+        let rendered = render(&scene, &settings, &Unobserved).unwrap();
+        prop_assert_eq!(rendered.stats.rays.non_finite_samples, 0, "samples that were not finite");
+        prop_assert!(rendered.film.pixels().iter().all(|pixel| pixel.is_finite()));
+    }
+}
