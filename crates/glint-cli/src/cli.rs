@@ -126,6 +126,24 @@ pub struct RenderArgs {
     /// `png` one PNG per layer (NAME.LAYER.png).
     #[arg(long, value_name = "FORMAT", num_args = 0..=1, require_equals = true, default_missing_value = "exr")]
     pub layers: Option<LayersFormat>,
+
+    /// Save the finished tiles to FILE (exact float pixels and what identifies the render)
+    /// every --checkpoint-every seconds and on SIGINT or SIGTERM, each time replacing the
+    /// file whole. `--resume FILE` finishes the render later. The file is removed once the
+    /// image is written.
+    #[arg(long, value_name = "FILE")]
+    pub checkpoint: Option<PathBuf>,
+
+    /// Seconds between checkpoint saves.
+    #[arg(long, value_name = "SECONDS", default_value_t = 30.0)]
+    pub checkpoint_every: f64,
+
+    /// Finish the render saved in the checkpoint FILE: render only its missing tiles, giving
+    /// the same image bit for bit as an uninterrupted render. Refused if the scene file or a
+    /// setting that changes pixels differs. Saving goes on into FILE unless --checkpoint
+    /// names another.
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<PathBuf>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

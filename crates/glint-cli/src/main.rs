@@ -3,15 +3,23 @@
 mod bench_command;
 mod builtin;
 mod check_command;
+mod checkpoint;
+mod checkpoint_writer;
 mod cli;
 mod diff_command;
 mod explain;
 mod explain_command;
+mod memory_check;
+mod partial_image;
 mod presets_command;
 mod progress;
 mod render_command;
+mod render_identity;
+mod render_watch;
+mod resume;
 mod scene_input;
 mod stats_report;
+mod stop_signals;
 
 use clap::Parser;
 use cli::{Cli, Command};
@@ -24,6 +32,9 @@ pub enum Failure {
     Input(String),
     /// Something went wrong doing the work (writing the image): exit status 1.
     Runtime(String),
+    /// A stop signal ended the work early; what was finished is written. The message is
+    /// printed as it is, and the status is the signal's (130 for SIGINT, 143 for SIGTERM).
+    Interrupted { message: String, status: u8 },
 }
 
 fn main() -> ExitCode {
@@ -49,6 +60,10 @@ fn main() -> ExitCode {
         Err(Failure::Runtime(message)) => {
             eprintln!("glint: error: {message}");
             ExitCode::from(1)
+        }
+        Err(Failure::Interrupted { message, status }) => {
+            eprintln!("{message}");
+            ExitCode::from(status)
         }
     }
 }

@@ -1,21 +1,54 @@
+use crate::checkpoint::Checkpoint;
+use crate::checkpoint_writer::CheckpointWriter;
 use crate::cli::{LayersFormat, RenderArgs, StatsFormat};
+use crate::partial_image::hatch_unfinished;
 use crate::progress::TileProgress;
-use crate::{Failure, builtin, scene_input, stats_report};
-use glint_core::film::tiles;
-use glint_core::render::{RenderSettings, RenderStats, render, render_layers};
+use crate::render_identity::RenderIdentity;
+use crate::render_watch::RenderWatch;
+use crate::stop_signals::{StopRequest, StopSignal};
+use crate::{Failure, builtin, memory_check, resume, scene_input, stats_report};
+use glint_core::film::{Film, Tile, tiles};
+use glint_core::render::{RenderSettings, RenderStats, TileOutcome, render_layers, render_tiles};
 use glint_io::layers_file::{write_layer_pngs, write_layers_exr};
-use glint_io::{DisplayEncoding, ImageFormat, write_image_as};
+use glint_io::{DisplayEncoding, ImageFormat, WriteError, write_image_as};
 use glint_scene::{LoadedScene, SceneFormat};
 use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+/// How a render ended: the statistics of the tiles it rendered, and the stop signal that
+/// cut it short.
+struct Ended {
+    stats: RenderStats,
+    /// Tiles in the image, tiles finished (rendered now or taken from a checkpoint), and tiles
+    /// taken from a checkpoint.
+    tiles: usize,
+    finished: usize,
+    resumed: usize,
+    stopped_by: Option<StopSignal>,
+    checkpoint: Option<PathBuf>,
+}
 
 pub fn run(args: &RenderArgs) -> Result<(), Failure> {
+    // First, so a signal during loading already stops gracefully rather than killing.
+    let stop = StopRequest::install()
+        .map_err(|error| Failure::Runtime(format!("cannot install the SIGINT and SIGTERM handlers: {error}")))?;
     let loaded = scene_input::load(args.scene.as_deref())?;
     let default_output = args.scene.as_deref().map_or_else(|| PathBuf::from(builtin::OUTPUT), default_output_for);
     let output = args.output.clone().unwrap_or(default_output);
-    if ImageFormat::from_path(&output).is_none() {
+    let Some(format) = ImageFormat::from_path(&output) else {
         return Err(Failure::Input(format!(
             "glint: error: cannot tell the image format of `{}`: use a .png, .exr or .ppm name",
             output.display()
+        )));
+    };
+    // Before the render, not after it: a long render must not end in "no such folder".
+    if let Some(folder) = output.parent().filter(|folder| !folder.as_os_str().is_empty())
+        && !folder.is_dir()
+    {
+        return Err(Failure::Input(format!(
+            "glint: error: cannot write `{}`: the folder `{}` does not exist",
+            output.display(),
+            folder.display()
         )));
     }
     let mut settings = scene_input::settings(&loaded, &args.image)?;
@@ -26,10 +59,26 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
         settings.threads = Some(threads);
     }
     settings.count_traversal = args.stats.is_some();
-    let stats = match args.layers {
-        None => render_image(&loaded, &settings, args.quiet, &output)?,
-        Some(format) => render_with_layers(&loaded, &settings, args.quiet, &output, format)?,
+    memory_check::check(&settings, args.layers.is_some())?;
+    let ended = match args.layers {
+        None => render_image(&loaded, &settings, args, &output, format, &stop)?,
+        Some(layers) => {
+            if args.checkpoint.is_some() || args.resume.is_some() {
+                return Err(Failure::Input(
+                    "glint: error: --checkpoint and --resume save the image's tiles only; they cannot be used with --layers"
+                        .to_string(),
+                ));
+            }
+            render_with_layers(&loaded, &settings, args.quiet, &output, format, layers, &stop)?
+        }
     };
+    if let Some(signal) = ended.stopped_by {
+        return Err(Failure::Interrupted {
+            message: stopped_message(&ended, signal, &output, format, args),
+            status: signal.exit_status(),
+        });
+    }
+    let stats = &ended.stats;
     if !args.quiet {
         eprintln!(
             "glint: wrote {} ({}x{}, {} samples per pixel, {:.2} s, {:.1} Mrays/s)",
@@ -40,32 +89,124 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
             stats.elapsed.as_secs_f64(),
             stats.mrays_per_second(),
         );
+        if ended.resumed > 0 {
+            eprintln!(
+                "glint: resumed: {} of {} tiles came from the checkpoint; the time and ray statistics cover the other {}",
+                ended.resumed,
+                ended.tiles,
+                ended.tiles - ended.resumed
+            );
+        }
     }
     match args.stats {
         Some(StatsFormat::Table) => {
-            print!("{}", stats_report::table(&stats, loaded.format, loaded.built.scene.lights().len()))
+            print!("{}", stats_report::table(stats, loaded.format, loaded.built.scene.lights().len()))
         }
         Some(StatsFormat::Json) => {
-            println!("{}", stats_report::json(&stats, loaded.format, loaded.built.scene.lights().len()))
+            println!("{}", stats_report::json(stats, loaded.format, loaded.built.scene.lights().len()))
         }
         None => {}
     }
     Ok(())
 }
 
+/// `glint: SIGINT: ... partial image ...`, with how to resume when there is a checkpoint.
+fn stopped_message(ended: &Ended, signal: StopSignal, output: &Path, format: ImageFormat, args: &RenderArgs) -> String {
+    let unfinished = ended.tiles - ended.finished;
+    let marked = match format {
+        ImageFormat::Exr => "left black",
+        ImageFormat::Png | ImageFormat::Ppm => "hatched in dark grey",
+    };
+    let mut message = format!(
+        "glint: {}: stopped; wrote a partial image {}: {} of {} tiles finished, the other {unfinished} {marked}",
+        signal.name(),
+        output.display(),
+        ended.finished,
+        ended.tiles,
+    );
+    if let Some(checkpoint) = &ended.checkpoint {
+        let scene = args.scene.as_ref().map_or_else(String::new, |scene| format!(" {}", scene.display()));
+        message.push_str(&format!(
+            "\nglint: the finished tiles are saved in {0}; finish with `glint render{scene} --resume {0}` and the same options",
+            checkpoint.display()
+        ));
+    }
+    message
+}
+
 fn render_image(
     loaded: &LoadedScene,
     settings: &RenderSettings,
-    quiet: bool,
+    args: &RenderArgs,
     output: &Path,
-) -> Result<RenderStats, Failure> {
-    let progress = TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), quiet);
+    format: ImageFormat,
+    stop: &StopRequest,
+) -> Result<Ended, Failure> {
+    let all_tiles = tiles(settings.width, settings.height, settings.tile_size);
+    let checkpoint_path = args.checkpoint.clone().or_else(|| args.resume.clone());
+    let mut resumed = None;
+    let mut writer = None;
+    if let Some(path) = &checkpoint_path {
+        let every = checkpoint_interval(args.checkpoint_every)?;
+        let identity = RenderIdentity::new(&scene_text(args.scene.as_deref())?, settings);
+        let start = match &args.resume {
+            Some(resume_path) => resume::load(resume_path, &identity, &all_tiles)?,
+            None => Checkpoint { identity, tiles: vec![None; all_tiles.len()] },
+        };
+        resumed = args.resume.is_some().then(|| start.clone());
+        writer = Some(CheckpointWriter::new(path, every, start));
+    }
+    let have: Vec<bool> = match &resumed {
+        Some(checkpoint) => checkpoint.tiles.iter().map(Option::is_some).collect(),
+        None => vec![false; all_tiles.len()],
+    };
+    let resumed_count = resumed.as_ref().map_or(0, Checkpoint::finished_tiles);
+    let progress = TileProgress::new(all_tiles.len() - resumed_count, args.quiet);
+    let watch = RenderWatch { progress: &progress, stop, checkpoint: writer.as_ref() };
     let rendered =
-        render(&loaded.built.scene, settings, &progress).map_err(|error| Failure::Runtime(error.to_string()))?;
+        render_tiles(&loaded.built.scene, settings, &watch, &|index| have.get(index).copied().unwrap_or(false))
+            .map_err(|error| Failure::Runtime(error.to_string()))?;
     progress.finish();
-    write_image_as(output, &rendered.film, display_encoding(loaded.format))
-        .map_err(|error| Failure::Runtime(error.to_string()))?;
-    Ok(rendered.stats)
+    let mut film = rendered.film;
+    if let Some(checkpoint) = &resumed {
+        for (tile, pixels) in all_tiles.iter().zip(&checkpoint.tiles) {
+            if let Some(pixels) = pixels {
+                film.write_tile(tile, pixels);
+            }
+        }
+    }
+    let stopped_by = if rendered.stopped { stop.received() } else { None };
+    if stopped_by.is_some()
+        && let Some(writer) = &writer
+    {
+        // The checkpoint first: it is what lets the work go on. A failure has been reported.
+        let _ = writer.save();
+    }
+    let finished = finished_tiles(&rendered.tile_outcomes);
+    if stopped_by.is_some() {
+        mark_unfinished(&mut film, format, &all_tiles, &finished);
+    }
+    write_image_as(output, &film, display_encoding(loaded.format)).map_err(write_failure)?;
+    if stopped_by.is_none()
+        && let Some(writer) = &writer
+    {
+        // The image holds every tile now; the checkpoint has done its job.
+        match std::fs::remove_file(writer.path()) {
+            Err(error) if error.kind() != std::io::ErrorKind::NotFound => eprintln!(
+                "glint: warning: cannot remove the finished render's checkpoint `{}`: {error}",
+                writer.path().display()
+            ),
+            _ => {}
+        }
+    }
+    Ok(Ended {
+        stats: rendered.stats,
+        tiles: all_tiles.len(),
+        finished: finished.iter().filter(|finished| **finished).count(),
+        resumed: resumed_count,
+        stopped_by,
+        checkpoint: stopped_by.and(checkpoint_path),
+    })
 }
 
 /// Renders the layers, writes the image from their beauty (the same pixels a plain render
@@ -75,29 +216,92 @@ fn render_with_layers(
     settings: &RenderSettings,
     quiet: bool,
     output: &Path,
-    format: LayersFormat,
-) -> Result<RenderStats, Failure> {
-    let progress = TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), quiet);
+    format: ImageFormat,
+    layers_format: LayersFormat,
+    stop: &StopRequest,
+) -> Result<Ended, Failure> {
+    let all_tiles = tiles(settings.width, settings.height, settings.tile_size);
+    let progress = TileProgress::new(all_tiles.len(), quiet);
+    let watch = RenderWatch { progress: &progress, stop, checkpoint: None };
     let rendered =
-        render_layers(&loaded.built.scene, settings, &progress).map_err(|error| Failure::Runtime(error.to_string()))?;
+        render_layers(&loaded.built.scene, settings, &watch).map_err(|error| Failure::Runtime(error.to_string()))?;
     progress.finish();
+    let stopped_by = if rendered.stopped { stop.received() } else { None };
+    let finished = finished_tiles(&rendered.tile_outcomes);
     let layers = &rendered.layers;
-    write_image_as(output, &layers.film_of(|pixel| pixel.beauty), display_encoding(loaded.format))
-        .map_err(|error| Failure::Runtime(error.to_string()))?;
-    let written = match format {
+    let mut beauty = layers.film_of(|pixel| pixel.beauty);
+    if stopped_by.is_some() {
+        mark_unfinished(&mut beauty, format, &all_tiles, &finished);
+    }
+    write_image_as(output, &beauty, display_encoding(loaded.format)).map_err(write_failure)?;
+    let written = match layers_format {
         LayersFormat::Exr => {
             let path = output.with_extension("layers.exr");
             write_layers_exr(&path, layers).map(|()| vec![path])
         }
         LayersFormat::Png => write_layer_pngs(output, layers),
     }
-    .map_err(|error| Failure::Runtime(error.to_string()))?;
+    .map_err(write_failure)?;
     if !quiet {
         for path in written {
             eprintln!("glint: wrote {}", path.display());
         }
     }
-    Ok(rendered.stats)
+    Ok(Ended {
+        stats: rendered.stats,
+        tiles: all_tiles.len(),
+        finished: finished.iter().filter(|finished| **finished).count(),
+        resumed: 0,
+        stopped_by,
+        checkpoint: None,
+    })
+}
+
+/// Which tiles have their pixels: rendered now, or taken from a checkpoint.
+fn finished_tiles(outcomes: &[TileOutcome]) -> Vec<bool> {
+    outcomes.iter().map(|outcome| *outcome != TileOutcome::Stopped).collect()
+}
+
+/// OpenEXR keeps the unfinished tiles black, so its finished pixels stay exact data; the
+/// 8-bit formats are for looking at, so the unfinished tiles are hatched.
+fn mark_unfinished(film: &mut Film, format: ImageFormat, tiles: &[Tile], finished: &[bool]) {
+    match format {
+        ImageFormat::Exr => {}
+        ImageFormat::Png | ImageFormat::Ppm => hatch_unfinished(film, tiles, finished),
+    }
+}
+
+fn checkpoint_interval(seconds: f64) -> Result<Duration, Failure> {
+    Duration::try_from_secs_f64(seconds).ok().filter(|every| !every.is_zero()).ok_or_else(|| {
+        Failure::Input(format!("glint: error: --checkpoint-every must be a positive number of seconds, not {seconds}"))
+    })
+}
+
+/// The bytes of the scene file (the built-in scene's text without one), for the identity.
+fn scene_text(scene: Option<&Path>) -> Result<Vec<u8>, Failure> {
+    match scene {
+        None => Ok(builtin::TEXT.as_bytes().to_vec()),
+        Some(path) => std::fs::read(path)
+            .map_err(|error| Failure::Input(format!("glint: error: cannot read `{}`: {error}", path.display()))),
+    }
+}
+
+/// A write error, saying what a full disk or a file-size limit (EFBIG, ENOSPC) means here:
+/// the image is written to a temporary file and renamed, so the name holds no torn file.
+fn write_failure(error: WriteError) -> Failure {
+    let full = match &error {
+        WriteError::Io { source, .. } => {
+            matches!(source.kind(), std::io::ErrorKind::StorageFull | std::io::ErrorKind::FileTooLarge)
+        }
+        WriteError::UnknownFormat { .. } | WriteError::Encode { .. } => false,
+    };
+    if full {
+        Failure::Runtime(format!(
+            "{error}\nglint: the disk is full or a file-size limit was reached; nothing was written under that name"
+        ))
+    } else {
+        Failure::Runtime(error.to_string())
+    }
 }
 
 /// The Ray Tracer Challenge's scenes are written as the book writes its canvas (8-bit codes

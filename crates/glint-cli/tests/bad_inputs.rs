@@ -28,8 +28,12 @@ macro_rules! toml_scene {
 /// A TOML scene on lines 1-3 and a mesh object (lines 4-6) reading `file`.
 macro_rules! mesh_scene {
     ($file:expr) => {
-        concat!("[camera]\nposition = [0, 1, -5]\nlook_at = [0, 1, 0]\n[[object]]\ntype = \"mesh\"\nfile = \"", $file, "\"\n")
-            .as_bytes()
+        concat!(
+            "[camera]\nposition = [0, 1, -5]\nlook_at = [0, 1, 0]\n[[object]]\ntype = \"mesh\"\nfile = \"",
+            $file,
+            "\"\n"
+        )
+        .as_bytes()
     };
 }
 
@@ -47,7 +51,6 @@ macro_rules! yaml_scene {
 const RENDER_TOML: &[&str] = &["render", "scene.toml", "-o", "out.png"];
 const RENDER_JSON: &[&str] = &["render", "scene.json", "-o", "out.png"];
 const RENDER_YAML: &[&str] = &["render", "scene.yml", "-o", "out.png"];
-const PLY_HEADER: &str = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
 
 const CASES: &[Case] = &[
     // TOML scenes.
@@ -124,7 +127,7 @@ const CASES: &[Case] = &[
     Case { name: "min weight two", files: &[("scene.toml", CAMERA.as_bytes())], arguments: &["render", "scene.toml", "--min-weight", "2", "-o", "out.png"], says: &["minimum ray weight", "not 2"] },
     Case { name: "threads zero", files: &[("scene.toml", CAMERA.as_bytes())], arguments: &["render", "scene.toml", "--threads", "0", "-o", "out.png"], says: &["--threads must be at least 1"] },
     Case { name: "unknown image format", files: &[("scene.toml", CAMERA.as_bytes())], arguments: &["render", "scene.toml", "-o", "out.jpg"], says: &["out.jpg", "use a .png, .exr or .ppm name"] },
-    Case { name: "output folder missing", files: &[("scene.toml", CAMERA.as_bytes())], arguments: &["render", "scene.toml", "-o", "no/such/folder/out.png"], says: &["no/such/folder/out.png", "No such file"] },
+    Case { name: "output folder missing", files: &[("scene.toml", CAMERA.as_bytes())], arguments: &["render", "scene.toml", "-o", "no/such/folder/out.png"], says: &["no/such/folder/out.png", "the folder `no/such/folder` does not exist"] },
     Case { name: "explain pixel outside", files: &[("scene.toml", CAMERA.as_bytes())], arguments: &["explain", "scene.toml", "--pixel", "5000,1", "-o", "out.txt"], says: &["pixel (5000, 1) is outside the 800x600 image"] },
     Case { name: "explain bad pixel", files: &[("scene.toml", CAMERA.as_bytes())], arguments: &["explain", "scene.toml", "--pixel", "a,b", "-o", "out.txt"], says: &["--pixel <X,Y>", "`a` is not a pixel coordinate"] },
 ];
@@ -163,7 +166,8 @@ fn every_bad_input_is_refused_with_its_place_and_writes_nothing() {
         let dir = tempfile::tempdir().unwrap();
         write_files(dir.path(), case.files);
         let before = listing(dir.path());
-        let output = Command::new(env!("CARGO_BIN_EXE_glint")).args(case.arguments).current_dir(dir.path()).output().unwrap();
+        let output =
+            Command::new(env!("CARGO_BIN_EXE_glint")).args(case.arguments).current_dir(dir.path()).output().unwrap();
         let message = String::from_utf8_lossy(&output.stderr).into_owned();
         let mut problems = Vec::new();
         if output.status.success() || output.status.code().is_none() {
@@ -186,4 +190,27 @@ fn every_bad_input_is_refused_with_its_place_and_writes_nothing() {
         }
     }
     assert!(failures.is_empty(), "{} of {} cases failed:\n\n{}", failures.len(), CASES.len(), failures.join("\n\n"));
+}
+
+/// The memory check refuses a render whose images exceed what the machine has: 16384 x 16384
+/// with layers needs 88 GiB. Skipped on a machine with that much memory free.
+#[test]
+fn a_render_beyond_the_machine_s_memory_is_refused_before_it_starts() {
+    let available_gib = std::fs::read_to_string("/proc/meminfo")
+        .ok()
+        .and_then(|text| text.lines().find(|line| line.starts_with("MemAvailable:")).map(str::to_string))
+        .and_then(|line| line.split_whitespace().nth(1)?.parse::<u64>().ok())
+        .map(|kibibytes| kibibytes >> 20);
+    if available_gib.is_none_or(|gib| gib >= 80) {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("scene.toml"), CAMERA).unwrap();
+    let arguments = ["render", "scene.toml", "-W", "16384", "-H", "16384", "--layers", "-o", "out.png"];
+    let output = Command::new(env!("CARGO_BIN_EXE_glint")).args(arguments).current_dir(dir.path()).output().unwrap();
+    let message = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{message}");
+    assert!(message.contains("16384x16384 render with layers needs 88.0 GiB"), "{message}");
+    assert!(message.contains("GiB is available"), "the available memory is named: {message}");
+    assert_eq!(listing(dir.path()), ["scene.toml"]);
 }

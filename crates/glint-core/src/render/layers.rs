@@ -1,7 +1,7 @@
 //! Rendering with layers: the beauty image by the same [`PixelRenderer::pixel_recorded`] as
 //! a plain render, and a recorder that splits each sample's colour at the camera ray's hit.
 
-use super::{PixelRenderer, RenderError, RenderObserver, RenderSettings, RenderStats, trace_tiles};
+use super::{PixelRenderer, RenderError, RenderObserver, RenderSettings, RenderStats, TileOutcome, trace_tiles};
 use crate::film::{LayerPixel, LayeredFilm};
 use crate::integrator::{HitRecord, LightContribution, RayCounters, RayKind, TraceRecorder};
 use crate::math::{Color, Ray, Vec3A};
@@ -14,6 +14,8 @@ pub struct LayeredOutput {
     pub layers: LayeredFilm,
     pub stats: RenderStats,
     pub stopped: bool,
+    /// Each tile's outcome, in the order of [`crate::film::tiles`].
+    pub tile_outcomes: Vec<TileOutcome>,
 }
 
 /// Renders `scene` with every layer.
@@ -38,7 +40,13 @@ pub fn render_layers(
 fn layers_in_current_pool(scene: &Scene, settings: &RenderSettings, observer: &dyn RenderObserver) -> LayeredOutput {
     let start = Instant::now();
     let renderer = PixelRenderer::new(scene, settings);
-    let traced = trace_tiles(settings, observer, |x, y, counters| layer_pixel(&renderer, x, y, counters));
+    let traced = trace_tiles(
+        settings,
+        observer,
+        &|_| false,
+        |_, _, _| {},
+        |x, y, counters| layer_pixel(&renderer, x, y, counters),
+    );
     let mut layers = LayeredFilm::new(settings.width, settings.height);
     for (tile, pixels) in traced.tiles.iter().zip(&traced.pixels) {
         if let Some(pixels) = pixels {
@@ -46,7 +54,7 @@ fn layers_in_current_pool(scene: &Scene, settings: &RenderSettings, observer: &d
         }
     }
     let stats = traced.stats(settings, start.elapsed());
-    LayeredOutput { layers, stats, stopped: traced.stopped }
+    LayeredOutput { layers, stats, stopped: traced.stopped, tile_outcomes: traced.outcomes }
 }
 
 /// Every layer of pixel `(x, y)`.

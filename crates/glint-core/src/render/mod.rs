@@ -5,10 +5,12 @@
 //! principle 9).
 
 mod layers;
+mod memory;
 mod sampler;
 mod stats;
 
 pub use layers::{LayeredOutput, layer_pixel, render_layers};
+pub use memory::image_bytes;
 pub use sampler::sample_offset;
 pub use stats::RenderStats;
 
@@ -111,6 +113,20 @@ pub trait RenderObserver: Sync {
     fn should_stop(&self) -> bool {
         false
     }
+    /// Called with each finished tile's pixels (row by row within the tile), before
+    /// [`Self::tile_finished`], by [`render`] and [`render_tiles`]: a checkpoint keeps them.
+    fn tile_rendered(&self, _index: usize, _tile: &Tile, _pixels: &[Color]) {}
+}
+
+/// What became of one tile of a render.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TileOutcome {
+    /// Its pixels are in the film.
+    Rendered,
+    /// The caller asked to skip it (it already has the pixels, from a checkpoint); black.
+    Skipped,
+    /// The observer stopped the render before it started; black.
+    Stopped,
 }
 
 /// An observer that watches nothing.
@@ -126,6 +142,8 @@ pub struct RenderOutput {
     pub stats: RenderStats,
     /// Whether the observer stopped it before every tile was done (those tiles are black).
     pub stopped: bool,
+    /// Each tile's outcome, in the order of [`tiles`].
+    pub tile_outcomes: Vec<TileOutcome>,
 }
 
 /// Everything a pixel's samples need, prepared once per render.
@@ -212,26 +230,47 @@ pub fn render(
     settings: &RenderSettings,
     observer: &dyn RenderObserver,
 ) -> Result<RenderOutput, RenderError> {
+    render_tiles(scene, settings, observer, &|_| false)
+}
+
+/// [`render`], leaving out the tiles (indices into [`tiles`]) for which `skip` is true: they
+/// stay black and count as [`TileOutcome::Skipped`]. Every other tile gets the same bits as in
+/// a full render, since a pixel depends only on its coordinates (principle 9), so a resumed
+/// render matches an uninterrupted one. The statistics cover the rendered tiles only.
+pub fn render_tiles(
+    scene: &Scene,
+    settings: &RenderSettings,
+    observer: &dyn RenderObserver,
+    skip: &(dyn Fn(usize) -> bool + Sync),
+) -> Result<RenderOutput, RenderError> {
     settings.validate()?;
     match settings.threads {
-        None => Ok(render_in_current_pool(scene, settings, observer)),
+        None => Ok(render_in_current_pool(scene, settings, observer, skip)),
         Some(threads) => {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
                 .build()
                 .map_err(|error| RenderError::ThreadPool { threads, reason: error.to_string() })?;
-            Ok(pool.install(|| render_in_current_pool(scene, settings, observer)))
+            Ok(pool.install(|| render_in_current_pool(scene, settings, observer, skip)))
         }
     }
 }
 
-fn render_in_current_pool(scene: &Scene, settings: &RenderSettings, observer: &dyn RenderObserver) -> RenderOutput {
+fn render_in_current_pool(
+    scene: &Scene,
+    settings: &RenderSettings,
+    observer: &dyn RenderObserver,
+    skip: &(dyn Fn(usize) -> bool + Sync),
+) -> RenderOutput {
     let start = Instant::now();
     let renderer = PixelRenderer::new(scene, settings);
+    let rendered = |index: usize, tile: &Tile, pixels: &[Color]| observer.tile_rendered(index, tile, pixels);
     let traced = if settings.count_traversal {
-        trace_tiles(settings, observer, |x, y, counters| renderer.pixel_recorded(x, y, counters, &mut CountTraversal))
+        trace_tiles(settings, observer, skip, rendered, |x, y, counters| {
+            renderer.pixel_recorded(x, y, counters, &mut CountTraversal)
+        })
     } else {
-        trace_tiles(settings, observer, |x, y, counters| renderer.pixel(x, y, counters))
+        trace_tiles(settings, observer, skip, rendered, |x, y, counters| renderer.pixel(x, y, counters))
     };
     let mut film = Film::new(settings.width, settings.height);
     for (tile, pixels) in traced.tiles.iter().zip(&traced.pixels) {
@@ -240,13 +279,14 @@ fn render_in_current_pool(scene: &Scene, settings: &RenderSettings, observer: &d
         }
     }
     let stats = traced.stats(settings, start.elapsed());
-    RenderOutput { film, stats, stopped: traced.stopped }
+    RenderOutput { film, stats, stopped: traced.stopped, tile_outcomes: traced.outcomes }
 }
 
-/// Every tile's pixels (`None` for tiles the observer stopped), and the summed counters.
+/// Every tile's pixels (`None` for tiles skipped or stopped), and the summed counters.
 pub(crate) struct TracedTiles<P> {
     pub tiles: Vec<Tile>,
     pub pixels: Vec<Option<Vec<P>>>,
+    pub outcomes: Vec<TileOutcome>,
     pub rays: RayCounters,
     pub stopped: bool,
 }
@@ -265,20 +305,32 @@ impl<P> TracedTiles<P> {
     }
 }
 
-/// Runs `shade` on every pixel, tile by tile on the current rayon pool. Counters are summed
-/// in tile order, so they are as reproducible as the pixels.
-pub(crate) fn trace_tiles<P, F>(settings: &RenderSettings, observer: &dyn RenderObserver, shade: F) -> TracedTiles<P>
+/// Runs `shade` on every pixel of every tile `skip` leaves, tile by tile on the current rayon
+/// pool, handing each finished tile to `rendered`. Counters are summed in tile order, so they
+/// are as reproducible as the pixels.
+pub(crate) fn trace_tiles<P, F, R>(
+    settings: &RenderSettings,
+    observer: &dyn RenderObserver,
+    skip: &(dyn Fn(usize) -> bool + Sync),
+    rendered: R,
+    shade: F,
+) -> TracedTiles<P>
 where
     P: Send,
     F: Fn(u32, u32, &mut RayCounters) -> P + Sync,
+    R: Fn(usize, &Tile, &[P]) + Sync,
 {
     let tiles = tiles(settings.width, settings.height, settings.tile_size);
     let finished = AtomicUsize::new(0);
-    let results: Vec<Option<(Vec<P>, RayCounters)>> = tiles
+    let results: Vec<Result<(Vec<P>, RayCounters), TileOutcome>> = tiles
         .par_iter()
-        .map(|tile| {
+        .enumerate()
+        .map(|(index, tile)| {
+            if skip(index) {
+                return Err(TileOutcome::Skipped);
+            }
             if observer.should_stop() {
-                return None;
+                return Err(TileOutcome::Stopped);
             }
             let mut counters = RayCounters::default();
             let mut pixels = Vec::with_capacity(tile.pixel_count());
@@ -287,21 +339,28 @@ where
                     pixels.push(shade(x, y, &mut counters));
                 }
             }
+            rendered(index, tile, &pixels);
             let done = finished.fetch_add(1, Ordering::Relaxed) + 1;
             observer.tile_finished(done, tiles.len());
-            Some((pixels, counters))
+            Ok((pixels, counters))
         })
         .collect();
-    let stopped = results.iter().any(Option::is_none);
     let mut rays = RayCounters::default();
+    let mut outcomes = Vec::with_capacity(results.len());
     let pixels = results
         .into_iter()
-        .map(|result| {
-            result.map(|(pixels, counters)| {
+        .map(|result| match result {
+            Ok((pixels, counters)) => {
                 rays.merge(&counters);
-                pixels
-            })
+                outcomes.push(TileOutcome::Rendered);
+                Some(pixels)
+            }
+            Err(outcome) => {
+                outcomes.push(outcome);
+                None
+            }
         })
         .collect();
-    TracedTiles { tiles, pixels, rays, stopped }
+    let stopped = outcomes.contains(&TileOutcome::Stopped);
+    TracedTiles { tiles, pixels, outcomes, rays, stopped }
 }
