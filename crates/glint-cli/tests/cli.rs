@@ -193,7 +193,11 @@ fn bad_options_and_bad_paths_fail_cleanly() {
         (&["render", &whitted, "-d", "1000000"], 2, "max depth 1000000 exceeds the limit"),
         (&["render", "no-such-scene.toml"], 2, "cannot read `no-such-scene.toml`"),
         (&["render", "."], 2, "it is a directory"),
-        (&["render", &whitted, "-W", "16", "-H", "16", "-o", "missing-dir/out.png"], 2, "the folder `missing-dir` does not exist"),
+        (
+            &["render", &whitted, "-W", "16", "-H", "16", "-o", "missing-dir/out.png"],
+            2,
+            "the folder `missing-dir` does not exist",
+        ),
     ];
     for (arguments, status, message) in cases {
         let output = glint(dir.path(), arguments);

@@ -48,8 +48,12 @@ pub fn load_mesh(path: &Path) -> Result<LoadedMesh, MeshLoadError> {
     let extension = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
     let bytes = std::fs::read(path).map_err(io_error)?;
     match extension.as_deref() {
-        Some("ply") => ply::parse(&bytes).map(|data| LoadedMesh { data, materials: Vec::new() }),
-        Some("obj") => obj::parse(&bytes, path.parent().unwrap_or(Path::new("."))),
+        Some("ply") => parse_ply(&bytes),
+        Some("obj") => {
+            let directory = path.parent().unwrap_or(Path::new("."));
+            // A missing or unreadable MTL file is not an error: the mesh keeps default materials.
+            parse_obj(&bytes, |mtl_path| std::fs::read(directory.join(mtl_path)).ok())
+        }
         _ => return Err(MeshLoadError::UnknownFormat { path: path.to_path_buf() }),
     }
     .map_err(|failure| MeshLoadError::Parse {
@@ -59,15 +63,31 @@ pub fn load_mesh(path: &Path) -> Result<LoadedMesh, MeshLoadError> {
     })
 }
 
-/// A parse failure before it is tied to its file.
-#[derive(Debug)]
-struct Failure {
-    /// "line 12", "element `face` 3".
-    place: Option<String>,
-    message: String,
+/// Parses an OBJ file's bytes; `mtl_lookup` returns the bytes of an MTL file the OBJ names
+/// (`mtllib`), by the path as written, or `None` when it cannot be read. [`load_mesh`] reads
+/// them beside the OBJ; a fuzzer or a caller holding files in memory passes its own.
+pub fn parse_obj(bytes: &[u8], mtl_lookup: impl Fn(&Path) -> Option<Vec<u8>>) -> Result<LoadedMesh, MeshParseError> {
+    obj::parse(bytes, &mtl_lookup)
 }
 
-impl Failure {
+/// Parses a PLY file's bytes (ascii or binary); PLY carries no materials.
+pub fn parse_ply(bytes: &[u8]) -> Result<LoadedMesh, MeshParseError> {
+    ply::parse(bytes).map(|data| LoadedMesh { data, materials: Vec::new() })
+}
+
+/// A parse failure before it is tied to its file.
+#[derive(Debug, thiserror::Error)]
+#[error("{}{message}", place.as_ref().map(|p| format!("{p}: ")).unwrap_or_default())]
+pub struct MeshParseError {
+    /// "line 12", "element `face` 3".
+    pub place: Option<String>,
+    pub message: String,
+}
+
+/// The name the readers use for a parse failure.
+type Failure = MeshParseError;
+
+impl MeshParseError {
     fn new(place: Option<String>, message: impl Into<String>) -> Self {
         Self { place, message: message.into() }
     }

@@ -6,11 +6,14 @@ use glint_core::material::Material;
 use std::io::BufReader;
 use std::path::Path;
 
-pub(super) fn parse(bytes: &[u8], directory: &Path) -> Result<LoadedMesh, Failure> {
+pub(super) fn parse(bytes: &[u8], mtl_lookup: &dyn Fn(&Path) -> Option<Vec<u8>>) -> Result<LoadedMesh, Failure> {
     let options = tobj::LoadOptions { triangulate: false, single_index: true, ignore_points: true, ignore_lines: true };
     let loaded = tobj::load_obj_buf(&mut BufReader::new(bytes), &options, |mtl_path| {
-        let file = std::fs::File::open(directory.join(mtl_path)).map_err(|_| tobj::LoadError::OpenFileFailed)?;
-        tobj::load_mtl_buf(&mut BufReader::new(file))
+        let mtl_bytes = mtl_lookup(mtl_path).ok_or(tobj::LoadError::OpenFileFailed)?;
+        if has_short_colour(&mtl_bytes) {
+            return Err(tobj::LoadError::MaterialParseError);
+        }
+        tobj::load_mtl_buf(&mut BufReader::new(mtl_bytes.as_slice()))
     });
     let (models, materials) = match loaded {
         Ok(loaded) => loaded,
@@ -19,6 +22,10 @@ pub(super) fn parse(bytes: &[u8], directory: &Path) -> Result<LoadedMesh, Failur
     };
     // A missing or broken MTL file leaves the mesh usable, with default materials.
     let materials: Vec<tobj::Material> = materials.unwrap_or_default();
+    // Face slots are u16 (glint_core's MeshData), and one more slot may be the default.
+    if materials.len() >= usize::from(u16::MAX) {
+        return Err(Failure::new(None, format!("{} materials, but a mesh may have at most 65534", materials.len())));
+    }
     let mut data = MeshData::default();
     let every = |test: fn(&tobj::Mesh) -> bool| !models.is_empty() && models.iter().all(|model| test(&model.mesh));
     let has_normals = every(|mesh| mesh.normals.len() == mesh.positions.len());
@@ -75,6 +82,16 @@ pub(super) fn parse(bytes: &[u8], directory: &Path) -> Result<LoadedMesh, Failur
         slot_materials.clear();
     }
     Ok(LoadedMesh { data, materials: slot_materials })
+}
+
+/// Whether an MTL colour line (`Ka`, `Kd`, `Ks`, `Ke`) has fewer than three values: tobj
+/// 4.0.5 unwraps a three-element conversion there and panics (its `parse_float3`; found by
+/// the `mesh_obj` fuzzer), so such a file is refused as broken before tobj reads it.
+fn has_short_colour(mtl: &[u8]) -> bool {
+    String::from_utf8_lossy(mtl).lines().any(|line| {
+        let mut words = line.split_whitespace();
+        matches!(words.next(), Some("Ka" | "Kd" | "Ks" | "Ke")) && words.count() < 3
+    })
 }
 
 /// The first line tobj would choke on, and why.
@@ -146,7 +163,7 @@ mod tests {
         )
         .unwrap();
         let obj = "mtllib two.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nusemtl red\nf 1 2 3\nusemtl mirror\nf 1 3 4\n";
-        let loaded = parse(obj.as_bytes(), &directory).unwrap();
+        let loaded = parse(obj.as_bytes(), &|mtl_path| std::fs::read(directory.join(mtl_path)).ok()).unwrap();
         assert_eq!(loaded.data.triangles.len(), 2);
         assert_eq!(loaded.materials.len(), 2);
         assert_eq!(loaded.data.face_slots, Some(vec![0, 1]));
@@ -159,12 +176,12 @@ mod tests {
     #[test]
     fn polygons_are_fanned_and_broken_lines_are_named() {
         let pentagon = "v 0 0 0\nv 1 0 0\nv 1.5 1 0\nv 0.5 1.5 0\nv -0.5 1 0\nf 1 2 3 4 5\n";
-        let loaded = parse(pentagon.as_bytes(), Path::new(".")).unwrap();
+        let loaded = parse(pentagon.as_bytes(), &|_| None).unwrap();
         assert_eq!(loaded.data.triangles, vec![[0, 1, 2], [0, 2, 3], [0, 3, 4]]);
         assert!(loaded.materials.is_empty() && loaded.data.face_slots.is_none());
-        let bad_vertex = parse(b"v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n", Path::new(".")).unwrap_err();
+        let bad_vertex = parse(b"v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n", &|_| None).unwrap_err();
         assert_eq!(bad_vertex.place.as_deref(), Some("line 2"), "{}", bad_vertex.message);
-        let bad_index = parse(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", Path::new(".")).unwrap_err();
+        let bad_index = parse(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", &|_| None).unwrap_err();
         assert_eq!(bad_index.place.as_deref(), Some("line 4"), "{}", bad_index.message);
         assert!(bad_index.message.contains("vertex 7, but 3 are defined"), "{}", bad_index.message);
     }

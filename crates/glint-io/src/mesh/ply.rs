@@ -5,7 +5,9 @@
 use super::{Failure, fan};
 use glint_core::geometry::MeshData;
 use ply_rs_bw::parser::{Parser, Reader};
-use ply_rs_bw::ply::{DefaultElement, PropertyAccess, PropertyAccessResult};
+use ply_rs_bw::ply::{
+    DefaultElement, Encoding, Header, PropertyAccess, PropertyAccessResult, PropertyType, ScalarType,
+};
 
 #[derive(Debug, Default)]
 struct PlyVertex {
@@ -139,6 +141,7 @@ pub(super) fn parse(bytes: &[u8]) -> Result<MeshData, Failure> {
     if !header.elements.contains_key("vertex") {
         return Err(Failure::new(Some("header".into()), "there is no `vertex` element"));
     }
+    check_counts_fit(&header, bytes.len())?;
     let mut vertices = Vec::new();
     let mut faces = Vec::new();
     // Elements must be read in the order the header lists them, unknown ones included.
@@ -172,6 +175,53 @@ pub(super) fn parse(bytes: &[u8]) -> Result<MeshData, Failure> {
         triangles,
         face_slots: None,
     })
+}
+
+fn scalar_bytes(scalar: &ScalarType) -> usize {
+    match scalar {
+        ScalarType::Char | ScalarType::UChar => 1,
+        ScalarType::Short | ScalarType::UShort => 2,
+        ScalarType::Int | ScalarType::UInt | ScalarType::Float => 4,
+        ScalarType::Double => 8,
+    }
+}
+
+/// The header's element counts are the file's word, not the truth: `element vertex
+/// 2147483648` in a 200-byte file would have the reader loop (and allocate) two billion
+/// times. Every record takes at least one byte (an ascii line, or in binary its scalars and
+/// list counts), so the records must fit in the file; this is checked before any is read.
+fn check_counts_fit(header: &Header, file_bytes: usize) -> Result<(), Failure> {
+    let mut needed = 0usize;
+    for (name, definition) in &header.elements {
+        let record_bytes = match header.encoding {
+            Encoding::Ascii => 1,
+            Encoding::BinaryBigEndian | Encoding::BinaryLittleEndian => definition
+                .properties
+                .values()
+                .map(|property| match &property.data_type {
+                    PropertyType::Scalar(scalar) => scalar_bytes(scalar),
+                    PropertyType::List(count, _) => scalar_bytes(count),
+                })
+                .sum::<usize>()
+                .max(1),
+        };
+        needed = definition
+            .count
+            .checked_mul(record_bytes)
+            .and_then(|bytes| needed.checked_add(bytes))
+            .ok_or_else(|| too_many(name, definition.count, file_bytes))?;
+        if needed > file_bytes {
+            return Err(too_many(name, definition.count, file_bytes));
+        }
+    }
+    Ok(())
+}
+
+fn too_many(element: &str, count: usize, file_bytes: usize) -> Failure {
+    Failure::new(
+        Some("header".into()),
+        format!("element `{element}` declares {count} entries, more than a {file_bytes}-byte file can hold"),
+    )
 }
 
 #[cfg(test)]

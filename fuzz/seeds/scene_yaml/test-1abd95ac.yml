@@ -1,0 +1,7 @@
+- add: camera
+  width: 40
+  height: 20
+  feild-of-view: 1.0
+  from: [0, 1.5, -5]
+  to: [0, 1, 0]
+  up: [0, 1, 0]

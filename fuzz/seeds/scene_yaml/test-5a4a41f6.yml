@@ -1,0 +1,4 @@
+# The cover
+
+  # of the book
+- add: camera

@@ -1,0 +1,3 @@
+- add: group
+  children:
+    - add: camera
