@@ -100,23 +100,23 @@ const CASES: &[Case] = &[
     Case { name: "yaml no camera", files: &[("scene.yml", b"- add: sphere\n")], arguments: RENDER_YAML, says: &["scene.yml", "no camera"] },
     // OBJ meshes.
     Case { name: "obj index out of range", files: &[("scene.toml", mesh_scene!("bad.obj")), ("bad.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.obj`, line 4", "vertex 9, but 3 are defined"] },
-    Case { name: "obj index zero", files: &[("scene.toml", mesh_scene!("bad.obj")), ("bad.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.obj`, line 4", "vertex 0"] },
-    Case { name: "obj nan vertex", files: &[("scene.toml", mesh_scene!("bad.obj")), ("bad.obj", b"v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.obj", "not a finite number"] },
+    Case { name: "obj index zero", files: &[("scene.toml", mesh_scene!("bad.obj")), ("bad.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.obj`, line 4", "OBJ counts from 1"] },
+    Case { name: "obj nan vertex", files: &[("scene.toml", mesh_scene!("bad.obj")), ("bad.obj", b"v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.obj`, line 1", "needs 3 finite numbers"] },
     Case { name: "obj short vertex", files: &[("scene.toml", mesh_scene!("bad.obj")), ("bad.obj", b"v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.obj`, line 1", "needs 3 numbers"] },
     Case { name: "obj only degenerate faces", files: &[("scene.toml", mesh_scene!("bad.obj")), ("bad.obj", b"v 0 0 0\nv 1 1 1\nv 2 2 2\nf 1 2 3\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.obj", "no triangles with area"] },
     Case { name: "obj no faces", files: &[("scene.toml", mesh_scene!("bad.obj")), ("bad.obj", b"v 0 0 0\nv 1 0 0\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.obj", "no triangles with area"] },
-    Case { name: "obj binary", files: &[("scene.toml", mesh_scene!("bad.obj")), ("bad.obj", b"\x00\x01\x02\xff\xfe\xfd\x80\x81")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.obj"] },
+    Case { name: "obj binary", files: &[("scene.toml", mesh_scene!("bad.obj")), ("bad.obj", b"\x00\x01\x02\xff\xfe\xfd\x80\x81")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.obj`, line 1", "not valid UTF-8"] },
     Case { name: "obj bad number", files: &[("scene.toml", mesh_scene!("bad.obj")), ("bad.obj", b"v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.obj`, line 2", "needs 3 numbers"] },
     // PLY meshes.
     Case { name: "ply claims 2^31 vertices", files: &[("scene.toml", mesh_scene!("big.ply")), ("big.ply", b"ply\nformat ascii 1.0\nelement vertex 2147483648\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "big.ply", "declares 2147483648 entries"] },
     Case { name: "ply face list claims 2^31 entries", files: &[("scene.toml", mesh_scene!("big.ply")), ("big.ply", b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x80\x3f\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x80\x3f\x00\x00\x00\x00\xff\xff\xff\x7f\x00\x00\x00\x00")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "big.ply`, line 13"] },
     Case { name: "ply truncated binary body", files: &[("scene.toml", mesh_scene!("cut.ply")), ("cut.ply", b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n\x00\x00\x00\x00\x00\x00")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "cut.ply`, line 8", "end of file"] },
-    Case { name: "ply unknown format", files: &[("scene.toml", mesh_scene!("odd.ply")), ("odd.ply", b"ply\nformat binary_middle_endian 1.0\nelement vertex 0\nend_header\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "odd.ply`, line 2"] },
+    Case { name: "ply unknown format", files: &[("scene.toml", mesh_scene!("odd.ply")), ("odd.ply", b"ply\nformat binary_middle_endian 1.0\nelement vertex 0\nend_header\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "odd.ply`, line 2", "binary_middle_endian"] },
     Case { name: "ply index out of range", files: &[("scene.toml", mesh_scene!("bad.ply")), ("bad.ply", b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.ply", "vertex 7, but there are only 3"] },
     Case { name: "ply no end_header", files: &[("scene.toml", mesh_scene!("bad.ply")), ("bad.ply", b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.ply", "end_header"] },
     Case { name: "ply not a ply", files: &[("scene.toml", mesh_scene!("bad.ply")), ("bad.ply", b"solid cube\nfacet normal 0 0 1\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.ply`, line 1", "magic number"] },
-    Case { name: "ply nan vertex", files: &[("scene.toml", mesh_scene!("bad.ply")), ("bad.ply", b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\nnan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.ply`, line 10"] },
-    Case { name: "ply negative index", files: &[("scene.toml", mesh_scene!("bad.ply")), ("bad.ply", b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -2\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.ply", "only 3 vertices"] },
+    Case { name: "ply nan vertex", files: &[("scene.toml", mesh_scene!("bad.ply")), ("bad.ply", b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\nnan 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.ply`, line 10", "nan 0 0"] },
+    Case { name: "ply negative index", files: &[("scene.toml", mesh_scene!("bad.ply")), ("bad.ply", b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -2\n")], arguments: RENDER_TOML, says: &["scene.toml:6:8", "bad.ply", "face 0", "negative", "[0, 1, -2]"] },
     // The command line.
     Case { name: "scene does not exist", files: &[], arguments: &["render", "missing.toml", "-o", "out.png"], says: &["missing.toml", "No such file"] },
     Case { name: "scene is a directory", files: &[("folder/keep", b"")], arguments: &["render", "folder", "-o", "out.png"], says: &["`folder`", "it is a directory"] },
@@ -175,6 +175,9 @@ fn every_bad_input_is_refused_with_its_place_and_writes_nothing() {
         }
         if message.contains("panicked") || message.contains("RUST_BACKTRACE") {
             problems.push("it panicked".to_string());
+        }
+        if message.contains("ParseError {") || message.contains("ExpectedSet") {
+            problems.push("the message shows a parser's internal state".to_string());
         }
         for expected in case.says {
             if !message.contains(expected) {

@@ -20,6 +20,12 @@ pub(super) fn parse(bytes: &[u8], mtl_lookup: &dyn Fn(&Path) -> Option<Vec<u8>>)
         // tobj says what went wrong but not where; find the line ourselves.
         Err(error) => return Err(diagnose(bytes).unwrap_or_else(|| Failure::new(None, error.to_string()))),
     };
+    // tobj reads `nan` and `inf` as numbers; they are no place to be, so name the line.
+    if models.iter().any(|model| model.mesh.positions.iter().any(|value| !value.is_finite()))
+        && let Some(failure) = diagnose(bytes)
+    {
+        return Err(failure);
+    }
     // A missing or broken MTL file leaves the mesh usable, with default materials.
     let materials: Vec<tobj::Material> = materials.unwrap_or_default();
     // Face slots are u16 (glint_core's MeshData), and one more slot may be the default.
@@ -96,6 +102,11 @@ fn has_short_colour(mtl: &[u8]) -> bool {
 
 /// The first line tobj would choke on, and why.
 fn diagnose(bytes: &[u8]) -> Option<Failure> {
+    if let Err(error) = std::str::from_utf8(bytes) {
+        let line = bytes[..error.valid_up_to()].iter().filter(|byte| **byte == b'\n').count() + 1;
+        let reason = "the file is not text (it is not valid UTF-8): is it an OBJ file?".to_string();
+        return Some(Failure::new(Some(format!("line {line}")), reason));
+    }
     let text = String::from_utf8_lossy(bytes);
     let (mut positions, mut texcoords, mut normals) = (0i64, 0i64, 0i64);
     for (number, line) in text.lines().enumerate() {
@@ -105,6 +116,10 @@ fn diagnose(bytes: &[u8]) -> Option<Failure> {
             let values: Vec<&str> = tokens.collect();
             if values.len() < want || values.iter().take(want).any(|v| v.parse::<f32>().is_err()) {
                 return Err(Failure::new(None, format!("a {what} needs {want} numbers, found `{}`", values.join(" "))));
+            }
+            if values.iter().take(want).any(|v| v.parse::<f32>().is_ok_and(|value| !value.is_finite())) {
+                let found = values.join(" ");
+                return Err(Failure::new(None, format!("a {what} needs {want} finite numbers, found `{found}`")));
             }
             Ok(())
         };
@@ -138,7 +153,13 @@ fn check_face(corners: std::str::SplitWhitespace, counts: [i64; 3]) -> Result<()
             let index: i64 =
                 field.parse().map_err(|_| Failure::new(None, format!("`{corner}` is not a face corner")))?;
             let count = counts[slot];
-            if index == 0 || index > count || -index > count {
+            if index == 0 {
+                return Err(Failure::new(
+                    None,
+                    format!("face corner `{corner}` has index 0, but OBJ counts from 1 (or back from -1)"),
+                ));
+            }
+            if index > count || -index > count {
                 return Err(Failure::new(
                     None,
                     format!("face corner `{corner}` refers to {} {index}, but {count} are defined", WHAT[slot]),

@@ -69,6 +69,8 @@ impl PropertyAccess for PlyVertex {
 #[derive(Debug, Default)]
 struct PlyFace {
     corners: Vec<u32>,
+    /// The indices as the file wrote them, for the message about a negative one.
+    signed: Vec<i64>,
 }
 
 fn is_index_list(name: &str) -> bool {
@@ -76,11 +78,14 @@ fn is_index_list(name: &str) -> bool {
 }
 
 impl PlyFace {
-    fn set<T: TryInto<u32>>(&mut self, name: &str, values: Vec<T>) -> PropertyAccessResult {
+    fn set<T: TryInto<u32> + Into<i64> + Copy>(&mut self, name: &str, values: Vec<T>) -> PropertyAccessResult {
         if !is_index_list(name) {
             return PropertyAccessResult::Ignored;
         }
-        self.corners = values.into_iter().map(|value| value.try_into().unwrap_or(u32::MAX)).collect();
+        self.corners = values.iter().map(|value| (*value).try_into().unwrap_or(u32::MAX)).collect();
+        if self.corners.contains(&u32::MAX) {
+            self.signed = values.into_iter().map(Into::into).collect();
+        }
         PropertyAccessResult::Set
     }
 }
@@ -124,7 +129,10 @@ fn one_line(message: &str) -> String {
         Some((number, rest)) if number.chars().all(|c| c.is_ascii_digit()) => rest,
         _ => message,
     };
-    message.split_whitespace().collect::<Vec<_>>().join(" ")
+    // ply-rs appends its parser's internal state (`Error: ParseError { ... }`); the first
+    // sentence and the offending text are what a person needs.
+    let message = message.split_whitespace().collect::<Vec<_>>().join(" ");
+    message.split_once(" Error: ").map_or(message.clone(), |(first, _)| first.to_string())
 }
 
 pub(super) fn parse(bytes: &[u8]) -> Result<MeshData, Failure> {
@@ -163,6 +171,13 @@ pub(super) fn parse(bytes: &[u8]) -> Result<MeshData, Failure> {
                     .map_err(|error| failure(name, &error, error.line()))?;
             }
         }
+    }
+    if let Some((number, face)) = faces.iter().enumerate().find(|(_, face)| face.corners.contains(&u32::MAX)) {
+        let place = format!("element `face`, face {number}");
+        return Err(Failure::new(
+            Some(place),
+            format!("a vertex index is negative or too large (the face is {:?})", face.signed),
+        ));
     }
     let mut triangles = Vec::with_capacity(faces.len());
     for face in &faces {
