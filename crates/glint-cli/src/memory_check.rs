@@ -4,6 +4,7 @@
 
 use crate::Failure;
 use glint_core::render::{RenderSettings, image_bytes};
+use glint_io::system_memory::{available_bytes, gibibytes};
 
 /// An error if the render's images need more memory than the machine has available now.
 /// Where the available memory cannot be read (no `/proc/meminfo`), the render goes ahead.
@@ -28,31 +29,9 @@ fn refusal(settings: &RenderSettings, layers: bool, needed: u64, available: u64)
     )
 }
 
-fn gibibytes(bytes: u64) -> String {
-    format!("{:.1} GiB", bytes as f64 / f64::from(1u32 << 30))
-}
-
-/// `MemAvailable` of `/proc/meminfo` (Linux): what can be allocated without swapping.
-fn available_bytes() -> Option<u64> {
-    parse_meminfo(&std::fs::read_to_string("/proc/meminfo").ok()?)
-}
-
-fn parse_meminfo(text: &str) -> Option<u64> {
-    let line = text.lines().find(|line| line.starts_with("MemAvailable:"))?;
-    let kibibytes: u64 = line.trim_start_matches("MemAvailable:").trim().trim_end_matches("kB").trim().parse().ok()?;
-    kibibytes.checked_mul(1024)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn mem_available_is_read_in_bytes() {
-        let text = "MemTotal:       24576000 kB\nMemFree:         1000000 kB\nMemAvailable:   20000000 kB\n";
-        assert_eq!(parse_meminfo(text), Some(20_000_000 * 1024));
-        assert_eq!(parse_meminfo("MemTotal: 1 kB\n"), None);
-    }
 
     #[test]
     fn the_refusal_names_the_size_and_the_way_out() {

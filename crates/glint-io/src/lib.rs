@@ -15,6 +15,7 @@ pub mod metrics;
 mod png_file;
 mod ppm_file;
 pub mod srgb;
+pub mod system_memory;
 
 pub use heat_map::{HeatScale, heat_map_with_legend};
 pub use layers_file::{encode_layers_exr, write_layer_pngs, write_layers_exr};

@@ -147,6 +147,12 @@ impl<'a> GeometryBuilder<'a> {
                 None
             }
         };
+        if entry.shared.is_none()
+            && let Some(message) = too_big_for_memory(file, loaded.data.triangles.len())
+        {
+            diagnostics.error(span.clone(), message);
+            return None;
+        }
         if entry.uses <= 1 {
             let data = loaded.data.clone().transformed(&placement);
             let mesh = built(data, diagnostics, &mut self.notes)?;
@@ -158,5 +164,39 @@ impl<'a> GeometryBuilder<'a> {
         }
         let mesh = entry.shared.clone()?;
         Some(Built { shape: Shape::Mesh(mesh), world_from_object: placement, file_materials })
+    }
+}
+
+/// What a mesh takes with its hierarchy, per triangle: 65.6 bytes measured on the Stanford
+/// dragon (docs/performance.md), rounded up.
+const MESH_BYTES_PER_TRIANGLE: u64 = 66;
+
+/// An error if building a mesh of `triangles` (one copy, whether it is used once or shared)
+/// needs more memory than the machine has available now: checked before the hierarchy is
+/// built, so a huge mesh is refused with a message, not by the allocator.
+fn too_big_for_memory(file: &str, triangles: usize) -> Option<String> {
+    let needed = (triangles as u64).saturating_mul(MESH_BYTES_PER_TRIANGLE);
+    let available = glint_io::system_memory::available_bytes()?;
+    (needed > available).then(|| {
+        format!(
+            "`{file}`: {triangles} triangles need about {} with their hierarchy, but {} is available",
+            glint_io::system_memory::gibibytes(needed),
+            glint_io::system_memory::gibibytes(available)
+        )
+    })
+}
+
+#[cfg(test)]
+mod memory_tests {
+    use super::*;
+
+    #[test]
+    fn a_mesh_beyond_the_machine_s_memory_is_refused_and_a_small_one_is_not() {
+        if glint_io::system_memory::available_bytes().is_none() {
+            return; // Not Linux: nothing to compare with.
+        }
+        let message = too_big_for_memory("huge.ply", 1 << 40).unwrap_or_default();
+        assert!(message.starts_with("`huge.ply`: 1099511627776 triangles need about 67584.0 GiB"), "{message}");
+        assert_eq!(too_big_for_memory("small.ply", 1_000), None);
     }
 }
