@@ -67,3 +67,15 @@ fn an_mtl_colour_with_fewer_than_three_values_is_a_broken_mtl_not_a_panic() {
     let loaded = parse_obj(obj, |_| Some(mtl.clone())).unwrap();
     assert!(loaded.data.triangles.is_empty() && loaded.materials.is_empty());
 }
+
+#[test]
+fn a_face_index_far_out_of_range_is_an_error_with_its_line_not_an_overflow() {
+    // tobj 4.0.5 computes `vt * 2 + 1` on the texture index before checking it, which
+    // overflows for `3/-42` with two texture coordinates (found by the `mesh_obj` fuzzer's
+    // second run); glint checks every face corner first.
+    let bytes = std::fs::read(data("obj-index-overflow-fuzzer.bin")).unwrap();
+    let (obj, mtl) = split_obj_input(&bytes);
+    let error = parse_obj(obj, |_| Some(mtl.clone())).unwrap_err();
+    assert!(error.message.contains("face corner `3/-42`"), "{error:?}");
+    assert!(error.place.as_deref().is_some_and(|place| place.starts_with("line ")), "{error:?}");
+}

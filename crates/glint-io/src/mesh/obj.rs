@@ -7,6 +7,12 @@ use std::io::BufReader;
 use std::path::Path;
 
 pub(super) fn parse(bytes: &[u8], mtl_lookup: &dyn Fn(&Path) -> Option<Vec<u8>>) -> Result<LoadedMesh, Failure> {
+    // Every line is checked before tobj sees it: tobj 4.0.5 trusts face indices in its
+    // arithmetic (`vt * 2 + 1` overflows for an index far out of range; found by the
+    // `mesh_obj` fuzzer), and a problem found here also gets its line.
+    if let Some(failure) = diagnose(bytes) {
+        return Err(failure);
+    }
     let options = tobj::LoadOptions { triangulate: false, single_index: true, ignore_points: true, ignore_lines: true };
     let loaded = tobj::load_obj_buf(&mut BufReader::new(bytes), &options, |mtl_path| {
         let mtl_bytes = mtl_lookup(mtl_path).ok_or(tobj::LoadError::OpenFileFailed)?;
