@@ -58,11 +58,7 @@ impl Tracer<'_> {
     ) -> Color {
         counters.tree_ray(state.kind, state.depth);
         recorder.ray(state.kind, state.depth, ray, state.coefficient);
-        let hit = if R::COUNT_TRAVERSAL {
-            self.scene.closest_hit(ray, f32::INFINITY, counters.traversal_of(state.kind))
-        } else {
-            self.scene.closest_hit(ray, f32::INFINITY, &mut Uncounted)
-        };
+        let hit = self.closest_hit::<R>(ray, state.kind, counters);
         // "If there is no such intersection, return the color black."
         let Some(hit) = hit else {
             recorder.missed(Color::BLACK);

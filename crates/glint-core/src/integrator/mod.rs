@@ -267,6 +267,22 @@ impl<'scene> Tracer<'scene> {
         Some(RayState { kind, depth: parent.depth + 1, coefficient, weight, media })
     }
 
+    /// The scene's closest hit along `ray`, its traversal counted for `kind` when the
+    /// recorder asks for it (`--stats`) and not at all otherwise.
+    #[inline]
+    fn closest_hit<R: TraceRecorder>(
+        &self,
+        ray: &Ray,
+        kind: RayKind,
+        counters: &mut RayCounters,
+    ) -> Option<SurfaceHit> {
+        if R::COUNT_TRAVERSAL {
+            self.scene.closest_hit(ray, f32::INFINITY, counters.traversal_of(kind))
+        } else {
+            self.scene.closest_hit(ray, f32::INFINITY, &mut Uncounted)
+        }
+    }
+
     /// The nearest hit that is a real surface. Surfaces of a medium inside a higher-priority
     /// medium are false hits (Schmidt and Budge 2002): the ray goes on through them, keeping
     /// count of the media it enters and leaves.
@@ -276,11 +292,7 @@ impl<'scene> Tracer<'scene> {
         let mut ray = *ray;
         let mut media = state.media;
         for false_hits in 0..MAX_FALSE_HITS {
-            let hit = if R::COUNT_TRAVERSAL {
-                self.scene.closest_hit(&ray, f32::INFINITY, counters.traversal_of(state.kind))
-            } else {
-                self.scene.closest_hit(&ray, f32::INFINITY, &mut Uncounted)
-            }?;
+            let hit = self.closest_hit::<R>(&ray, state.kind, counters)?;
             let Some(interior) = self.scene.interior_of(ObjectId(hit.primitive)) else {
                 return Some(Found { hit, media, transition: None, false_hits });
             };
