@@ -174,6 +174,22 @@ pub fn vec2(node: &Node, diagnostics: &mut Diagnostics) -> Option<Vec2> {
 
 /// A linear RGB colour: `[r, g, b]`, a single number (grey), or `"#rrggbb"` (sRGB, as
 /// colour pickers give it, decoded to linear). Channels must not be negative.
+/// A pattern's two colours, `[a, b]`; anything else is an error labelled `expected` (each
+/// format spells the shape its own way).
+pub fn two_colors(node: &Node, expected: &str, diagnostics: &mut Diagnostics) -> Option<[Color; 2]> {
+    match &node.value {
+        Value::Array(items) if items.len() == 2 => {
+            let first = color(&items[0], diagnostics);
+            let second = color(&items[1], diagnostics);
+            Some([first?, second?])
+        }
+        _ => {
+            diagnostics.error(node.span.clone(), "a pattern has exactly two colours").set_label(expected);
+            None
+        }
+    }
+}
+
 pub fn color(node: &Node, diagnostics: &mut Diagnostics) -> Option<Color> {
     let color = match &node.value {
         Value::Integer(_) | Value::Float(_) => Color::gray(number(node, diagnostics)? as f32),

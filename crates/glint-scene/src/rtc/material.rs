@@ -4,9 +4,9 @@
 use super::defines::Defines;
 use super::transform;
 use crate::decode::Fields;
-use crate::decode::values::{Bound, choice, color, number_in};
+use crate::decode::values::{Bound, choice, color, number_in, two_colors};
 use crate::diagnostic::Diagnostics;
-use crate::document::{Node, Value};
+use crate::document::Node;
 use glint_core::material::Material;
 use glint_core::math::{Color, Transform};
 use glint_core::texture::{Checker, Gradient, PatternFrame, PatternSpace, Rings, Stripes, Texture};
@@ -124,7 +124,9 @@ const PATTERNS: [(&str, PatternKind); 4] = [
 fn pattern(node: &Node, context: &str, defines: &mut Defines, diagnostics: &mut Diagnostics) -> Option<Texture> {
     let mut fields = Fields::of(node, format!("the pattern of {context}"), diagnostics)?;
     let kind = fields.required("type", diagnostics).and_then(|n| choice(n, &PATTERNS, diagnostics));
-    let colors = fields.required("colors", diagnostics).and_then(|n| two_colors(n, diagnostics));
+    let colors = fields
+        .required("colors", diagnostics)
+        .and_then(|n| two_colors(n, "expected [[r, g, b], [r, g, b]]", diagnostics));
     let object_from_pattern =
         fields.optional("transform").map_or(Some(Transform::IDENTITY), |n| transform::decode(n, defines, diagnostics));
     fields.finish(diagnostics);
@@ -136,20 +138,4 @@ fn pattern(node: &Node, context: &str, defines: &mut Defines, diagnostics: &mut 
         PatternKind::Rings => Texture::Rings(Rings { colors, frame }),
         PatternKind::Checkers => Texture::Checker(Checker { colors, frame }),
     })
-}
-
-fn two_colors(node: &Node, diagnostics: &mut Diagnostics) -> Option<[Color; 2]> {
-    match &node.value {
-        Value::Array(items) if items.len() == 2 => {
-            let first = color(&items[0], diagnostics);
-            let second = color(&items[1], diagnostics);
-            Some([first?, second?])
-        }
-        _ => {
-            diagnostics
-                .error(node.span.clone(), "a pattern has exactly two colours")
-                .set_label("expected [[r, g, b], [r, g, b]]");
-            None
-        }
-    }
 }

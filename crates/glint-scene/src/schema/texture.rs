@@ -3,7 +3,7 @@
 
 use super::transform;
 use crate::decode::Fields;
-use crate::decode::values::{Bound, choice, color, number_in, vec3};
+use crate::decode::values::{Bound, choice, color, number_in, two_colors, vec3};
 use crate::diagnostic::Diagnostics;
 use crate::document::{Node, Value};
 use glint_core::math::{Transform, Vec3A};
@@ -32,7 +32,8 @@ pub fn decode(node: &Node, context: &str, diagnostics: &mut Diagnostics) -> Opti
     }
     let mut fields = Fields::of(node, format!("the pattern of {context}"), diagnostics)?;
     let kind = fields.required("pattern", diagnostics).and_then(|n| choice(n, &PATTERNS, diagnostics));
-    let colors = fields.required("colors", diagnostics).and_then(|n| two_colors(n, diagnostics));
+    let colors =
+        fields.required("colors", diagnostics).and_then(|n| two_colors(n, "expected [colour, colour]", diagnostics));
     let scale = match fields.optional("scale") {
         None => Some(Vec3A::ONE),
         Some(n) if matches!(n.value, Value::Array(_)) => positive_vec3(n, diagnostics),
@@ -60,22 +61,6 @@ pub fn decode(node: &Node, context: &str, diagnostics: &mut Diagnostics) -> Opti
         PatternKind::Gradient => Texture::Gradient(Gradient { colors, frame }),
         PatternKind::Rings => Texture::Rings(Rings { colors, frame }),
     })
-}
-
-fn two_colors(node: &Node, diagnostics: &mut Diagnostics) -> Option<[glint_core::math::Color; 2]> {
-    match &node.value {
-        Value::Array(items) if items.len() == 2 => {
-            let first = color(&items[0], diagnostics);
-            let second = color(&items[1], diagnostics);
-            Some([first?, second?])
-        }
-        _ => {
-            diagnostics
-                .error(node.span.clone(), "a pattern has exactly two colours")
-                .set_label("expected [colour, colour]");
-            None
-        }
-    }
 }
 
 fn positive_vec3(node: &Node, diagnostics: &mut Diagnostics) -> Option<Vec3A> {
