@@ -103,7 +103,8 @@ impl Tracer<'_> {
         let mut color = self.book_lighting(material, surface_color, &comps, counters, recorder);
 
         let transmits = material.is_transparent();
-        let total_internal_reflection = transmits && self.book_refraction_direction(&comps).is_none();
+        let refraction = if transmits { self.book_refraction_direction(&comps) } else { None };
+        let total_internal_reflection = transmits && refraction.is_none();
         if transmits {
             recorder.interface(if total_internal_reflection {
                 Interface::TotalInternalReflection { mu1: n1, mu2: n2 }
@@ -137,7 +138,7 @@ impl Tracer<'_> {
             color += reflected_weight * self.trace_book(&reflected, &child, counters, recorder);
         }
         // "refracted_color": from the under point, times transparency; black under TIR.
-        if let Some(direction) = transmits.then(|| self.book_refraction_direction(&comps)).flatten() {
+        if let Some(direction) = refraction {
             let refracted_weight = material.transparency * refracted_share;
             if let Some(child) =
                 self.child(state, RayKind::Refracted, refracted_weight, state.media, counters, recorder)
