@@ -1,4 +1,4 @@
-use crate::srgb::srgb8_from_linear;
+use crate::srgb::Srgb8Encoder;
 use glint_core::film::Film;
 use image::ImageEncoder;
 use image::codecs::png::PngEncoder;
@@ -15,7 +15,8 @@ pub struct Rgb8Image {
 impl Rgb8Image {
     /// The film as 8-bit sRGB codes.
     pub fn from_film(film: &Film) -> Self {
-        let pixels = film.pixels().iter().map(|color| color.to_array().map(srgb8_from_linear)).collect();
+        let encoder = Srgb8Encoder::new();
+        let pixels = film.pixels().iter().map(|color| color.to_array().map(|value| encoder.encode(value))).collect();
         Self { width: film.width(), height: film.height(), pixels }
     }
 }

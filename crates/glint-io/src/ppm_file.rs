@@ -1,12 +1,13 @@
-use crate::srgb::srgb8_from_linear;
+use crate::srgb::Srgb8Encoder;
 use glint_core::film::Film;
 
 /// Binary PPM (P6, Netpbm), maximum value 255, sRGB-encoded like the PNG.
 pub(crate) fn encode(film: &Film) -> Vec<u8> {
     let mut out = format!("P6\n{} {}\n255\n", film.width(), film.height()).into_bytes();
     out.reserve(film.pixels().len() * 3);
+    let encoder = Srgb8Encoder::new();
     for color in film.pixels() {
-        out.extend(color.to_array().map(srgb8_from_linear));
+        out.extend(color.to_array().map(|value| encoder.encode(value)));
     }
     out
 }

@@ -20,10 +20,95 @@ pub fn srgb8_from_linear(linear: f32) -> u8 {
     (srgb_from_linear(clamped) * 255.0 + 0.5).floor() as u8
 }
 
+/// [`srgb8_from_linear`] for whole images: the same codes, found by comparing against the 255
+/// linear values where the code steps up instead of evaluating `powf` for every channel
+/// (a binary search of 8 comparisons instead of a power).
+///
+/// The thresholds are found by bisection over the bit patterns of the non-negative floats,
+/// whose order is their numeric order, so threshold `k` is exactly the smallest float whose
+/// code exceeds `k` as long as [`srgb8_from_linear`] never decreases (tested around every
+/// threshold; the ignored test `every_float_in_the_unit_interval` checks all 1,065,353,217 floats
+/// in [0, 1], and passed on glibc 2.36's `powf`).
+#[derive(Clone, Debug)]
+pub struct Srgb8Encoder {
+    /// `thresholds[k]`: the smallest linear value with a code above `k`.
+    thresholds: [f32; 255],
+}
+
+impl Default for Srgb8Encoder {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Srgb8Encoder {
+    pub fn new() -> Self {
+        let mut thresholds = [0.0; 255];
+        for (code, threshold) in thresholds.iter_mut().enumerate() {
+            // Invariant: the code at `low` is at most `code`, the code at `high` above it.
+            let (mut low, mut high) = (0u32, 1.0f32.to_bits());
+            while high - low > 1 {
+                let middle = low + (high - low) / 2;
+                if usize::from(srgb8_from_linear(f32::from_bits(middle))) > code {
+                    high = middle;
+                } else {
+                    low = middle;
+                }
+            }
+            *threshold = f32::from_bits(high);
+        }
+        Self { thresholds }
+    }
+
+    /// The code of `linear`: how many thresholds it reaches. NaN compares below every
+    /// threshold and gets 0, as in [`srgb8_from_linear`].
+    #[inline]
+    pub fn encode(&self, linear: f32) -> u8 {
+        self.thresholds.partition_point(|&threshold| threshold <= linear) as u8
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    #[test]
+    fn the_table_gives_the_codes_of_the_formula() {
+        let encoder = Srgb8Encoder::new();
+        let mut checked = 0;
+        // Around every threshold, where a wrong table would first show, and on a grid.
+        for &threshold in &encoder.thresholds {
+            let bits = threshold.to_bits();
+            for offset in 0..=64u32 {
+                for value in [f32::from_bits(bits + offset), f32::from_bits(bits.saturating_sub(offset))] {
+                    assert_eq!(encoder.encode(value), srgb8_from_linear(value), "{value:e}");
+                    checked += 1;
+                }
+            }
+        }
+        for step in 0..=200_000 {
+            let value = step as f32 / 100_000.0 - 0.5;
+            assert_eq!(encoder.encode(value), srgb8_from_linear(value), "{value:e}");
+        }
+        for value in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, f32::MIN_POSITIVE, 1.0, 1.0e30] {
+            assert_eq!(encoder.encode(value), srgb8_from_linear(value), "{value:e}");
+        }
+        assert_eq!(checked, 255 * 65 * 2);
+        assert_eq!(encoder.encode(0.5), 188);
+    }
+
+    /// The one-off check over every float in [0, 1] (16 s in release):
+    /// `cargo test --release -p glint-io srgb::tests::every_float -- --ignored`.
+    #[test]
+    #[ignore = "16 s in release; run by hand after changing the encoding"]
+    fn every_float_in_the_unit_interval() {
+        let encoder = Srgb8Encoder::new();
+        for bits in 0..=1.0f32.to_bits() {
+            let value = f32::from_bits(bits);
+            assert_eq!(encoder.encode(value), srgb8_from_linear(value), "{value:e}");
+        }
+    }
 
     #[test]
     fn known_codes() {
