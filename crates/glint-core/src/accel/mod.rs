@@ -88,11 +88,44 @@ impl Aggregate {
     where
         F: FnMut(u32, &Candidate) -> ControlFlow<()>,
     {
+        self.for_each_primitive_along(ray, t_max, stats, |index, primitive, inner| {
+            primitive.for_each_hit_counted(ray, t_max, inner, &mut |candidate| visit(index, &candidate))
+        })
+    }
+
+    /// Whether any primitive that `counts` accepts is hit with `0 < t < t_max`; stops at
+    /// the first one found.
+    pub fn any_hit<C: TraversalCounter, F>(&self, ray: &Ray, t_max: f32, stats: &mut C, counts: F) -> bool
+    where
+        F: Fn(u32) -> bool,
+    {
+        self.for_each_primitive_along(ray, t_max, stats, |index, primitive, inner| {
+            if counts(index) && primitive.occluded_counted(ray, t_max, inner) {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        })
+        .is_break()
+    }
+
+    /// Calls `visit(index, primitive, counter)` for every primitive the ray may hit with
+    /// `0 < t < t_max` (the unbounded ones, then those whose boxes it enters, in no particular
+    /// order) until it breaks: the visitor tests the primitive itself, counting a mesh's or a
+    /// CSG's own traversal into `counter`. For queries that need every hit, or any, rather than
+    /// the nearest.
+    pub fn for_each_primitive_along<C: TraversalCounter, F>(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        stats: &mut C,
+        mut visit: F,
+    ) -> ControlFlow<()>
+    where
+        F: FnMut(u32, &Primitive, &mut C) -> ControlFlow<()>,
+    {
         let mut inner = C::default();
-        let mut test = |index: u32, t_limit: &mut f32| {
-            self.primitives[index as usize]
-                .for_each_hit_counted(ray, *t_limit, &mut inner, &mut |candidate| visit(index, &candidate))
-        };
+        let mut test = |index: u32, _t_limit: &mut f32| visit(index, &self.primitives[index as usize], &mut inner);
         let mut limit = t_max;
         let mut flow = ControlFlow::Continue(());
         for &index in &self.unbounded {
@@ -107,36 +140,6 @@ impl Aggregate {
         }
         stats.merge_from(&inner);
         flow
-    }
-
-    /// Whether any primitive that `counts` accepts is hit with `0 < t < t_max`; stops at
-    /// the first one found.
-    pub fn any_hit<C: TraversalCounter, F>(&self, ray: &Ray, t_max: f32, stats: &mut C, counts: F) -> bool
-    where
-        F: Fn(u32) -> bool,
-    {
-        let mut inner = C::default();
-        let mut test = |index: u32, t_limit: &mut f32| {
-            if counts(index) && self.primitives[index as usize].occluded_counted(ray, *t_limit, &mut inner) {
-                ControlFlow::Break(())
-            } else {
-                ControlFlow::Continue(())
-            }
-        };
-        let mut limit = t_max;
-        let mut found = false;
-        for &index in &self.unbounded {
-            stats.add(0, 1);
-            if test(index, &mut limit).is_break() {
-                found = true;
-                break;
-            }
-        }
-        if !found {
-            found = self.bvh.traverse(ray, &mut limit, false, stats, &mut test).is_break();
-        }
-        stats.merge_from(&inner);
-        found
     }
 }
 

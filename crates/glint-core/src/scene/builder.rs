@@ -1,4 +1,4 @@
-use super::{Environment, Interior, MaterialId, ObjectId, Scene, SceneObject};
+use super::{Environment, Interior, MaterialId, ObjectId, Scene, SceneObject, ShadowRole};
 use crate::accel::Aggregate;
 use crate::camera::Camera;
 use crate::geometry::{Primitive, Shape};
@@ -121,6 +121,20 @@ impl SceneBuilder {
             prioritized_interiors.clear();
         }
         prioritized_interiors.sort_by_key(|interior| std::cmp::Reverse(interior.priority));
+        let shadow_roles = self
+            .objects
+            .iter()
+            .map(|object| {
+                let mut materials = std::iter::once(&object.material).chain(&object.more_materials);
+                if !object.casts_shadow {
+                    ShadowRole::Ignored
+                } else if materials.any(|id| self.materials[id.0 as usize].is_transparent()) {
+                    ShadowRole::Transparent
+                } else {
+                    ShadowRole::Opaque
+                }
+            })
+            .collect();
         Scene {
             aggregate: Aggregate::new(self.primitives),
             objects: self.objects,
@@ -131,6 +145,7 @@ impl SceneBuilder {
             camera: self.camera,
             environment: self.environment,
             prioritized_interiors,
+            shadow_roles,
         }
     }
 }

@@ -33,6 +33,18 @@ pub struct SceneObject {
     pub casts_shadow: bool,
 }
 
+/// What a shadow feeler does at an object, decided once per object when the scene is built
+/// so that a feeler's test of an object needs no material lookups.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShadowRole {
+    /// `casts_shadow = false`: the feeler passes it.
+    Ignored,
+    /// Every material of it is opaque: any hit blocks the light, so an any-hit test suffices.
+    Opaque,
+    /// Some material of it lets light through: every crossing is looked at.
+    Transparent,
+}
+
 /// What surrounds everything.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Environment {
@@ -73,6 +85,8 @@ pub struct Scene {
     /// Interiors, highest priority first, when their priorities differ; empty otherwise, so a
     /// scene without priorities pays nothing for them.
     prioritized_interiors: Vec<Interior>,
+    /// What shadow feelers do at each object.
+    shadow_roles: Vec<ShadowRole>,
 }
 
 impl Scene {
@@ -98,6 +112,12 @@ impl Scene {
 
     pub fn materials(&self) -> &[Material] {
         &self.materials
+    }
+
+    /// What shadow feelers do at an object.
+    #[inline]
+    pub fn shadow_role(&self, object: ObjectId) -> ShadowRole {
+        self.shadow_roles[object.0 as usize]
     }
 
     /// The object of a hit's primitive index.

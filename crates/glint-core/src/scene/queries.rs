@@ -1,8 +1,8 @@
 //! The three ray queries (DESIGN.md principle 4).
 
-use super::{Interior, ObjectId, Scene};
+use super::{Interior, ObjectId, Scene, ShadowRole};
 use crate::bvh::TraversalCounter;
-use crate::geometry::SurfaceHit;
+use crate::geometry::{Candidate, SurfaceHit};
 use crate::math::{Color, Ray, Vec3A};
 use std::ops::ControlFlow;
 
@@ -34,24 +34,39 @@ impl Scene {
     /// counted; it is recognised by testing the point against the higher-priority volumes.
     pub fn transmittance<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Color {
         let mut through = Color::WHITE;
-        let _ = self.aggregate.for_each_hit(ray, t_max, stats, |primitive, candidate| {
-            if !self.object(ObjectId(primitive)).casts_shadow {
-                return ControlFlow::Continue(());
+        let _ = self.aggregate.for_each_primitive_along(ray, t_max, stats, |index, primitive, inner| {
+            match self.shadow_role(ObjectId(index)) {
+                ShadowRole::Ignored => ControlFlow::Continue(()),
+                // An opaque object blocks the light wherever it is hit: one any-hit test.
+                ShadowRole::Opaque if primitive.occluded_counted(ray, t_max, inner) => {
+                    through = Color::BLACK;
+                    ControlFlow::Break(())
+                }
+                ShadowRole::Opaque => ControlFlow::Continue(()),
+                ShadowRole::Transparent => primitive.for_each_hit_counted(ray, t_max, inner, &mut |candidate| {
+                    self.attenuate(&mut through, ObjectId(index), ray, &candidate)
+                }),
             }
-            let material = self.material_at(ObjectId(primitive), candidate.part);
-            if !material.is_transparent() {
-                through = Color::BLACK;
-                return ControlFlow::Break(());
-            }
-            if let Some(interior) = self.interior_of(ObjectId(primitive))
-                && self.is_inside_higher_priority(ray.at(candidate.t), &interior)
-            {
-                return ControlFlow::Continue(());
-            }
-            through *= material.transparency;
-            if through.is_black() { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
         });
         through
+    }
+
+    /// One crossing of a shadow feeler through a surface that may let light through:
+    /// multiplies its transparency into `through`, and breaks once nothing gets through.
+    #[inline]
+    fn attenuate(&self, through: &mut Color, object: ObjectId, ray: &Ray, candidate: &Candidate) -> ControlFlow<()> {
+        let material = self.material_at(object, candidate.part);
+        if !material.is_transparent() {
+            *through = Color::BLACK;
+            return ControlFlow::Break(());
+        }
+        if let Some(interior) = self.interior_of(object)
+            && self.is_inside_higher_priority(ray.at(candidate.t), &interior)
+        {
+            return ControlFlow::Continue(());
+        }
+        *through *= material.transparency;
+        if through.is_black() { ControlFlow::Break(()) } else { ControlFlow::Continue(()) }
     }
 
     /// Whether anything that casts shadows is hit with `0 < t < t_max`, stopping at the
