@@ -263,6 +263,11 @@ fn table(path: &Path, mesh: &TriangleMesh, load: Duration, results: &[Figures], 
         }
         out += "\n";
     }
+    let shape = HierarchyShape::of(mesh);
+    out += &format!(
+        "hierarchy: {} four-wide nodes ({:.2} children each), {} leaves ({:.2} triangles each)\n",
+        shape.nodes, shape.children_per_node, shape.leaves, shape.triangles_per_leaf
+    );
     out += &format!(
         "memory per triangle (bytes)       {:>14.1}\nhits: primary {}, incoherent {}, occluded {}\n",
         mesh.memory_bytes() as f64 / mesh.triangle_count() as f64,
@@ -271,6 +276,30 @@ fn table(path: &Path, mesh: &TriangleMesh, load: Duration, results: &[Figures], 
         checks.occluded
     );
     out
+}
+
+/// How full the four-wide tree is: what its memory per triangle comes from.
+struct HierarchyShape {
+    nodes: usize,
+    leaves: usize,
+    children_per_node: f64,
+    triangles_per_leaf: f64,
+}
+
+impl HierarchyShape {
+    fn of(mesh: &TriangleMesh) -> Self {
+        let tree = mesh.bvh().tree();
+        let (leaves, items) = tree.leaf_statistics();
+        let nodes = tree.len();
+        // Every node but the root is some node's child, as is every leaf.
+        let children = (nodes + leaves).saturating_sub(1);
+        Self {
+            nodes,
+            leaves,
+            children_per_node: children as f64 / nodes.max(1) as f64,
+            triangles_per_leaf: items as f64 / leaves.max(1) as f64,
+        }
+    }
 }
 
 fn json(path: &Path, mesh: &TriangleMesh, load: Duration, results: &[Figures], checks: &Checks) -> String {
@@ -293,6 +322,12 @@ fn json(path: &Path, mesh: &TriangleMesh, load: Duration, results: &[Figures], c
         "closed": mesh.report().closed,
         "load_seconds": load.as_secs_f64(),
         "memory_bytes_per_triangle": mesh.memory_bytes() as f64 / mesh.triangle_count() as f64,
+        "hierarchy": {
+            "nodes": HierarchyShape::of(mesh).nodes,
+            "leaves": HierarchyShape::of(mesh).leaves,
+            "children_per_node": HierarchyShape::of(mesh).children_per_node,
+            "triangles_per_leaf": HierarchyShape::of(mesh).triangles_per_leaf,
+        },
         "runs": runs,
         "hits": { "primary": checks.primary_hits, "incoherent": checks.random_hits, "occluded": checks.occluded },
     })

@@ -4,6 +4,7 @@
 
 use super::mesh_data::{MeshData, MeshError, MeshReport};
 use super::triangle::barycentric_surface;
+use super::vertex_indices::VertexIndices;
 use super::watertight::WatertightRay;
 use super::{Candidate, Intersect, LocalHit};
 use crate::bvh::{BuildItem, BuildOptions, Bvh, TraversalCounter, Uncounted};
@@ -33,7 +34,8 @@ pub struct MeshBuildTimes {
 /// Each triangle's three corners are stored with it (`corners`), so a leaf's triangles are
 /// one contiguous run of memory: an incoherent ray pays one or two cache misses per leaf,
 /// not three scattered vertex fetches per triangle. The index triangles remain for looking
-/// up per-vertex normals and texture coordinates at the one hit that gets shaded.
+/// up per-vertex normals and texture coordinates at the one hit that gets shaded, 21 bits an
+/// index where the vertices allow ([`VertexIndices`]).
 #[derive(Debug)]
 pub struct TriangleMesh {
     corners: Vec<[[f32; 3]; 3]>,
@@ -41,7 +43,7 @@ pub struct TriangleMesh {
     vertices: usize,
     normals: Option<Vec<[f32; 3]>>,
     uvs: Option<Vec<[f32; 2]>>,
-    triangles: Vec<[u32; 3]>,
+    triangles: VertexIndices,
     face_slots: Option<Vec<u16>>,
     bvh: Bvh,
     report: MeshReport,
@@ -71,7 +73,11 @@ impl TriangleMesh {
         let triangles: Vec<[u32; 3]> = bvh.order().iter().map(|&index| data.triangles[index as usize]).collect();
         let corners = triangles.iter().map(|triangle| triangle.map(|index| data.positions[index as usize])).collect();
         // Without per-vertex attributes the index triangles have nothing left to look up.
-        let triangles = if data.normals.is_some() || data.uvs.is_some() { triangles } else { Vec::new() };
+        let triangles = if data.normals.is_some() || data.uvs.is_some() {
+            VertexIndices::new(triangles, data.positions.len())
+        } else {
+            VertexIndices::none()
+        };
         let face_slots =
             data.face_slots.as_ref().map(|slots| bvh.order().iter().map(|&index| slots[index as usize]).collect());
         bvh.adopt_leaf_order();
@@ -121,7 +127,7 @@ impl TriangleMesh {
         self.corners.len() * size_of::<[[f32; 3]; 3]>()
             + self.normals.as_ref().map_or(0, |n| n.len() * size_of::<[f32; 3]>())
             + self.uvs.as_ref().map_or(0, |u| u.len() * size_of::<[f32; 2]>())
-            + self.triangles.len() * size_of::<[u32; 3]>()
+            + self.triangles.memory_bytes()
             + self.face_slots.as_ref().map_or(0, |s| s.len() * size_of::<u16>())
             + self.bvh.memory_bytes()
     }

@@ -23,6 +23,7 @@ mod quad;
 mod sphere;
 mod torus;
 mod triangle;
+mod vertex_indices;
 mod watertight;
 
 pub use axis_box::AxisBox;
