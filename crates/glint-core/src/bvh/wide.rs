@@ -309,20 +309,18 @@ impl WideTree {
                                 break 'walk ControlFlow::Break(());
                             }
                         }
-                    } else if near_first {
+                    } else {
                         pending[pending_count] = (node.child[lane], near[lane]);
                         pending_count += 1;
-                    } else if depth < STACK {
-                        // In any order: straight onto the stack. (Always room: STACK holds
-                        // three entries for every level of this tree.)
-                        stack[depth] = (node.child[lane], near[lane]);
-                        depth += 1;
                     }
                 }
                 let pending = &mut pending[..pending_count];
-                // Farthest first onto the stack, so the nearest comes off first.
-                sort_farthest_first(pending);
+                if near_first {
+                    // Farthest first onto the stack, so the nearest comes off first.
+                    pending.sort_unstable_by(|a, b| b.1.total_cmp(&a.1));
+                }
                 for &entry in pending.iter() {
+                    // Always true: STACK holds three entries for every level of this tree.
                     if depth < STACK {
                         stack[depth] = entry;
                         depth += 1;
@@ -336,59 +334,8 @@ impl WideTree {
     }
 }
 
-/// Sorts up to four pending children by entry distance, farthest first: the stable order
-/// `sort_by(|a, b| b.1.total_cmp(&a.1))` gives, by adjacent compare-exchanges (a bubble-sort
-/// network: 1, 3 or 6 of them), without a general sort's loop for two to four items.
-#[inline]
-fn sort_farthest_first(pending: &mut [(u32, f32)]) {
-    let len = pending.len();
-    let mut exchange = |first: usize| {
-        if pending[first].1.total_cmp(&pending[first + 1].1).is_lt() {
-            pending.swap(first, first + 1);
-        }
-    };
-    match len {
-        2 => exchange(0),
-        3 => {
-            exchange(0);
-            exchange(1);
-            exchange(0);
-        }
-        4 => {
-            exchange(0);
-            exchange(1);
-            exchange(2);
-            exchange(0);
-            exchange(1);
-            exchange(0);
-        }
-        _ => {}
-    }
-}
-
 fn area(node: &BvhNode) -> f32 {
     let bounds = node.bounds();
     let extent = (bounds.max - bounds.min).max(Vec3A::ZERO);
     2.0 * (extent.x * extent.y + extent.y * extent.z + extent.z * extent.x)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_network_sorts_as_a_stable_sort_does() {
-        // Every sequence of up to four distances from {0, 1, 2, 3} (ties included), each
-        // item tagged with its position so that the order among equals is checked too.
-        for len in 0..=4usize {
-            for code in 0..4usize.pow(len as u32) {
-                let mut pending: Vec<(u32, f32)> =
-                    (0..len).map(|i| (i as u32, ((code / 4usize.pow(i as u32)) % 4) as f32)).collect();
-                let mut expected = pending.clone();
-                expected.sort_by(|a, b| b.1.total_cmp(&a.1));
-                sort_farthest_first(&mut pending);
-                assert_eq!(pending, expected, "length {len}, code {code}");
-            }
-        }
-    }
 }
