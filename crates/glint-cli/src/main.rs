@@ -18,6 +18,7 @@ mod render_identity;
 mod render_watch;
 mod resume;
 mod scene_input;
+mod startup;
 mod stats_report;
 mod stop_signals;
 
@@ -38,10 +39,12 @@ pub enum Failure {
 }
 
 fn main() -> ExitCode {
+    // First: `--stats` reports the start-up time (to the first finished tile) from here.
+    let startup = startup::Startup::now();
     let cli = Cli::parse();
     let result = match cli.command {
-        None => render_command::run(&cli::RenderArgs::default()),
-        Some(Command::Render(args)) => render_command::run(&args),
+        None => render_command::run(&cli::RenderArgs::default(), &startup),
+        Some(Command::Render(args)) => render_command::run(&args, &startup),
         Some(Command::Explain(args)) => explain_command::run(&args),
         Some(Command::Check(args)) => check_command::run(&args),
         Some(Command::Diff(args)) => diff_command::run(&args),

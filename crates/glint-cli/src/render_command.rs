@@ -4,7 +4,8 @@ use crate::cli::{LayersFormat, RenderArgs, StatsFormat};
 use crate::partial_image::hatch_unfinished;
 use crate::progress::TileProgress;
 use crate::render_identity::RenderIdentity;
-use crate::render_watch::RenderWatch;
+use crate::render_watch::{RenderWatch, Watchers};
+use crate::startup::Startup;
 use crate::stop_signals::{StopRequest, StopSignal};
 use crate::{Failure, builtin, memory_check, resume, scene_input, stats_report};
 use glint_core::film::{Film, Tile, tiles};
@@ -28,11 +29,12 @@ struct Ended {
     checkpoint: Option<PathBuf>,
 }
 
-pub fn run(args: &RenderArgs) -> Result<(), Failure> {
+pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
     // First, so a signal during loading already stops gracefully rather than killing.
     let stop = StopRequest::install()
         .map_err(|error| Failure::Runtime(format!("cannot install the SIGINT and SIGTERM handlers: {error}")))?;
     let loaded = scene_input::load(args.scene.as_deref())?;
+    startup.scene_loaded();
     let default_output = args.scene.as_deref().map_or_else(|| PathBuf::from(builtin::OUTPUT), default_output_for);
     let output = args.output.clone().unwrap_or(default_output);
     let Some(format) = ImageFormat::from_path(&output) else {
@@ -60,8 +62,9 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
     }
     settings.count_traversal = args.stats.is_some();
     memory_check::check(&settings, args.layers.is_some())?;
+    let watchers = Watchers { stop: &stop, startup };
     let ended = match args.layers {
-        None => render_image(&loaded, &settings, args, &output, format, &stop)?,
+        None => render_image(&loaded, &settings, args, &output, format, watchers)?,
         Some(layers) => {
             if args.checkpoint.is_some() || args.resume.is_some() {
                 return Err(Failure::Input(
@@ -69,7 +72,7 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
                         .to_string(),
                 ));
             }
-            render_with_layers(&loaded, &settings, args.quiet, &output, format, layers, &stop)?
+            render_with_layers(&loaded, &settings, args.quiet, &output, format, layers, watchers)?
         }
     };
     if let Some(signal) = ended.stopped_by {
@@ -79,6 +82,7 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
         });
     }
     let stats = &ended.stats;
+    let lights = loaded.built.scene.lights().len();
     if !args.quiet {
         eprintln!(
             "glint: wrote {} ({}x{}, {} samples per pixel, {:.2} s, {:.1} Mrays/s)",
@@ -99,12 +103,8 @@ pub fn run(args: &RenderArgs) -> Result<(), Failure> {
         }
     }
     match args.stats {
-        Some(StatsFormat::Table) => {
-            print!("{}", stats_report::table(stats, loaded.format, loaded.built.scene.lights().len()))
-        }
-        Some(StatsFormat::Json) => {
-            println!("{}", stats_report::json(stats, loaded.format, loaded.built.scene.lights().len()))
-        }
+        Some(StatsFormat::Table) => print!("{}", stats_report::table(stats, loaded.format, lights, &startup.times())),
+        Some(StatsFormat::Json) => println!("{}", stats_report::json(stats, loaded.format, lights, &startup.times())),
         None => {}
     }
     Ok(())
@@ -140,7 +140,7 @@ fn render_image(
     args: &RenderArgs,
     output: &Path,
     format: ImageFormat,
-    stop: &StopRequest,
+    watchers: Watchers,
 ) -> Result<Ended, Failure> {
     let all_tiles = tiles(settings.width, settings.height, settings.tile_size);
     let checkpoint_path = args.checkpoint.clone().or_else(|| args.resume.clone());
@@ -162,7 +162,8 @@ fn render_image(
     };
     let resumed_count = resumed.as_ref().map_or(0, Checkpoint::finished_tiles);
     let progress = TileProgress::new(all_tiles.len() - resumed_count, args.quiet);
-    let watch = RenderWatch { progress: &progress, stop, checkpoint: writer.as_ref() };
+    let Watchers { stop, startup } = watchers;
+    let watch = RenderWatch { progress: &progress, stop, checkpoint: writer.as_ref(), startup };
     let rendered =
         render_tiles(&loaded.built.scene, settings, &watch, &|index| have.get(index).copied().unwrap_or(false))
             .map_err(|error| Failure::Runtime(error.to_string()))?;
@@ -218,11 +219,12 @@ fn render_with_layers(
     output: &Path,
     format: ImageFormat,
     layers_format: LayersFormat,
-    stop: &StopRequest,
+    watchers: Watchers,
 ) -> Result<Ended, Failure> {
     let all_tiles = tiles(settings.width, settings.height, settings.tile_size);
     let progress = TileProgress::new(all_tiles.len(), quiet);
-    let watch = RenderWatch { progress: &progress, stop, checkpoint: None };
+    let Watchers { stop, startup } = watchers;
+    let watch = RenderWatch { progress: &progress, stop, checkpoint: None, startup };
     let rendered =
         render_layers(&loaded.built.scene, settings, &watch).map_err(|error| Failure::Runtime(error.to_string()))?;
     progress.finish();

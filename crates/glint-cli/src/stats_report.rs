@@ -1,5 +1,6 @@
 //! `--stats`: what the render did, as a table for people or JSON for scripts.
 
+use crate::startup::StartupTimes;
 use glint_core::bvh::TraversalStats;
 use glint_core::render::RenderStats;
 use glint_scene::SceneFormat;
@@ -76,7 +77,7 @@ fn depth_rows(stats: &RenderStats) -> impl Iterator<Item = (usize, u64, u64)> + 
     (0..=rays.deepest as usize).map(|depth| (depth, rays.by_depth[depth], rays.refracted_by_depth[depth]))
 }
 
-pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize) -> String {
+pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &StartupTimes) -> String {
     let rays = &stats.rays;
     let total = rays.total().max(1) as f64;
     let mut out = String::new();
@@ -141,10 +142,15 @@ pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize) -> String 
     }
     let _ = writeln!(out, "time                        {:.3} s", stats.elapsed.as_secs_f64());
     let _ = writeln!(out, "speed                       {:.2} Mrays/s", stats.mrays_per_second());
+    for (label, moment) in [("scene loaded", startup.scene_loaded), ("first tile finished", startup.first_tile)] {
+        if let Some(moment) = moment {
+            let _ = writeln!(out, "{label:<28}{:.4} s after glint started", moment.as_secs_f64());
+        }
+    }
     out
 }
 
-pub fn json(stats: &RenderStats, format: SceneFormat, lights: usize) -> String {
+pub fn json(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &StartupTimes) -> String {
     let rays = &stats.rays;
     let by_depth: Vec<u64> = depth_rows(stats).map(|(_, count, _)| count).collect();
     let refracted_by_depth: Vec<u64> = depth_rows(stats).map(|(_, _, refracted)| refracted).collect();
@@ -198,6 +204,10 @@ pub fn json(stats: &RenderStats, format: SceneFormat, lights: usize) -> String {
         "non_finite_samples": rays.non_finite_samples,
         "seconds": stats.elapsed.as_secs_f64(),
         "mrays_per_second": stats.mrays_per_second(),
+        "startup": {
+            "scene_loaded_seconds": startup.scene_loaded.map(|moment| moment.as_secs_f64()),
+            "first_tile_seconds": startup.first_tile.map(|moment| moment.as_secs_f64()),
+        },
     });
     value.to_string()
 }

@@ -129,6 +129,29 @@ fn stats_as_json_count_one_camera_ray_per_sample() {
 }
 
 #[test]
+fn stats_say_how_long_after_the_start_the_scene_was_loaded_and_the_first_tile_finished() {
+    let dir = tempfile::tempdir().unwrap();
+    let started = std::time::Instant::now();
+    let output = glint(
+        dir.path(),
+        &["render", &example("whitted.toml"), "-W", "64", "-H", "64", "-s", "1", "-q", "--stats=json"],
+    );
+    let outside = started.elapsed().as_secs_f64();
+    assert!(output.status.success(), "{}", stderr(&output));
+    let stats: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let loaded = stats["startup"]["scene_loaded_seconds"].as_f64().unwrap();
+    let first_tile = stats["startup"]["first_tile_seconds"].as_f64().unwrap();
+    // In order, and inside the process's lifetime as measured from outside it.
+    assert!(0.0 < loaded && loaded <= first_tile && first_tile < outside, "{loaded} {first_tile} {outside}");
+
+    let table = glint(dir.path(), &["render", &example("whitted.toml"), "-W", "64", "-H", "64", "-q", "--stats"]);
+    let text = String::from_utf8_lossy(&table.stdout);
+    for row in ["scene loaded", "first tile finished", "s after glint started"] {
+        assert!(text.contains(row), "the table has `{row}`:\n{text}");
+    }
+}
+
+#[test]
 fn a_broken_scene_exits_2_with_the_place_of_each_error_and_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();
     let scene = dir.path().join("broken.toml");
