@@ -11,7 +11,10 @@
 # Environment: GLINT (default target/release/glint, not rebuilt here), QUIET_RUN (default
 # /work/shared/tools/quiet_run.py; when missing, the runs are not gated and the output says so),
 # QUIET_TRIES (default 8: attempts per run), OUT (default bench/.cache/embree-compare: the raw
-# results), RAYS (default bench/.cache/rays).
+# results), RAYS (default bench/.cache/rays), BENCH_ARGS (more arguments for glint bench, e.g.
+# `--mesh bench/.cache/models/dragon-4.ply --rays 100000 --repeat 1` for a quick check; Embree
+# reads the mesh rays.json names), EMBREE_ARGS (more arguments for embree_bench.py, e.g.
+# `--repeat 1`).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
@@ -20,6 +23,8 @@ quiet=${QUIET_RUN:-/work/shared/tools/quiet_run.py}
 out=${OUT:-bench/.cache/embree-compare}
 rays=${RAYS:-bench/.cache/rays}
 tries=${QUIET_TRIES:-8}
+read -r -a bench_args <<<"${BENCH_ARGS:-}"
+read -r -a embree_args <<<"${EMBREE_ARGS:-}"
 python=bench/.cache/embree-venv/bin/python
 
 bash bench/embree/setup.sh
@@ -54,10 +59,10 @@ for line in open(sys.argv[1]):
 }
 
 echo "compare: glint bench..." >&2
-gated glint "$glint" bench --json --export-rays "$rays"
+gated glint "$glint" bench --json --export-rays "$rays" "${bench_args[@]}"
 threads=$(python3 -c 'import json,sys; print(" ".join(str(r["threads"]) for r in json.loads(open(sys.argv[1]).read().splitlines()[-1])["runs"]))' "$out/glint.out")
 for n in $threads; do
   echo "compare: Embree, $n thread(s)..." >&2
-  gated "embree-$n" "$python" bench/embree/embree_bench.py --worker --threads "$n" --rays "$rays"
+  gated "embree-$n" "$python" bench/embree/embree_bench.py --worker --threads "$n" --rays "$rays" "${embree_args[@]}"
 done
 python3 bench/embree/compare_table.py "$out" | tee "$out/table.txt"

@@ -1,0 +1,177 @@
+#!/usr/bin/env bash
+# glint against its peers, in one command (issue 6): POV-Ray 3.7 on three scene pairs, glint's
+# thread scaling, start-up time, and Embree 4 on the dragon. bench/PEERS.md describes it all.
+#
+# Usage, from anywhere in the repository:
+#   bench/peers.sh [--quick] [--runs N] [--out DIR] [--no-embree]
+#     --quick      320x180, 1 run, no quiet_run gating, Embree on a small mesh with few rays:
+#                  checks the whole harness end to end in a few minutes. Its times mean nothing.
+#     --runs N     timed runs of each renderer per case (default 3, or $RUNS), alternating A B A B
+#     --out DIR    results folder (default /tmp/peers, or $OUT): raw records, images, tables
+#     --no-embree  skip the Embree comparison
+# Environment: RUNS, OUT, THREADS (default: nproc; POV-Ray +WT$THREADS and glint -t $THREADS),
+# WIDTH/HEIGHT (default 1920x1080), QUIET_RUN (default /work/shared/tools/quiet_run.py),
+# QUIET_TRIES (default 8), CARGO_BUILD_JOBS (passed to cargo).
+# Then, or again later: python3 bench/peers_table.py DIR (peers.sh runs it at the end).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+
+quick=0
+embree=1
+runs=${RUNS:-3}
+out=${OUT:-/tmp/peers}
+while [ $# -gt 0 ]; do
+  case $1 in
+    --quick) quick=1 ;;
+    --runs) runs=$2; shift ;;
+    --out) out=$2; shift ;;
+    --no-embree) embree=0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    *) echo "peers: unknown argument $1 (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+threads=${THREADS:-$(nproc)}
+width=${WIDTH:-1920}
+height=${HEIGHT:-1080}
+quiet_run=${QUIET_RUN:-/work/shared/tools/quiet_run.py}
+tries=${QUIET_TRIES:-8}
+gate=1
+if [ "$quick" = 1 ]; then
+  runs=1; width=${WIDTH:-320}; height=${HEIGHT:-180}; gate=0
+fi
+if [ "$gate" = 1 ] && [ ! -f "$quiet_run" ]; then
+  echo "peers: $quiet_run is missing: the runs are NOT gated" >&2
+  gate=0
+fi
+glint=target/release/glint
+
+log() { echo "peers: $*" >&2; }
+
+# --- what it needs -------------------------------------------------------------------------
+if ! command -v povray >/dev/null; then
+  log "installing POV-Ray (apt-get install -y povray)"
+  apt-get update -qq && apt-get install -y -qq povray
+fi
+log "building glint (cargo build --release)"
+cargo build --release --quiet
+if [ "$embree" = 1 ]; then
+  bash bench/embree/setup.sh
+fi
+
+mkdir -p "$out/raw" "$out/images"
+rm -f "$out"/raw/* "$out"/images/* "$out"/diff-*.txt "$out"/tables.md
+# POV-Ray may write only to . and /tmp (Debian's povray.conf): its images go through /tmp.
+povtmp=$(mktemp -d /tmp/peers-pov.XXXXXX)
+trap 'rm -rf "$povtmp"' EXIT
+
+{
+  echo "date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
+  echo "mode: $([ "$quick" = 1 ] && echo quick || echo full), runs $runs, ${width}x${height}, threads $threads, gated by quiet_run: $([ "$gate" = 1 ] && echo yes || echo no)"
+  echo "glint: $(ls -l --time-style=full-iso "$glint" | awk '{print $6, $7}') $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- crates Cargo.toml Cargo.lock || echo ' plus uncommitted changes')"
+  echo "povray: $(povray --version 2>&1 | grep -m1 '^POV-Ray' || echo unknown)"
+  echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//'), $(nproc) CPUs"
+} >"$out/meta.txt"
+cat "$out/meta.txt" >&2
+
+# timed NAME CMD...: one timed run, its record appended to raw/NAME.jsonl in quiet_run's format
+# (a JSON line, then the command's output). Gated, quiet_run waits for an idle machine and
+# retries a run that overlapped other load; a case with no accepted run is left out of the
+# tables, not fatal.
+timed() {
+  local name=$1; shift
+  if [ "$gate" = 1 ]; then
+    python3 "$quiet_run" --out "$out/raw/$name.jsonl" --tries "$tries" -- "$@" 2>>"$out/raw/quiet_run.log" \
+      || log "quiet_run accepted none of $tries attempts of $name (see raw/quiet_run.log)"
+  else
+    python3 - "$out/raw/$name.jsonl" "$@" <<'PY' || log "$name failed"
+import json, resource, subprocess, sys, time
+path, cmd = sys.argv[1], sys.argv[2:]
+r0 = resource.getrusage(resource.RUSAGE_CHILDREN); t0 = time.time()
+p = subprocess.run(cmd, capture_output=True, text=True)
+wall = time.time() - t0; r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+meta = {"quiet_run": {"cmd": " ".join(cmd), "attempt": 1, "waited_s": 0.0, "wall_s": round(wall, 2),
+                      "my_cpu_s": round(cpu, 2), "machine_busy_s": None, "foreign_cpus": None,
+                      "accepted": p.returncode == 0, "rc": p.returncode, "gated": False}}
+with open(path, "a") as f:
+    f.write(json.dumps(meta) + "\n" + p.stdout)
+sys.exit(p.returncode)
+PY
+  fi
+}
+
+# The pairs: glint scene, POV-Ray scene, glint's max_depth (the .pov files default to the same).
+pairs="whitted:8 glass-stack:10 many-spheres:8"
+
+# --- 1. POV-Ray against glint: 1 sample per pixel, and 3x3 ----------------------------------
+# 3x3 in POV-Ray: sampling method 1 with threshold 0 supersamples every pixel on a regular 3x3
+# grid (+R3, jitter off) and averages it with the pixel's first, centre ray: 10 camera rays per
+# pixel. glint -s 3: 9 jittered samples, one per cell of the 3x3 grid (see PEERS.md).
+for setting in 1spp 3x3; do
+  case $setting in
+    1spp) gs="-s 1"; ps="-A" ;;
+    3x3) gs="-s 3"; ps="+A0.0 +AM1 +R3 -J" ;;
+  esac
+  for pair in $pairs; do
+    scene=${pair%%:*}; depth=${pair##*:}
+    gimg="$out/images/$scene-$setting-glint.png"
+    pimg="$povtmp/$scene-$setting-pov.png"
+    for run in $(seq "$runs"); do
+      log "$scene $setting, run $run of $runs: glint, then POV-Ray"
+      timed "glint-$scene-$setting" sh -c \
+        "$glint render examples/$scene.toml -W $width -H $height $gs -d $depth -t $threads -q -o $gimg 2>&1"
+      # POV-Ray prints its statistics (Trace Time, rays, samples) on stderr: 2>&1 keeps them.
+      timed "pov-$scene-$setting" sh -c \
+        "povray -D +WT$threads $ps +W$width +H$height +FN +Ibench/povray/$scene.pov +O$pimg 2>&1"
+    done
+    cp "$pimg" "$out/images/" 2>/dev/null || log "no POV-Ray image for $scene $setting"
+    "$glint" diff "$gimg" "$out/images/$scene-$setting-pov.png" >"$out/diff-$scene-$setting.txt" 2>&1 || true
+  done
+done
+
+# --- 2. glint's thread scaling: -t 1 against -t THREADS, 1 sample per pixel -----------------
+for pair in $pairs; do
+  scene=${pair%%:*}; depth=${pair##*:}
+  for run in $(seq "$runs"); do
+    for t in 1 "$threads"; do
+      log "$scene threads $t, run $run of $runs"
+      timed "threads-$scene-$t" sh -c \
+        "$glint render examples/$scene.toml -W $width -H $height -s 1 -d $depth -t $t -q -o $povtmp/threads.png 2>&1"
+    done
+  done
+done
+
+# --- 3. start-up: process start to the first finished tile, whitted at 64x64 ---------------
+# glint measures it itself (--stats: from the top of main to the end of the first tile);
+# POV-Ray's console line for its first finished block bounds it from above. startup_probe.py
+# times each run to the microsecond and keeps every output chunk with its arrival time.
+for run in $(seq "$runs"); do
+  log "start-up, run $run of $runs"
+  timed startup-glint python3 bench/startup_probe.py \
+    "$glint" render examples/whitted.toml -W 64 -H 64 -s 1 -d 8 -t "$threads" -q --stats=json -o "$povtmp/startup.png"
+  timed startup-pov python3 bench/startup_probe.py \
+    povray -D +WT"$threads" -A +W64 +H64 +FN +Ibench/povray/whitted.pov +O"$povtmp/startup-pov.png"
+done
+
+# --- 4. Embree 4 on the dragon --------------------------------------------------------------
+if [ "$embree" = 1 ]; then
+  if [ ! -f bench/.cache/models/dragon.ply ]; then
+    bash bench/fetch-models.sh || log "fetch-models.sh failed: no dragon, no Embree comparison"
+  fi
+  if [ -f bench/.cache/models/dragon.ply ]; then
+    log "Embree comparison (bench/embree/compare.sh)"
+    embree_env=(OUT="$out/embree" RAYS="$out/embree-rays" QUIET_TRIES="$tries" GLINT="$glint")
+    if [ "$quick" = 1 ]; then
+      embree_env+=(QUIET_RUN=/nonexistent BENCH_ARGS="--mesh bench/.cache/models/dragon-4.ply --rays 100000 --width 320 --height 180 --repeat 1" EMBREE_ARGS="--repeat 1")
+    else
+      embree_env+=(QUIET_RUN="$quiet_run")
+    fi
+    env "${embree_env[@]}" bash bench/embree/compare.sh >"$out/embree.log" 2>&1 \
+      || log "compare.sh failed (see $out/embree.log)"
+  fi
+fi
+
+python3 bench/peers_table.py "$out" | tee "$out/tables.md"
+log "raw records in $out/raw, images in $out/images, tables in $out/tables.md"
