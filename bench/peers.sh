@@ -5,7 +5,7 @@
 # Usage, from anywhere in the repository:
 #   bench/peers.sh [--quick] [--runs N] [--out DIR] [--no-embree]
 #     --quick      320x180, 1 run, no quiet_run gating, Embree on a small mesh with few rays:
-#                  checks the whole harness end to end in a few minutes. Its times mean nothing.
+#                  checks the whole harness end to end in about a minute. Its times mean nothing.
 #     --runs N     timed runs of each renderer per case (default 3, or $RUNS), alternating A B A B
 #     --out DIR    results folder (default /tmp/peers, or $OUT): raw records, images, tables
 #     --no-embree  skip the Embree comparison
@@ -27,7 +27,7 @@ while [ $# -gt 0 ]; do
     --runs) runs=$2; shift ;;
     --out) out=$2; shift ;;
     --no-embree) embree=0 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "peers: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
   shift
