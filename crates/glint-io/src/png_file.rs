@@ -1,7 +1,7 @@
 use crate::srgb::Srgb8Encoder;
 use glint_core::film::Film;
 use image::ImageEncoder;
-use image::codecs::png::PngEncoder;
+use image::codecs::png::{CompressionType, FilterType, PngEncoder};
 use std::path::Path;
 
 /// An 8-bit RGB image as read from a file, row by row from the top-left.
@@ -32,11 +32,15 @@ pub(crate) fn encode_with(film: &Film, code: fn(f32) -> u8) -> Result<Vec<u8>, S
 }
 
 /// An 8-bit RGB image as PNG bytes, the codes as they are (no transfer curve applied).
+///
+/// Fast deflate with the Sub filter: on whitted at 1920x1080 that is 255 million instructions
+/// (callgrind) and 276 KB, against 702 million and 188 KB for the crate's default (balanced
+/// deflate, adaptive filters). Encoding runs on one core after the render, so it was a quarter
+/// of the wall time of a 1-sample render (docs/performance.md).
 pub(crate) fn encode_rgb8(image: &Rgb8Image) -> Result<Vec<u8>, String> {
-    let bytes: Vec<u8> = image.pixels.iter().flatten().copied().collect();
     let mut out = Vec::new();
-    PngEncoder::new(&mut out)
-        .write_image(&bytes, image.width, image.height, image::ExtendedColorType::Rgb8)
+    PngEncoder::new_with_quality(&mut out, CompressionType::Fast, FilterType::Sub)
+        .write_image(image.pixels.as_flattened(), image.width, image.height, image::ExtendedColorType::Rgb8)
         .map_err(|error| error.to_string())?;
     Ok(out)
 }
