@@ -65,11 +65,43 @@ fn starts_a_yaml_list(text: &str) -> bool {
     first.is_some_and(|line| line.starts_with("- ") || line == "-")
 }
 
+/// Reads a file a scene names (a mesh, an OBJ's MTL) by its path: the scene's directory
+/// joined with the name as written. [`read_from_disk`] reads the disk; a scene sent to another
+/// machine carries its files in memory instead.
+pub type ReadFile<'a> = dyn Fn(&Path) -> std::io::Result<Vec<u8>> + 'a;
+
+/// Reads a file from the disk, refusing directories and files too large to be meshes.
+pub fn read_from_disk(path: &Path) -> std::io::Result<Vec<u8>> {
+    glint_io::mesh::read_mesh_file(path)
+}
+
+/// How to load: where the files a scene names come from, and which frame to build.
+#[derive(Clone, Copy)]
+pub struct LoadOptions<'a> {
+    pub read: &'a ReadFile<'a>,
+    /// The frame of an animated scene, from 1; a still has frame 1 only.
+    pub frame: u32,
+}
+
+impl std::fmt::Debug for LoadOptions<'_> {
+    fn fmt(&self, out: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        out.debug_struct("LoadOptions").field("frame", &self.frame).finish_non_exhaustive()
+    }
+}
+
+impl Default for LoadOptions<'_> {
+    fn default() -> Self {
+        Self { read: &read_from_disk, frame: 1 }
+    }
+}
+
 /// A loaded scene file.
 #[derive(Clone, Debug)]
 pub struct LoadedScene {
     pub built: BuiltScene,
     pub format: SceneFormat,
+    /// The frame count of an animated scene (`[animation] frames`); `None` for a still.
+    pub frames: Option<u32>,
 }
 
 /// Why a scene could not be loaded.
@@ -81,6 +113,15 @@ pub enum LoadError {
     NotText { path: PathBuf },
     #[error("{0}")]
     Invalid(Box<Report>),
+    #[error("{}", no_such_frame(*frame, *frames))]
+    NoSuchFrame { frame: u32, frames: Option<u32> },
+}
+
+fn no_such_frame(frame: u32, frames: Option<u32>) -> String {
+    match frames {
+        Some(frames) => format!("frame {frame} does not exist: the scene has {frames} frames (1 to {frames})"),
+        None => format!("frame {frame} does not exist: the scene has no [animation], so it is frame 1 only"),
+    }
 }
 
 /// The largest scene file read, so a wrong path (a video, a disk image) fails fast.
@@ -88,6 +129,18 @@ pub const MAX_SCENE_FILE_BYTES: u64 = 256 * 1024 * 1024;
 
 /// Loads a scene file; its name in messages is the path as given.
 pub fn load_file(path: &Path) -> Result<LoadedScene, LoadError> {
+    load_file_with(path, &LoadOptions::default())
+}
+
+/// [`load_file`] with `options`.
+pub fn load_file_with(path: &Path, options: &LoadOptions) -> Result<LoadedScene, LoadError> {
+    let (source, format) = read_scene_file(path)?;
+    load_str_with(source, format, options)
+}
+
+/// A scene file's text, named by the path as given and with its directory for the files it
+/// names, and its format.
+pub fn read_scene_file(path: &Path) -> Result<(SourceFile, SceneFormat), LoadError> {
     let io_error = |source| LoadError::Io { path: path.to_path_buf(), source };
     let metadata = std::fs::metadata(path).map_err(io_error)?;
     if metadata.is_dir() {
@@ -104,15 +157,28 @@ pub fn load_file(path: &Path) -> Result<LoadedScene, LoadError> {
         || ".".into(),
         |parent| if parent.as_os_str().is_empty() { ".".into() } else { parent.to_path_buf() },
     );
-    load_str(SourceFile::new(path.display().to_string(), text).in_directory(directory), format)
+    Ok((SourceFile::new(path.display().to_string(), text).in_directory(directory), format))
 }
 
 /// Loads a scene from text.
 pub fn load_str(source: SourceFile, format: SceneFormat) -> Result<LoadedScene, LoadError> {
+    load_str_with(source, format, &LoadOptions::default())
+}
+
+/// [`load_str`] with `options`: frame `options.frame` of an animated scene.
+pub fn load_str_with(source: SourceFile, format: SceneFormat, options: &LoadOptions) -> Result<LoadedScene, LoadError> {
     let mut diagnostics = Diagnostics::default();
-    let glint_format = |root: document::Node, diagnostics: &mut Diagnostics| {
-        let dto = schema::decode_scene(&root, diagnostics);
-        build::build(&dto, &source.directory, diagnostics)
+    let mut frames = None;
+    let mut glint_format = |root: document::Node, diagnostics: &mut Diagnostics| {
+        let mut dto = schema::decode_scene(&root, diagnostics);
+        build::animation::check(&dto, diagnostics);
+        frames = dto.animation.as_ref().map(|animation| animation.frames);
+        // The frame is built from keyframes known to be good; with errors, the file as
+        // written is built to find the rest of them.
+        if diagnostics.is_empty() {
+            build::animation::apply(&mut dto, options.frame, diagnostics);
+        }
+        build::build(&dto, &source.directory, options.read, diagnostics)
     };
     let built =
         match format {
@@ -121,10 +187,15 @@ pub fn load_str(source: SourceFile, format: SceneFormat) -> Result<LoadedScene, 
             SceneFormat::Json => document::parse_json(&source.text, &mut diagnostics)
                 .and_then(|root| glint_format(root, &mut diagnostics)),
             SceneFormat::RtcYaml => document::parse_yaml(&source.text, &mut diagnostics)
-                .and_then(|root| rtc::load(&root, &source, &mut diagnostics)),
+                .and_then(|root| rtc::load(&root, &source, options.read, &mut diagnostics)),
         };
     match built {
-        Some(built) if diagnostics.is_empty() => Ok(LoadedScene { built, format }),
+        Some(built) if diagnostics.is_empty() => {
+            if options.frame == 0 || options.frame > frames.unwrap_or(1) {
+                return Err(LoadError::NoSuchFrame { frame: options.frame, frames });
+            }
+            Ok(LoadedScene { built, format, frames })
+        }
         _ => Err(LoadError::Invalid(Box::new(Report { source, diagnostics: diagnostics.sorted() }))),
     }
 }

@@ -128,3 +128,58 @@ case!(
         "{\n  \"camera\": { \"position\": [0, 1, -5], \"look_at\": [0, 1, 0] },\n  \"materials\": { \"a\": {}, \"a\": {} }\n}\n"
     )
 );
+
+const ANIMATED: &str = "[[object]]\ntype = \"sphere\"\nname = \"ball\"\n\n";
+case!(
+    animation_unknown_object,
+    with_camera(
+        "animation_unknown_object",
+        &format!(
+            "{ANIMATED}[animation]\nframes = 10\n\n[[animation.object]]\nname = \"bal\"\nkeys = [{{ frame = 1, translate = [0, 1, 0] }}]\n"
+        )
+    )
+);
+case!(
+    animation_keys_out_of_order,
+    with_camera(
+        "animation_keys_out_of_order",
+        &format!(
+            "{ANIMATED}[animation]\nframes = 10\ncamera = [\n  {{ frame = 5, fov = 30 }},\n  {{ frame = 2, fov = 40 }},\n  {{ frame = 2, fov = 50 }},\n]\n"
+        )
+    )
+);
+case!(
+    animation_frame_past_the_end,
+    with_camera(
+        "animation_frame_past_the_end",
+        &format!(
+            "{ANIMATED}[animation]\nframes = 10\n\n[[animation.object]]\nname = \"ball\"\nkeys = [{{ frame = 12, rotate_y = 90 }}]\n"
+        )
+    )
+);
+case!(
+    animation_key_sets_nothing_and_unknown_key,
+    with_camera(
+        "animation_key_sets_nothing",
+        &format!(
+            "{ANIMATED}[animation]\nframes = 10\n\n[[animation.object]]\nname = \"ball\"\nkeys = [{{ frame = 1 }}, {{ frame = 2, rotate = 90 }}]\n"
+        )
+    )
+);
+case!(
+    animation_scale_changes_sign,
+    with_camera(
+        "animation_scale_changes_sign",
+        &format!(
+            "{ANIMATED}[animation]\nframes = 10\n\n[[animation.object]]\nname = \"ball\"\nkeys = [{{ frame = 1, scale = 1 }}, {{ frame = 10, scale = [1, -1, 1] }}]\n"
+        )
+    )
+);
+case!(
+    animation_camera_invalid_at_a_frame,
+    with_camera(
+        "animation_camera_invalid",
+        "[animation]\nframes = 9\ncamera = [{ frame = 1, position = [0, 1, -5] }, { frame = 9, position = [0, 1, 5] }]\n"
+    )
+);
+case!(animation_without_frames, with_camera("animation_without_frames", "[animation]\nframe = 10\n"));

@@ -34,25 +34,40 @@ pub enum MeshLoadError {
 /// renderer (the dragon's 871,414 triangles take 15 MB as binary PLY).
 pub const MAX_MESH_FILE_BYTES: u64 = 4 << 30;
 
-/// Loads an OBJ or PLY file, chosen by extension.
+/// Loads an OBJ or PLY file, chosen by extension, from the disk.
 pub fn load_mesh(path: &Path) -> Result<LoadedMesh, MeshLoadError> {
-    let io_error = |source| MeshLoadError::Io { path: path.to_path_buf(), source };
-    let metadata = std::fs::metadata(path).map_err(io_error)?;
+    load_mesh_with(path, &read_mesh_file)
+}
+
+/// Reads a mesh file (or an MTL file beside it) from the disk: refused if it is a directory
+/// or larger than [`MAX_MESH_FILE_BYTES`].
+pub fn read_mesh_file(path: &Path) -> std::io::Result<Vec<u8>> {
+    let metadata = std::fs::metadata(path)?;
     if metadata.is_dir() {
-        return Err(io_error(std::io::Error::new(std::io::ErrorKind::IsADirectory, "it is a directory")));
+        return Err(std::io::Error::new(std::io::ErrorKind::IsADirectory, "it is a directory"));
     }
     if metadata.len() > MAX_MESH_FILE_BYTES {
         let message = format!("it is {} bytes; mesh files are at most {MAX_MESH_FILE_BYTES}", metadata.len());
-        return Err(io_error(std::io::Error::new(std::io::ErrorKind::InvalidData, message)));
+        return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, message));
     }
+    std::fs::read(path)
+}
+
+/// [`load_mesh`] with the file's bytes, and those of an OBJ's MTL files (by the OBJ's
+/// directory joined with the name the OBJ gives), from `read`: the disk, or files held in
+/// memory, as a scene sent to another machine carries them.
+pub fn load_mesh_with(
+    path: &Path,
+    read: &dyn Fn(&Path) -> std::io::Result<Vec<u8>>,
+) -> Result<LoadedMesh, MeshLoadError> {
+    let bytes = read(path).map_err(|source| MeshLoadError::Io { path: path.to_path_buf(), source })?;
     let extension = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
-    let bytes = std::fs::read(path).map_err(io_error)?;
     match extension.as_deref() {
         Some("ply") => parse_ply(&bytes),
         Some("obj") => {
             let directory = path.parent().unwrap_or(Path::new("."));
             // A missing or unreadable MTL file is not an error: the mesh keeps default materials.
-            parse_obj(&bytes, |mtl_path| std::fs::read(directory.join(mtl_path)).ok())
+            parse_obj(&bytes, |mtl_path| read(&directory.join(mtl_path)).ok())
         }
         _ => return Err(MeshLoadError::UnknownFormat { path: path.to_path_buf() }),
     }

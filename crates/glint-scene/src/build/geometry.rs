@@ -10,7 +10,7 @@ use crate::schema::{GeometryDto, MeshNormals, ObjectDto};
 use glint_core::geometry::{Csg, Primitive, Shape, TriangleMesh};
 use glint_core::material::Material;
 use glint_core::math::Transform;
-use glint_io::mesh::{LoadedMesh, load_mesh};
+use glint_io::mesh::{LoadedMesh, load_mesh_with};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -29,6 +29,7 @@ struct MeshEntry {
 /// Builds geometry, loading each mesh file once.
 pub struct GeometryBuilder<'a> {
     directory: &'a Path,
+    read: &'a crate::ReadFile<'a>,
     meshes: HashMap<MeshKey, MeshEntry>,
     /// What loading found, for `glint check`: "bunny.ply: 3,674 triangles, closed".
     pub notes: Vec<String>,
@@ -43,13 +44,21 @@ pub struct Built {
 
 impl<'a> GeometryBuilder<'a> {
     /// Prepares for `objects`, counting how many of them use each mesh file.
-    pub fn new(directory: &'a Path, objects: &[ObjectDto]) -> Self {
-        Self::for_geometry(directory, objects.iter().filter_map(|object| object.geometry.as_ref().map(|(g, _)| g)))
+    pub fn new(directory: &'a Path, read: &'a crate::ReadFile<'a>, objects: &[ObjectDto]) -> Self {
+        Self::for_geometry(
+            directory,
+            read,
+            objects.iter().filter_map(|object| object.geometry.as_ref().map(|(g, _)| g)),
+        )
     }
 
     /// Prepares for the objects made of `geometry`, counting how many use each mesh file.
-    pub fn for_geometry<'g>(directory: &'a Path, geometry: impl IntoIterator<Item = &'g GeometryDto>) -> Self {
-        let mut builder = Self { directory, meshes: HashMap::new(), notes: Vec::new() };
+    pub fn for_geometry<'g>(
+        directory: &'a Path,
+        read: &'a crate::ReadFile<'a>,
+        geometry: impl IntoIterator<Item = &'g GeometryDto>,
+    ) -> Self {
+        let mut builder = Self { directory, read, meshes: HashMap::new(), notes: Vec::new() };
         for description in geometry {
             builder.count(description);
         }
@@ -110,7 +119,8 @@ impl<'a> GeometryBuilder<'a> {
     ) -> Option<Built> {
         let path = self.directory.join(file);
         let entry = self.meshes.entry((path.clone(), normals)).or_default();
-        let loaded = entry.loaded.get_or_insert_with(|| load_mesh(&path).map_err(|error| error.to_string()));
+        let read = self.read;
+        let loaded = entry.loaded.get_or_insert_with(|| load_mesh_with(&path, read).map_err(|error| error.to_string()));
         let loaded = match loaded {
             Ok(loaded) => loaded,
             Err(message) => {

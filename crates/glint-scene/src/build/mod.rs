@@ -1,5 +1,6 @@
 //! From a decoded file to a [`Scene`]: names resolved, the camera checked, everything frozen.
 
+pub mod animation;
 pub mod geometry;
 mod materials;
 
@@ -22,8 +23,13 @@ pub struct BuiltScene {
 }
 
 /// Builds the scene, or `None` if anything was wrong (the reasons are in `diagnostics`).
-/// Mesh files are found relative to `directory`.
-pub fn build(dto: &SceneDto, directory: &Path, diagnostics: &mut Diagnostics) -> Option<BuiltScene> {
+/// Mesh files are found relative to `directory` and read by `read`.
+pub fn build(
+    dto: &SceneDto,
+    directory: &Path,
+    read: &crate::ReadFile,
+    diagnostics: &mut Diagnostics,
+) -> Option<BuiltScene> {
     let camera = dto.camera.as_ref().and_then(|camera| {
         Camera::look_at(camera.position, camera.look_at, camera.up, camera.fov)
             .map_err(|error| {
@@ -39,7 +45,7 @@ pub fn build(dto: &SceneDto, directory: &Path, diagnostics: &mut Diagnostics) ->
 
     let mut materials = Materials::new(&dto.materials);
     materials.resolve_all(diagnostics);
-    let mut geometry = GeometryBuilder::new(directory, &dto.objects);
+    let mut geometry = GeometryBuilder::new(directory, read, &dto.objects);
     for object in &dto.objects {
         let material = match &object.material {
             MaterialRef::Default => Some(None),

@@ -11,7 +11,7 @@ use crate::document::{Entry, Node, Value};
 use crate::suggest;
 
 /// The top-level sections of a scene file.
-pub const SECTIONS: [&str; 5] = ["render", "camera", "materials", "light", "object"];
+pub const SECTIONS: [&str; 6] = ["render", "camera", "materials", "light", "object", "animation"];
 
 /// The keys of one table, as the schema reads them.
 pub struct Fields<'doc> {

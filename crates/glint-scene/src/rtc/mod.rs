@@ -73,12 +73,22 @@ struct BookScene {
 
 /// Decodes and builds a scene of the book's format, or `None` if anything was wrong (the
 /// reasons are in `diagnostics`). OBJ files are found relative to the file's directory.
-pub fn load(root: &Node, source: &SourceFile, diagnostics: &mut Diagnostics) -> Option<BuiltScene> {
+pub fn load(
+    root: &Node,
+    source: &SourceFile,
+    read: &crate::ReadFile,
+    diagnostics: &mut Diagnostics,
+) -> Option<BuiltScene> {
     let scene = items::decode(root, source, diagnostics);
-    build(scene, source, diagnostics)
+    build(scene, source, read, diagnostics)
 }
 
-fn build(book: BookScene, source: &SourceFile, diagnostics: &mut Diagnostics) -> Option<BuiltScene> {
+fn build(
+    book: BookScene,
+    source: &SourceFile,
+    read: &crate::ReadFile,
+    diagnostics: &mut Diagnostics,
+) -> Option<BuiltScene> {
     // Without a camera, go on with a stand-in to find the remaining errors.
     let camera = match &book.camera {
         Some(camera) => camera.camera,
@@ -86,7 +96,7 @@ fn build(book: BookScene, source: &SourceFile, diagnostics: &mut Diagnostics) ->
     };
     let mut builder = SceneBuilder::new(camera);
     builder.environment(Environment { background: Color::BLACK, ambient: Color::BLACK, outside_ior: 1.0 });
-    let mut geometry = GeometryBuilder::for_geometry(&source.directory, book.objects.iter().map(|o| &o.geometry));
+    let mut geometry = GeometryBuilder::for_geometry(&source.directory, read, book.objects.iter().map(|o| &o.geometry));
     let mut ids: HashMap<usize, MaterialId> = HashMap::new();
     for object in &book.objects {
         let Some(built) = geometry.build(&object.geometry, object.placement, diagnostics) else { continue };

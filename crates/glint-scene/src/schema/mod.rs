@@ -2,6 +2,7 @@
 //! tree into values the builder can use. Every section's keys, types, defaults and ranges are
 //! here and in `docs/scene-format.md`; the two must agree.
 
+mod animation;
 mod camera;
 mod light;
 mod material;
@@ -11,6 +12,7 @@ mod shapes;
 mod texture;
 mod transform;
 
+pub use animation::{AnimationDto, CameraKey, MotionKey, ObjectTrack};
 pub use camera::CameraDto;
 pub use material::{MaterialBase, MaterialDto};
 pub use object::{GeometryDto, MaterialRef, MeshNormals, ObjectDto};
@@ -37,6 +39,8 @@ pub struct SceneDto {
     pub materials: Vec<MaterialDefinition>,
     pub lights: Vec<Light>,
     pub objects: Vec<ObjectDto>,
+    /// `[animation]`, if the scene has one.
+    pub animation: Option<AnimationDto>,
 }
 
 /// Decodes the top level. Every error is recorded; what could be decoded is returned.
@@ -47,6 +51,7 @@ pub fn decode_scene(root: &Node, diagnostics: &mut Diagnostics) -> SceneDto {
         materials: Vec::new(),
         lights: Vec::new(),
         objects: Vec::new(),
+        animation: None,
     };
     let Some(mut fields) = Fields::of(root, "the scene", diagnostics) else { return scene };
     if let Some(node) = fields.optional("render") {
@@ -72,6 +77,9 @@ pub fn decode_scene(root: &Node, diagnostics: &mut Diagnostics) -> SceneDto {
         for (index, item) in each_table(node, "object", diagnostics).into_iter().enumerate() {
             object::decode(item, index, diagnostics, &mut scene.objects);
         }
+    }
+    if let Some(node) = fields.optional("animation") {
+        scene.animation = animation::decode(node, diagnostics);
     }
     fields.finish(diagnostics);
     scene
