@@ -138,6 +138,20 @@ pub struct RenderArgs {
     #[arg(long, value_name = "SECONDS", default_value_t = 30.0)]
     pub checkpoint_every: f64,
 
+    /// Render frames FIRST-LAST (or one frame, N) of an animated scene (`[animation]`), one
+    /// after another; each is written as it finishes, to -o with its number for the #s
+    /// (`-o out/frame-####.png`; default SCENE-####.png). A frame already on disk is skipped,
+    /// so running the command again finishes an interrupted animation.
+    #[arg(long, value_name = "FIRST-LAST", value_parser = parse_frames)]
+    pub frames: Option<(u32, u32)>,
+
+    /// Render on the Dask cluster whose scheduler is at ADDRESS (tcp://host:8786), or on a
+    /// LocalCluster of this machine (`local`, or `local:N` for N workers), with Python's
+    /// glint module: runs `python3 -m glint.dask` (or $GLINT_PYTHON). Tiles of a still, or
+    /// the --frames of an animation, are the tasks (docs/distributed.md).
+    #[arg(long, value_name = "ADDRESS")]
+    pub dask: Option<String>,
+
     /// Finish the render saved in the checkpoint FILE: render only its missing tiles, giving
     /// the same image bit for bit as an uninterrupted render. Refused if the scene file or a
     /// setting that changes pixels differs. Saving goes on into FILE unless --checkpoint
@@ -191,6 +205,25 @@ pub enum ExplainFormat {
     Dot,
     /// The rays drawn into a view of the scene (see --view).
     Svg,
+}
+
+/// `1-240` as (1, 240), `7` as (7, 7).
+fn parse_frames(text: &str) -> Result<(u32, u32), String> {
+    let number = |part: &str| {
+        part.trim()
+            .parse::<u32>()
+            .ok()
+            .filter(|frame| *frame >= 1)
+            .ok_or_else(|| format!("`{}` is not a frame number (a whole number from 1)", part.trim()))
+    };
+    let (first, last) = match text.split_once('-') {
+        Some((first, last)) => (number(first)?, number(last)?),
+        None => (number(text)?, number(text)?),
+    };
+    if first > last {
+        return Err(format!("the first frame comes before the last: {last}-{first}, not {text}"));
+    }
+    Ok((first, last))
 }
 
 /// `12,34` as (12, 34).

@@ -2,7 +2,7 @@
 
 use crate::Failure;
 use crate::cli::{ExplainArgs, ExplainFormat};
-use crate::explain::{Explained, dot, json, svg, text};
+use crate::explain::{Explained, dot, svg, text};
 use crate::scene_input;
 use glint_core::explain::explain_pixel;
 use std::io::Write;
@@ -28,7 +28,7 @@ pub fn run(args: &ExplainArgs) -> Result<(), Failure> {
         Explained { scene_name: &scene_name, scene, settings: &settings, explanation: &explanation, sample };
     let document = match args.format {
         ExplainFormat::Text => text::text(&explained),
-        ExplainFormat::Json => format!("{:#}\n", json::json(&explained)),
+        ExplainFormat::Json => format!("{:#}\n", glint_report::explain::json(&explained)),
         ExplainFormat::Dot => dot::dot(&explained),
         ExplainFormat::Svg => svg::svg(&explained, args.view),
     };

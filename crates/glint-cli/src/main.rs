@@ -6,6 +6,7 @@ mod check_command;
 mod checkpoint;
 mod checkpoint_writer;
 mod cli;
+mod dask_command;
 mod diff_command;
 mod explain;
 mod explain_command;
@@ -14,11 +15,11 @@ mod partial_image;
 mod presets_command;
 mod progress;
 mod render_command;
+mod render_frames;
 mod render_identity;
 mod render_watch;
 mod resume;
 mod scene_input;
-mod stats_report;
 mod stop_signals;
 
 use clap::Parser;
@@ -35,6 +36,9 @@ pub enum Failure {
     /// A stop signal ended the work early; what was finished is written. The message is
     /// printed as it is, and the status is the signal's (130 for SIGINT, 143 for SIGTERM).
     Interrupted { message: String, status: u8 },
+    /// Another program did the work and has reported its outcome (`--dask`): exit with its
+    /// status, printing nothing more.
+    Exit(u8),
 }
 
 fn main() -> ExitCode {
@@ -65,5 +69,6 @@ fn main() -> ExitCode {
             eprintln!("{message}");
             ExitCode::from(status)
         }
+        Err(Failure::Exit(status)) => ExitCode::from(status),
     }
 }

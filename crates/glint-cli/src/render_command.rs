@@ -6,11 +6,12 @@ use crate::progress::TileProgress;
 use crate::render_identity::RenderIdentity;
 use crate::render_watch::RenderWatch;
 use crate::stop_signals::{StopRequest, StopSignal};
-use crate::{Failure, builtin, memory_check, resume, scene_input, stats_report};
+use crate::{Failure, builtin, dask_command, memory_check, render_frames, resume, scene_input};
 use glint_core::film::{Film, Tile, tiles};
 use glint_core::render::{RenderSettings, RenderStats, TileOutcome, render_layers, render_tiles};
 use glint_io::layers_file::{write_layer_pngs, write_layers_exr};
 use glint_io::{DisplayEncoding, ImageFormat, WriteError, write_image_as};
+use glint_report::stats as stats_report;
 use glint_scene::{LoadedScene, SceneFormat};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -29,6 +30,12 @@ struct Ended {
 }
 
 pub fn run(args: &RenderArgs) -> Result<(), Failure> {
+    if let Some(address) = &args.dask {
+        return dask_command::run(args, address);
+    }
+    if args.frames.is_some() {
+        return render_frames::run(args);
+    }
     // First, so a signal during loading already stops gracefully rather than killing.
     let stop = StopRequest::install()
         .map_err(|error| Failure::Runtime(format!("cannot install the SIGINT and SIGTERM handlers: {error}")))?;
@@ -288,7 +295,7 @@ fn scene_text(scene: Option<&Path>) -> Result<Vec<u8>, Failure> {
 
 /// A write error, saying what a full disk or a file-size limit (EFBIG, ENOSPC) means here:
 /// the image is written to a temporary file and renamed, so the name holds no torn file.
-fn write_failure(error: WriteError) -> Failure {
+pub fn write_failure(error: WriteError) -> Failure {
     let full = match &error {
         WriteError::Io { source, .. } => {
             matches!(source.kind(), std::io::ErrorKind::StorageFull | std::io::ErrorKind::FileTooLarge)
@@ -306,7 +313,7 @@ fn write_failure(error: WriteError) -> Failure {
 
 /// The Ray Tracer Challenge's scenes are written as the book writes its canvas (8-bit codes
 /// without gamma, ASCII PPM), so a student's own tracer and glint give the same files.
-fn display_encoding(format: SceneFormat) -> DisplayEncoding {
+pub fn display_encoding(format: SceneFormat) -> DisplayEncoding {
     match format {
         SceneFormat::RtcYaml => DisplayEncoding::RayTracerChallenge,
         SceneFormat::Toml | SceneFormat::Json => DisplayEncoding::Srgb,

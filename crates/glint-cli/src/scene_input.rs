@@ -5,7 +5,7 @@ use crate::Failure;
 use crate::builtin;
 use crate::cli::ImageArgs;
 use glint_core::render::RenderSettings;
-use glint_scene::{LoadError, LoadedScene, SceneFormat, SourceFile, load_file, load_str};
+use glint_scene::{LoadError, LoadOptions, LoadedScene, SceneFormat, SourceFile, load_file, load_file_with, load_str};
 use std::path::Path;
 
 /// The scene at `path`, or the built-in scene without one.
@@ -15,6 +15,11 @@ pub fn load(path: Option<&Path>) -> Result<LoadedScene, Failure> {
         None => load_str(SourceFile::new(builtin::NAME, builtin::TEXT), SceneFormat::Toml),
     };
     loaded.map_err(load_failure)
+}
+
+/// Frame `frame` of the animated scene at `path`.
+pub fn load_frame(path: &Path, frame: u32) -> Result<LoadedScene, Failure> {
+    load_file_with(path, &LoadOptions { frame, ..LoadOptions::default() }).map_err(load_failure)
 }
 
 /// The scene's own settings with the command line's image options on top, validated.

@@ -1,4 +1,5 @@
-//! `--stats`: what the render did, as a table for people or JSON for scripts.
+//! `glint render --stats` and the Python module's render statistics: what the render did,
+//! as a table for people or JSON for scripts.
 
 use glint_core::bvh::TraversalStats;
 use glint_core::render::RenderStats;

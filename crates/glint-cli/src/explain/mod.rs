@@ -2,27 +2,14 @@
 //! view of the scene.
 
 pub mod dot;
-pub mod json;
 pub mod svg;
 pub mod text;
 
-use glint_core::explain::PixelExplanation;
 use glint_core::integrator::{Interface, RayKind};
 use glint_core::light::Light;
 use glint_core::math::Color;
-use glint_core::render::RenderSettings;
-use glint_core::scene::Scene;
 
-/// What every output format needs to describe one sample.
-pub struct Explained<'a> {
-    /// The scene file, as the user named it.
-    pub scene_name: &'a str,
-    pub scene: &'a Scene,
-    pub settings: &'a RenderSettings,
-    pub explanation: &'a PixelExplanation,
-    /// Which sample's tree is shown.
-    pub sample: usize,
-}
+pub use glint_report::explain::Explained;
 
 /// `(0.123 0.456 0.789)`.
 pub fn rgb(color: Color) -> String {

@@ -1,0 +1,144 @@
+//! `glint render scene.toml --frames 1-240 -o out/frame-####.png`: the frames of an animated
+//! scene, one after another, each written (atomically) as soon as it is done. A frame whose
+//! file exists is skipped, so the same command run again finishes an animation that was
+//! stopped, and an interrupted frame is never written, so it is never taken for done.
+
+use crate::cli::RenderArgs;
+use crate::progress::TileProgress;
+use crate::render_command::{display_encoding, write_failure};
+use crate::render_watch::RenderWatch;
+use crate::stop_signals::StopRequest;
+use crate::{Failure, memory_check, scene_input};
+use glint_core::film::tiles;
+use glint_core::render::render;
+use glint_io::{ImageFormat, write_image_as};
+use std::path::{Path, PathBuf};
+
+pub fn run(args: &RenderArgs) -> Result<(), Failure> {
+    let stop = StopRequest::install()
+        .map_err(|error| Failure::Runtime(format!("cannot install the SIGINT and SIGTERM handlers: {error}")))?;
+    let Some(scene) = args.scene.as_deref() else {
+        return Err(input("--frames renders an animated scene file; the built-in scene is a still"));
+    };
+    if args.checkpoint.is_some() || args.resume.is_some() || args.layers.is_some() {
+        return Err(input(
+            "--frames cannot be used with --checkpoint, --resume or --layers: each frame is written when it is done, and a rerun skips the frames on disk",
+        ));
+    }
+    let Some((first, last)) = args.frames else { return Ok(()) };
+    let loaded = scene_input::load_frame(scene, 1)?;
+    let Some(frames) = loaded.frames else {
+        return Err(input(format!(
+            "`{}` has no [animation]; --frames renders the frames of an animated scene (docs/scene-format.md, Animation)",
+            scene.display()
+        )));
+    };
+    if last > frames {
+        return Err(input(format!("--frames {first}-{last}: the scene has frames 1 to {frames}")));
+    }
+    let pattern = output_pattern(scene, args.output.as_deref())?;
+    let mut frame_one = Some(loaded);
+    let mut written = 0;
+    let mut skipped = 0;
+    for frame in first..=last {
+        let path = frame_path(&pattern, frame);
+        if path.exists() {
+            skipped += 1;
+            continue;
+        }
+        let loaded = match frame_one.take().filter(|_| frame == 1) {
+            Some(loaded) => loaded,
+            None => scene_input::load_frame(scene, frame)?,
+        };
+        let mut settings = scene_input::settings(&loaded, &args.image)?;
+        if let Some(threads) = args.threads {
+            if threads == 0 {
+                return Err(input("--threads must be at least 1"));
+            }
+            settings.threads = Some(threads);
+        }
+        memory_check::check(&settings, false)?;
+        let progress = TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), args.quiet);
+        let watch = RenderWatch { progress: &progress, stop: &stop, checkpoint: None };
+        let rendered =
+            render(&loaded.built.scene, &settings, &watch).map_err(|error| Failure::Runtime(error.to_string()))?;
+        progress.finish();
+        if rendered.stopped
+            && let Some(signal) = stop.received()
+        {
+            return Err(Failure::Interrupted {
+                message: format!(
+                    "glint: {}: stopped in frame {frame}, which was not written; {written} frames written. Run the same command again to render the rest: frames on disk are skipped",
+                    signal.name()
+                ),
+                status: signal.exit_status(),
+            });
+        }
+        write_image_as(&path, &rendered.film, display_encoding(loaded.format)).map_err(write_failure)?;
+        written += 1;
+        if !args.quiet {
+            eprintln!(
+                "glint: wrote {} (frame {frame} of {first}-{last}, {:.2} s)",
+                path.display(),
+                rendered.stats.elapsed.as_secs_f64()
+            );
+        }
+    }
+    if !args.quiet && skipped > 0 {
+        eprintln!("glint: {skipped} frames were on disk already and were skipped");
+    }
+    Ok(())
+}
+
+fn input(message: impl std::fmt::Display) -> Failure {
+    Failure::Input(format!("glint: error: {message}"))
+}
+
+/// The output name with `#`s for the frame number: -o's, or `SCENE-####.png`; checked for
+/// its #s, its format and its folder before any frame is rendered.
+fn output_pattern(scene: &Path, output: Option<&Path>) -> Result<String, Failure> {
+    let pattern = match output {
+        Some(output) => output.display().to_string(),
+        None => {
+            let stem = scene.file_stem().map_or_else(|| "frame".into(), |stem| stem.to_string_lossy().into_owned());
+            format!("{stem}-####.png")
+        }
+    };
+    if !pattern.contains('#') {
+        return Err(input(format!(
+            "with --frames, -o names every frame: put #### where the frame number goes (`{pattern}` has none), like -o out/frame-####.png"
+        )));
+    }
+    let example = frame_path(&pattern, 1);
+    if ImageFormat::from_path(&example).is_none() {
+        return Err(input(format!("cannot tell the image format of `{pattern}`: use a .png, .exr or .ppm name")));
+    }
+    if let Some(folder) = example.parent().filter(|folder| !folder.as_os_str().is_empty())
+        && !folder.is_dir()
+    {
+        return Err(input(format!("cannot write `{pattern}`: the folder `{}` does not exist", folder.display())));
+    }
+    Ok(pattern)
+}
+
+/// `out/frame-####.png` for frame 7: `out/frame-0007.png`; the first run of #s is the
+/// number, zero-padded to their count.
+pub fn frame_path(pattern: &str, frame: u32) -> PathBuf {
+    let Some(start) = pattern.find('#') else { return PathBuf::from(pattern) };
+    let digits = pattern[start..].chars().take_while(|c| *c == '#').count();
+    let end = start + digits;
+    PathBuf::from(format!("{}{frame:0digits$}{}", &pattern[..start], &pattern[end..]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::frame_path;
+    use std::path::PathBuf;
+
+    #[test]
+    fn the_hashes_become_the_zero_padded_frame_number() {
+        assert_eq!(frame_path("out/frame-####.png", 7), PathBuf::from("out/frame-0007.png"));
+        assert_eq!(frame_path("f#.exr", 12), PathBuf::from("f12.exr"));
+        assert_eq!(frame_path("a-##-b-##.png", 3), PathBuf::from("a-03-b-##.png"));
+    }
+}
