@@ -1,0 +1,73 @@
+"""Scenes made in code: the same document a file holds, checked by the same reader, so they
+render like the file and fail with the file's messages."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+import glint
+
+
+def build_small():
+    scene = glint.Scene()
+    scene.set_render(width=37, height=23, samples=3)
+    scene.set_camera(position=(0, 1.2, -5), look_at=np.array([0, 0.8, 0]))
+    scene.add_point_light(position=[-4, 6, -5])
+    scene.add_plane(material={"color": {"pattern": "checker", "colors": [[0.9, 0.9, 0.9], [0.2, 0.2, 0.2]]}})
+    scene.add_sphere(center=(-0.6, 0.8, 0), radius=0.8, material="glass", name="glass ball")
+    scene.add_sphere(center=(1.2, 0.6, 1), radius=0.6, material="mirror", name="mirror ball")
+    return scene
+
+
+def test_a_built_scene_renders_as_the_same_file(small_scene_path):
+    built, _ = build_small().render()
+    loaded, _ = glint.load(small_scene_path).render()
+    assert np.array_equal(built.view(np.uint32), loaded.view(np.uint32))
+
+
+def test_materials_by_preset_and_named_materials():
+    scene = glint.Scene().set_camera((0, 0, -4), (0, 0, 0)).add_point_light((0, 4, -4))
+    scene.add_material("red glass", preset="glass", transparency=[0.9, 0.1, 0.1])
+    scene.add_sphere(material="red glass").add_box(min=(-3, -2, 2), max=(3, 2, 3), material="chrome")
+    image, stats = scene.render(width=16, height=16)
+    assert stats["rays"]["refracted"] > 0 and image.max() > 0
+
+
+def test_a_built_scene_s_mistakes_are_the_reader_s_messages():
+    scene = glint.Scene().set_camera((0, 1, -5), (0, 1, 0))
+    scene.add_sphere(radius=-1, material="glas")
+    with pytest.raises(glint.SceneError) as caught:
+        scene.render(width=8, height=8)
+    text = str(caught.value)
+    assert "--> <glint.Scene>:" in text and "did you mean `glass`?" in text
+    lines = [scene.source.splitlines()[d["line"] - 1].strip() for d in caught.value.diagnostics]
+    assert lines == ['"material": "glas",', '"radius": -1']
+
+
+def test_a_scene_read_from_a_file_cannot_be_changed(small_scene_path):
+    with pytest.raises(TypeError, match="only a Scene"):
+        glint.load(small_scene_path).add_sphere()
+
+
+def test_a_built_animation(tmp_path):
+    scene = build_small().set_animation(4)
+    scene.add_camera_key(1, fov=45).add_camera_key(4, fov=30)
+    scene.add_object_key("glass ball", 1, translate=(0, 0, 0)).add_object_key("glass ball", 4, translate=(0, 1, 0))
+    assert scene.frames == 4
+    first, _ = scene.render(frame=1, width=12, height=8)
+    last, _ = scene.render(frame=4, width=12, height=8)
+    assert not np.array_equal(first, last)
+
+
+def test_a_scene_pickles_with_its_mesh_files(root, tmp_path, monkeypatch):
+    monkeypatch.chdir(root)
+    scene = glint.load("examples/shapes.toml")
+    assert any(path.endswith(".ply") or path.endswith(".obj") for path in scene.files)
+    before, _ = scene.render(width=24, height=16)
+    data = pickle.dumps(scene)
+    monkeypatch.chdir(tmp_path)  # where the files are not
+    copy = pickle.loads(data)
+    after, _ = copy.render(width=24, height=16)
+    assert np.array_equal(before.view(np.uint32), after.view(np.uint32))
+    assert copy.digest() == scene.digest()
