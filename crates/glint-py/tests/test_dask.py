@@ -2,9 +2,11 @@
 back as the single-machine render, bit for bit, also when a worker is killed mid-render."""
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import numpy as np
@@ -34,9 +36,14 @@ def same_bits(a, b):
     return a.shape == b.shape and np.array_equal(a.view(np.uint32), b.view(np.uint32))
 
 
-def test_tiles_rendered_as_tasks_are_the_single_machine_render(client, root, monkeypatch):
-    monkeypatch.chdir(root)
-    scene = glint.load("examples/shapes.toml")  # meshes too: sent with the scene
+def test_tiles_rendered_as_tasks_are_the_single_machine_render(client, root, tmp_path):
+    # The scene and its meshes are removed before the render: the workers get them from the
+    # scene itself, not from a shared file system.
+    copy = tmp_path / "copy"
+    shutil.copytree(root / "examples" / "meshes", copy / "meshes")
+    shutil.copy(root / "examples" / "shapes.toml", copy / "shapes.toml")
+    scene = glint.load(copy / "shapes.toml")
+    shutil.rmtree(copy)
     alone, _ = scene.render(width=70, height=40)
     farmed, info = glint.dask.render(scene, client, width=70, height=40, tile=16)
     assert info["tasks"] == 5 * 3
@@ -88,8 +95,6 @@ def test_a_worker_killed_mid_render_loses_only_its_tasks(small_scene_path):
                     os.kill(victim, signal.SIGKILL)
                     return
                 time.sleep(0.01)
-
-        import threading
 
         killer = threading.Thread(target=kill_when_busy)
         killer.start()

@@ -20,6 +20,8 @@ from . import _glint
 
 #: What a builder scene is called in messages.
 BUILDER_NAME = "<glint.Scene>"
+#: Frames kept built: a worker rendering an animation builds each frame once and moves on.
+KEPT_FRAMES = 2
 
 
 class Scene:
@@ -73,6 +75,8 @@ class Scene:
                 if self._files is None:
                     self._files = dict(files)
                 self._compiled[frame] = compiled
+                while len(self._compiled) > KEPT_FRAMES:
+                    del self._compiled[next(iter(self._compiled))]
             return compiled
 
     def check(self):
