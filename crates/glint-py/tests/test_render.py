@@ -2,6 +2,7 @@
 runs of samples, frames) put back together give the whole render bit for bit."""
 
 import _thread
+import math
 import threading
 import time
 
@@ -86,15 +87,16 @@ def test_ctrl_c_stops_a_render_with_keyboard_interrupt(small_scene_path):
     start = time.perf_counter()
     scene.render(width=64, height=48, samples=2, threads=1)
     small = time.perf_counter() - start
-    # Some 40 times that work: long enough to interrupt well before it would end.
+    # k x k times that work takes some 4 s, well past the interrupt at 0.3 s.
+    k = min(200, math.ceil(math.sqrt(4.0 / max(small, 1e-4))))
     timer = threading.Timer(0.3, _thread.interrupt_main)
     timer.start()
     start = time.perf_counter()
     with pytest.raises(KeyboardInterrupt):
-        scene.render(width=640, height=480, samples=2, threads=1)
+        scene.render(width=64 * k, height=48 * k, samples=2, threads=1)
     stopped_after = time.perf_counter() - start
     timer.cancel()
-    assert stopped_after < 0.3 + max(1.0, 10 * small), stopped_after
+    assert stopped_after < 0.3 + 1.5, (stopped_after, small * k * k)
 
 
 def test_other_python_threads_run_while_glint_renders(small_scene_path):
