@@ -2,6 +2,7 @@
 //! process (the first line of `main`) to the scene being loaded and to the first finished
 //! tile. `--stats` reports it; bench/peers.sh compares it with POV-Ray's start-up.
 
+pub use glint_report::stats::StartupTimes;
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
@@ -11,14 +12,6 @@ pub struct Startup {
     started: Instant,
     scene_loaded: OnceLock<Duration>,
     first_tile: OnceLock<Duration>,
-}
-
-/// The recorded moments, as times since the process started.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct StartupTimes {
-    pub scene_loaded: Option<Duration>,
-    /// `None` when no tile was rendered (every tile came from a checkpoint).
-    pub first_tile: Option<Duration>,
 }
 
 impl Startup {

@@ -1,10 +1,21 @@
-//! `--stats`: what the render did, as a table for people or JSON for scripts.
+//! `glint render --stats` and the Python module's render statistics: what the render did,
+//! as a table for people or JSON for scripts.
 
-use crate::startup::StartupTimes;
 use glint_core::bvh::TraversalStats;
 use glint_core::render::RenderStats;
 use glint_scene::SceneFormat;
 use std::fmt::Write;
+use std::time::Duration;
+
+/// When a command reached its first moments, as times since its process started (the
+/// command measures them; a caller without a process start, as the Python module, passes
+/// the default and the report leaves them out).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StartupTimes {
+    pub scene_loaded: Option<Duration>,
+    /// `None` when no tile was rendered (every tile came from a checkpoint).
+    pub first_tile: Option<Duration>,
+}
 
 /// What a course asks of a render, worked out from the counters.
 struct Derived {
