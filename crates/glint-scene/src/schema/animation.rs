@@ -117,7 +117,7 @@ fn camera_key(node: &Node, last: u32, diagnostics: &mut Diagnostics) -> Option<K
     let anchor = fields.anchor();
     let errors = diagnostics.len();
     fields.finish(diagnostics);
-    // A key of its own that is unknown is reported as such, not as a keyframe without keys.
+    // A misspelt key is reported as unknown, not also as a keyframe that sets nothing.
     ok &= diagnostics.len() == errors;
     let (frame, frame_span) = frame?;
     let key = CameraKey { frame, position, look_at, up, fov };
