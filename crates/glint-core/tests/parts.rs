@@ -3,59 +3,15 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
-use glint_core::camera::Camera;
+mod common;
+
+use common::scenes::glass_and_matte_balls;
+
 use glint_core::film::{Film, Tile};
-use glint_core::geometry::{Shape, Sphere};
-use glint_core::light::{Falloff, Light, PointLight};
-use glint_core::material::Material;
-use glint_core::math::{Color, Transform, Vec3A};
 use glint_core::render::{
     PartError, RenderPart, RenderSettings, Unobserved, combine_means, render, render_part, sample_halves,
 };
-use glint_core::scene::{Scene, SceneBuilder};
-use glint_core::texture::Texture;
-
-/// A glass ball in front of a diffuse one, lit by a point light: reflected, refracted and
-/// shadow rays in every tile.
-fn scene() -> Scene {
-    let camera = Camera::look_at(Vec3A::new(0.0, 0.5, -6.0), Vec3A::ZERO, Vec3A::Y, 40.0).unwrap();
-    let mut builder = SceneBuilder::new(camera);
-    let glass = builder.add_material(Material {
-        color: Texture::Solid(Color::WHITE),
-        diffuse: 0.1,
-        transparency: Color::gray(0.8),
-        ior: 1.5,
-        ..Material::default()
-    });
-    let matte =
-        builder.add_material(Material { color: Texture::Solid(Color::new(0.8, 0.3, 0.1)), ..Material::default() });
-    builder
-        .add_object(
-            "glass",
-            Shape::Sphere(Sphere::new(Vec3A::new(-0.5, 0.0, 0.0), 1.0)),
-            Transform::IDENTITY,
-            glass,
-            true,
-        )
-        .unwrap();
-    builder
-        .add_object(
-            "matte",
-            Shape::Sphere(Sphere::new(Vec3A::new(1.0, 0.0, 2.0), 1.2)),
-            Transform::IDENTITY,
-            matte,
-            true,
-        )
-        .unwrap();
-    builder.add_light(Light::Point(PointLight {
-        position: Vec3A::new(-3.0, 4.0, -4.0),
-        color: Color::WHITE,
-        intensity: 1.0,
-        falloff: Falloff::None,
-        ambient: Color::BLACK,
-    }));
-    builder.build()
-}
+use glint_core::scene::Scene;
 
 fn settings() -> RenderSettings {
     RenderSettings { width: 23, height: 17, samples_per_axis: 3, tile_size: 8, ..RenderSettings::default() }
@@ -71,7 +27,7 @@ fn part(region: Tile, first_sample: u32, sample_count: u32) -> RenderPart {
 
 #[test]
 fn the_whole_part_is_the_render() {
-    let (scene, settings) = (scene(), settings());
+    let (scene, settings) = (glass_and_matte_balls(), settings());
     let full = render(&scene, &settings, &Unobserved).unwrap();
     let whole = render_part(&scene, &settings, &RenderPart::whole(&settings), &Unobserved).unwrap();
     assert_eq!(bits(&whole.film), bits(&full.film));
@@ -80,7 +36,7 @@ fn the_whole_part_is_the_render() {
 
 #[test]
 fn rectangles_not_on_the_tile_grid_assemble_to_the_render() {
-    let (scene, settings) = (scene(), settings());
+    let (scene, settings) = (glass_and_matte_balls(), settings());
     let full = render(&scene, &settings, &Unobserved).unwrap();
     let mut assembled = Film::new(settings.width, settings.height);
     let cuts = [(0, 0, 5, 17), (5, 0, 23, 9), (5, 9, 23, 17)];
@@ -119,7 +75,7 @@ fn by_halves(scene: &Scene, settings: &RenderSettings, region: Tile, first: u32,
 
 #[test]
 fn runs_of_samples_combined_by_halves_give_the_render_bit_for_bit() {
-    let (scene, settings) = (scene(), settings());
+    let (scene, settings) = (glass_and_matte_balls(), settings());
     let full = render(&scene, &settings, &Unobserved).unwrap();
     let region = Tile { x0: 0, y0: 0, x1: settings.width, y1: settings.height };
     for depth in 1..=4 {
@@ -129,7 +85,7 @@ fn runs_of_samples_combined_by_halves_give_the_render_bit_for_bit() {
 
 #[test]
 fn a_run_of_samples_is_their_mean() {
-    let (scene, settings) = (scene(), settings());
+    let (scene, settings) = (glass_and_matte_balls(), settings());
     let region = Tile { x0: 10, y0: 8, x1: 11, y1: 9 };
     let one = |index| render_part(&scene, &settings, &part(region, index, 1), &Unobserved).unwrap().film.pixel(0, 0);
     let run = render_part(&scene, &settings, &part(region, 2, 3), &Unobserved).unwrap();
@@ -141,7 +97,7 @@ fn a_run_of_samples_is_their_mean() {
 
 #[test]
 fn parts_outside_the_image_or_its_samples_are_errors() {
-    let (scene, settings) = (scene(), settings());
+    let (scene, settings) = (glass_and_matte_balls(), settings());
     let outside = part(Tile { x0: 20, y0: 0, x1: 24, y1: 2 }, 0, 9);
     let error = render_part(&scene, &settings, &outside, &Unobserved).unwrap_err();
     assert!(matches!(error, PartError::Region { .. }), "{error}");

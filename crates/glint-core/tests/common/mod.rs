@@ -2,6 +2,8 @@
 
 #![allow(dead_code)] // Each test file uses its own subset.
 
+pub mod scenes;
+
 use glint_core::geometry::{AxisBox, Capsule, Cone, Cylinder, Disk, Plane, Quad, Shape, Sphere, Torus, Triangle};
 use glint_core::math::Vec3A;
 use proptest::prelude::*;
