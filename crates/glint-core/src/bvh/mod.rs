@@ -136,6 +136,25 @@ impl Bvh {
             })
         }
     }
+
+    /// [`Bvh::traverse`] a leaf at a time, for a caller that stores its items in leaf order
+    /// (see [`Bvh::adopt_leaf_order`]): `visit(first, count, t_max)` gets the leaf's slots
+    /// `first..first + count`.
+    #[inline]
+    pub fn traverse_leaves<C: TraversalCounter, F>(
+        &self,
+        ray: &Ray,
+        t_max: &mut f32,
+        near_first: bool,
+        stats: &mut C,
+        visit: &mut F,
+    ) -> ControlFlow<()>
+    where
+        F: FnMut(u32, u32, &mut f32) -> ControlFlow<()>,
+    {
+        debug_assert!(self.order.is_empty(), "leaf slots are items only once the leaf order is adopted");
+        self.tree.traverse_leaves(ray, t_max, near_first, stats, visit)
+    }
 }
 
 #[cfg(test)]

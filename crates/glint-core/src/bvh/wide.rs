@@ -248,6 +248,25 @@ impl WideTree {
     where
         F: FnMut(u32, &mut f32) -> ControlFlow<()>,
     {
+        self.traverse_leaves(ray, t_max, near_first, stats, &mut |first: u32, count: u32, t_max: &mut f32| {
+            (first..first + count).try_for_each(|slot| visit(slot, t_max))
+        })
+    }
+
+    /// [`WideTree::traverse`] a leaf at a time: `visit(first, count, t_max)` gets the leaf's
+    /// slots `first..first + count`, so it can test several items at once.
+    #[inline]
+    pub fn traverse_leaves<C: TraversalCounter, F>(
+        &self,
+        ray: &Ray,
+        t_max: &mut f32,
+        near_first: bool,
+        stats: &mut C,
+        visit: &mut F,
+    ) -> ControlFlow<()>
+    where
+        F: FnMut(u32, u32, &mut f32) -> ControlFlow<()>,
+    {
         if self.nodes.is_empty() {
             return ControlFlow::Continue(());
         }
@@ -275,7 +294,7 @@ impl WideTree {
         visit: &mut F,
     ) -> ControlFlow<()>
     where
-        F: FnMut(u32, &mut f32) -> ControlFlow<()>,
+        F: FnMut(u32, u32, &mut f32) -> ControlFlow<()>,
     {
         let mut stack = [(0u32, 0.0f32); STACK];
         let mut depth = 1usize;
@@ -294,6 +313,9 @@ impl WideTree {
                 if hits == 0 {
                     continue;
                 }
+                // An array, not the vector: indexing a `Vec4` by a run-time lane is a jump
+                // table, an indirect branch the predictor misses about once a node.
+                let near = near.to_array();
                 // Leaves first, in lane order; their hits may shorten t_max for the rest.
                 let mut pending = [(0u32, 0.0f32); 4];
                 let mut pending_count = 0;
@@ -302,12 +324,9 @@ impl WideTree {
                     hits &= hits - 1;
                     let count = u32::from(node.count[lane]);
                     if count > 0 {
-                        let first = node.child[lane];
-                        for slot in first..first + count {
-                            items += 1;
-                            if visit(slot, t_max).is_break() {
-                                break 'walk ControlFlow::Break(());
-                            }
+                        items += u64::from(count);
+                        if visit(node.child[lane], count, t_max).is_break() {
+                            break 'walk ControlFlow::Break(());
                         }
                     } else {
                         pending[pending_count] = (node.child[lane], near[lane]);

@@ -4,6 +4,7 @@
 
 use super::mesh_data::{MeshData, MeshError, MeshReport};
 use super::triangle::barycentric_surface;
+use super::triangle_blocks::TriangleBlocks;
 use super::vertex_indices::VertexIndices;
 use super::watertight::WatertightRay;
 use super::{Candidate, Intersect, LocalHit};
@@ -31,14 +32,15 @@ pub struct MeshBuildTimes {
 
 /// A mesh ready to render: triangles stored in the order of its hierarchy's leaves.
 ///
-/// Each triangle's three corners are stored with it (`corners`), so a leaf's triangles are
-/// one contiguous run of memory: an incoherent ray pays one or two cache misses per leaf,
-/// not three scattered vertex fetches per triangle. The index triangles remain for looking
-/// up per-vertex normals and texture coordinates at the one hit that gets shaded, 21 bits an
-/// index where the vertices allow ([`VertexIndices`]).
+/// Each triangle's three corners are stored with it, four triangles to a block
+/// ([`TriangleBlocks`]), so a leaf's triangles are one contiguous run of memory: an incoherent
+/// ray pays one or two cache misses per leaf, not three scattered vertex fetches per
+/// triangle, and a block's four triangles are tested at once. The index triangles remain for
+/// looking up per-vertex normals and texture coordinates at the one hit that gets shaded, 21
+/// bits an index where the vertices allow ([`VertexIndices`]).
 #[derive(Debug)]
 pub struct TriangleMesh {
-    corners: Vec<[[f32; 3]; 3]>,
+    corners: TriangleBlocks,
     /// How many vertices the index triangles refer to.
     vertices: usize,
     normals: Option<Vec<[f32; 3]>>,
@@ -71,7 +73,8 @@ impl TriangleMesh {
         // Store the triangles in leaf order, so a leaf's triangles are contiguous and the
         // hierarchy needs no index list.
         let triangles: Vec<[u32; 3]> = bvh.order().iter().map(|&index| data.triangles[index as usize]).collect();
-        let corners = triangles.iter().map(|triangle| triangle.map(|index| data.positions[index as usize])).collect();
+        let corners =
+            TriangleBlocks::new(triangles.iter().map(|triangle| triangle.map(|i| data.positions[i as usize])));
         // Without per-vertex attributes the index triangles have nothing left to look up.
         let triangles = if data.normals.is_some() || data.uvs.is_some() {
             VertexIndices::new(triangles, data.positions.len())
@@ -124,7 +127,7 @@ impl TriangleMesh {
     /// Bytes of vertex, triangle and hierarchy data.
     pub fn memory_bytes(&self) -> usize {
         use std::mem::size_of;
-        self.corners.len() * size_of::<[[f32; 3]; 3]>()
+        self.corners.memory_bytes()
             + self.normals.as_ref().map_or(0, |n| n.len() * size_of::<[f32; 3]>())
             + self.uvs.as_ref().map_or(0, |u| u.len() * size_of::<[f32; 2]>())
             + self.triangles.memory_bytes()
@@ -134,7 +137,7 @@ impl TriangleMesh {
 
     #[inline]
     fn corners(&self, triangle: u32) -> [Vec3A; 3] {
-        self.corners[triangle as usize].map(Vec3A::from_array)
+        self.corners.corners(triangle)
     }
 
     pub fn vertex_count(&self) -> usize {
@@ -152,15 +155,10 @@ impl PartialEq for TriangleMesh {
 impl TriangleMesh {
     /// The nearest hit, counting the traversal's work into `stats`.
     pub fn intersect_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<Candidate> {
-        let prepared = WatertightRay::new(ray);
         let mut nearest = None;
-        let mut limit = t_max;
-        let _ = self.bvh.traverse(ray, &mut limit, true, stats, &mut |triangle, limit: &mut f32| {
-            let [p0, p1, p2] = self.corners(triangle);
-            if let Some((t, u, v)) = prepared.intersect(p0, p1, p2, *limit) {
-                *limit = t;
-                nearest = Some(Candidate { t, part: triangle, u, v });
-            }
+        let _ = self.hits_along(ray, t_max, true, stats, &mut |candidate: Candidate, limit: &mut f32| {
+            *limit = candidate.t;
+            nearest = Some(candidate);
             ControlFlow::Continue(())
         });
         nearest
@@ -177,31 +175,69 @@ impl TriangleMesh {
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
-        let prepared = WatertightRay::new(ray);
-        let mut limit = t_max;
-        self.bvh.traverse(ray, &mut limit, false, stats, &mut |triangle, limit: &mut f32| {
-            let [p0, p1, p2] = self.corners(triangle);
-            match prepared.intersect(p0, p1, p2, *limit) {
-                Some((t, u, v)) => visit(Candidate { t, part: triangle, u, v }),
-                None => ControlFlow::Continue(()),
-            }
-        })
+        self.hits_along(ray, t_max, false, stats, &mut |candidate, _: &mut f32| visit(candidate))
     }
 
     /// Any hit, counting the traversal's work into `stats`.
     pub fn occluded_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> bool {
+        self.hits_along(ray, t_max, false, stats, &mut |_, _: &mut f32| ControlFlow::Break(())).is_break()
+    }
+
+    /// Calls `visit(hit, t_max)` for hits with `0 < t < t_max`, in leaf order (nearest leaf
+    /// first with `near_first`), until it breaks; `visit` may lower `t_max` to skip what lies
+    /// beyond. The watertight test's axes are chosen here, once a ray.
+    #[inline]
+    fn hits_along<C: TraversalCounter, F>(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        near_first: bool,
+        stats: &mut C,
+        visit: &mut F,
+    ) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate, &mut f32) -> ControlFlow<()>,
+    {
         let prepared = WatertightRay::new(ray);
+        match prepared.z_axis() {
+            0 => self.hits_along_axes::<1, 2, 0, C, F>(ray, &prepared, t_max, near_first, stats, visit),
+            1 => self.hits_along_axes::<2, 0, 1, C, F>(ray, &prepared, t_max, near_first, stats, visit),
+            _ => self.hits_along_axes::<0, 1, 2, C, F>(ray, &prepared, t_max, near_first, stats, visit),
+        }
+    }
+
+    /// Each leaf's blocks are screened four triangles at once; the few triangles left take
+    /// the exact test, one at a time in slot order, with `t_max` as it stands then. The
+    /// screen only rejects what the exact test rejects, so the hits, and their order, are
+    /// those of testing every triangle alone.
+    #[inline]
+    fn hits_along_axes<const KX: usize, const KY: usize, const KZ: usize, C: TraversalCounter, F>(
+        &self,
+        ray: &Ray,
+        prepared: &WatertightRay,
+        t_max: f32,
+        near_first: bool,
+        stats: &mut C,
+        visit: &mut F,
+    ) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate, &mut f32) -> ControlFlow<()>,
+    {
         let mut limit = t_max;
-        self.bvh
-            .traverse(ray, &mut limit, false, stats, &mut |triangle, limit: &mut f32| {
-                let [p0, p1, p2] = self.corners(triangle);
-                if prepared.intersect(p0, p1, p2, *limit).is_some() {
-                    ControlFlow::Break(())
-                } else {
-                    ControlFlow::Continue(())
+        self.bvh.traverse_leaves(ray, &mut limit, near_first, stats, &mut |first, count, limit: &mut f32| {
+            for (block, lanes) in TriangleBlocks::blocks_of(first, count) {
+                let mut candidates = prepared.candidates::<KX, KY, KZ>(self.corners.block(block), *limit) & lanes;
+                while candidates != 0 {
+                    let slot = block * 4 + candidates.trailing_zeros();
+                    candidates &= candidates - 1;
+                    let [p0, p1, p2] = self.corners(slot);
+                    if let Some((t, u, v)) = prepared.intersect_axes::<KX, KY, KZ>(p0, p1, p2, *limit) {
+                        visit(Candidate { t, part: slot, u, v }, limit)?;
+                    }
                 }
-            })
-            .is_break()
+            }
+            ControlFlow::Continue(())
+        })
     }
 }
 

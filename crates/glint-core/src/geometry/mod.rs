@@ -23,6 +23,7 @@ mod quad;
 mod sphere;
 mod torus;
 mod triangle;
+mod triangle_blocks;
 mod vertex_indices;
 mod watertight;
 
