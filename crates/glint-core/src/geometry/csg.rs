@@ -86,7 +86,13 @@ impl Csg {
         }
     }
 
-    /// Visits the kept hits, in no particular order.
+    /// Visits the kept hits, in no particular order; with `nearer_only`, only those nearer
+    /// than every hit visited before (so the last one visited is the nearest).
+    ///
+    /// Deciding whether a hit is kept costs a containment test against every other child,
+    /// so a nearest-hit search skips that test for hits no nearer than the best so far and
+    /// asks later children only for hits before it. The result is the same as keeping every
+    /// hit and taking the nearest: of equal distances the first found wins either way.
     ///
     /// The visitor is a trait object, not a generic: a CSG's children may be CSGs, and a
     /// generic visitor wrapping itself at each level would have no finite type.
@@ -94,22 +100,27 @@ impl Csg {
         &self,
         ray: &Ray,
         t_max: f32,
+        nearer_only: bool,
         stats: &mut C,
         visit: &mut dyn FnMut(Candidate) -> ControlFlow<()>,
     ) -> ControlFlow<()> {
+        let mut limit = t_max;
         for (index, child) in self.children.iter().enumerate() {
-            child.for_each_hit_counted(
-                ray,
-                t_max,
-                stats,
-                &mut |candidate| match self.keeps(index, ray.at(candidate.t)) {
+            child.for_each_hit_counted(ray, limit, stats, &mut |candidate| {
+                if candidate.t >= limit {
+                    return ControlFlow::Continue(());
+                }
+                match self.keeps(index, ray.at(candidate.t)) {
                     Some(turned) => {
+                        if nearer_only {
+                            limit = candidate.t;
+                        }
                         let part = index as u32 | if turned { TURNED } else { 0 };
                         visit(Candidate { t: candidate.t, part, u: 0.0, v: 0.0 })
                     }
                     None => ControlFlow::Continue(()),
-                },
-            )?;
+                }
+            })?;
         }
         ControlFlow::Continue(())
     }
@@ -119,10 +130,8 @@ impl Csg {
     /// The nearest kept hit, counting the parts' traversal work into `stats`.
     pub fn intersect_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<Candidate> {
         let mut nearest: Option<Candidate> = None;
-        let _ = self.visit_kept(ray, t_max, stats, &mut |candidate| {
-            if nearest.is_none_or(|best| candidate.t < best.t) {
-                nearest = Some(candidate);
-            }
+        let _ = self.visit_kept(ray, t_max, true, stats, &mut |candidate| {
+            nearest = Some(candidate);
             ControlFlow::Continue(())
         });
         nearest
@@ -139,7 +148,7 @@ impl Csg {
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
-        self.visit_kept(ray, t_max, stats, visit)
+        self.visit_kept(ray, t_max, false, stats, visit)
     }
 }
 
@@ -152,7 +161,12 @@ impl Intersect for Csg {
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
-        self.visit_kept(ray, t_max, &mut Uncounted, visit)
+        self.visit_kept(ray, t_max, false, &mut Uncounted, visit)
+    }
+
+    /// Any kept hit will do: the first one found ends the search.
+    fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
+        self.visit_kept(ray, t_max, false, &mut Uncounted, &mut |_| ControlFlow::Break(())).is_break()
     }
 
     /// The child's own surface at the hit. The child's candidate (a mesh's triangle, a
@@ -277,6 +291,28 @@ mod tests {
         // Down through the cavity: the bottom's top face at y = 0.2, then the bottom at y = 0.
         let down = Ray::new(Vec3A::new(0.0, 5.0, 0.0), -Vec3A::Y);
         assert_close(&ts(&cup, &down), &[4.8, 5.0]);
+    }
+
+    #[test]
+    fn the_nearest_and_any_hit_agree_with_the_list_of_kept_hits() {
+        // A box minus a ball, so that many rays meet hits that are not kept.
+        let cube = Primitive::new(Shape::Box(AxisBox::new(Vec3A::splat(-1.0), Vec3A::splat(1.0))), Transform::IDENTITY);
+        let carved = Csg::new(CsgOperation::Difference, vec![cube, ball(0.3, 0.9)]).unwrap();
+        let mut hit = 0;
+        for step in 0..500 {
+            let angle = step as f32 * 0.173;
+            let origin = Vec3A::new(3.0 * angle.cos(), (step % 7) as f32 * 0.3 - 0.9, 3.0 * angle.sin());
+            let target = Vec3A::new((step % 5) as f32 * 0.3 - 0.6, 0.1, (step % 3) as f32 * 0.4 - 0.4);
+            let ray = Ray::new(origin, (target - origin).normalize());
+            for t_max in [f32::INFINITY, 3.0] {
+                let all: Vec<f32> = ts(&carved, &ray).into_iter().filter(|t| *t < t_max).collect();
+                let nearest = carved.intersect(&ray, t_max).map(|c| c.t);
+                assert_eq!(nearest, all.first().copied(), "ray {step}, t_max {t_max}");
+                assert_eq!(carved.occluded(&ray, t_max), !all.is_empty(), "ray {step}, t_max {t_max}");
+                hit += usize::from(nearest.is_some());
+            }
+        }
+        assert!(hit > 400, "{hit} of 1000 found a kept hit");
     }
 
     #[test]

@@ -105,7 +105,10 @@ impl Primitive {
         let (shape_ray, shift) = self.shape_ray(ray);
         match &self.shape {
             Shape::Mesh(mesh) => mesh.occluded_counted(&shape_ray, t_max - shift, stats),
-            Shape::Csg(csg) => csg.intersect_counted(&shape_ray, t_max - shift, stats).is_some(),
+            // Any kept hit will do: the first one found ends the search.
+            Shape::Csg(csg) => {
+                csg.for_each_hit_counted(&shape_ray, t_max - shift, stats, &mut |_| ControlFlow::Break(())).is_break()
+            }
             shape => shape.occluded(&shape_ray, t_max - shift),
         }
     }
