@@ -361,6 +361,10 @@ where
     let results: Vec<Result<(Vec<P>, RayCounters), TileOutcome>> = tiles
         .par_iter()
         .enumerate()
+        // One tile per rayon job: with rayon's adaptive splitting, a thread that ends up with
+        // a run of costly tiles (glass-stack's tumbler) leaves the other idle at the end.
+        // glass-stack 1920x1080 on 2 threads: 3.69-3.85 s -> 3.53-3.55 s (docs/performance.md).
+        .with_max_len(1)
         .map(|(index, tile)| {
             if skip(index) {
                 return Err(TileOutcome::Skipped);
