@@ -5,14 +5,14 @@
 
 use crate::cli::RenderArgs;
 use crate::progress::TileProgress;
-use crate::render_command::{display_encoding, write_failure};
+use crate::render_command::write_on_render_threads;
 use crate::render_watch::RenderWatch;
 use crate::startup::Startup;
 use crate::stop_signals::StopRequest;
 use crate::{Failure, memory_check, scene_input};
 use glint_core::film::tiles;
 use glint_core::render::render;
-use glint_io::{ImageFormat, write_image_as};
+use glint_io::ImageFormat;
 use std::path::{Path, PathBuf};
 
 pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
@@ -75,7 +75,7 @@ pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
                 status: signal.exit_status(),
             });
         }
-        write_image_as(&path, &rendered.film, display_encoding(loaded.format)).map_err(write_failure)?;
+        write_on_render_threads(&path, &rendered.film, loaded.format, &settings)?;
         written += 1;
         if !args.quiet {
             eprintln!(

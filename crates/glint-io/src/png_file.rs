@@ -2,6 +2,7 @@ use crate::srgb::Srgb8Encoder;
 use glint_core::film::Film;
 use image::ImageEncoder;
 use image::codecs::png::{CompressionType, FilterType, PngEncoder};
+use rayon::prelude::*;
 use std::path::Path;
 
 /// An 8-bit RGB image as read from a file, row by row from the top-left.
@@ -13,10 +14,13 @@ pub struct Rgb8Image {
 }
 
 impl Rgb8Image {
-    /// The film as 8-bit sRGB codes.
+    /// The film as 8-bit sRGB codes, converted on the current rayon pool (the render's
+    /// `--threads`, when the caller runs it there): it is most of the time an image takes
+    /// to write.
     pub fn from_film(film: &Film) -> Self {
         let encoder = Srgb8Encoder::new();
-        let pixels = film.pixels().iter().map(|color| color.to_array().map(|value| encoder.encode(value))).collect();
+        let pixels =
+            film.pixels().par_iter().map(|color| color.to_array().map(|value| encoder.encode(value))).collect();
         Self { width: film.width(), height: film.height(), pixels }
     }
 }

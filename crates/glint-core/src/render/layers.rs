@@ -25,16 +25,7 @@ pub fn render_layers(
     observer: &dyn RenderObserver,
 ) -> Result<LayeredOutput, RenderError> {
     settings.validate()?;
-    match settings.threads {
-        None => Ok(layers_in_current_pool(scene, settings, observer)),
-        Some(threads) => {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .map_err(|error| RenderError::ThreadPool { threads, reason: error.to_string() })?;
-            Ok(pool.install(|| layers_in_current_pool(scene, settings, observer)))
-        }
-    }
+    super::on_threads(settings.threads, || layers_in_current_pool(scene, settings, observer))
 }
 
 fn layers_in_current_pool(scene: &Scene, settings: &RenderSettings, observer: &dyn RenderObserver) -> LayeredOutput {

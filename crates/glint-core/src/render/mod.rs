@@ -280,14 +280,21 @@ pub fn render_tiles(
     skip: &(dyn Fn(usize) -> bool + Sync),
 ) -> Result<RenderOutput, RenderError> {
     settings.validate()?;
-    match settings.threads {
-        None => Ok(render_in_current_pool(scene, settings, observer, skip)),
+    on_threads(settings.threads, || render_in_current_pool(scene, settings, observer, skip))
+}
+
+/// Runs `work` on a rayon pool of `threads` worker threads, or on rayon's global pool (one
+/// per core) for `None`: how a render keeps to `--threads`, and how the work after it (such
+/// as encoding the image) can keep to the same number.
+pub fn on_threads<T: Send>(threads: Option<usize>, work: impl FnOnce() -> T + Send) -> Result<T, RenderError> {
+    match threads {
+        None => Ok(work()),
         Some(threads) => {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
                 .build()
                 .map_err(|error| RenderError::ThreadPool { threads, reason: error.to_string() })?;
-            Ok(pool.install(|| render_in_current_pool(scene, settings, observer, skip)))
+            Ok(pool.install(work))
         }
     }
 }

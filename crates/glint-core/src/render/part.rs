@@ -81,16 +81,7 @@ pub fn render_part(
 ) -> Result<RenderOutput, PartError> {
     settings.validate()?;
     part.check(settings)?;
-    match settings.threads {
-        None => Ok(part_in_current_pool(scene, settings, part, observer)),
-        Some(threads) => {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(threads)
-                .build()
-                .map_err(|error| RenderError::ThreadPool { threads, reason: error.to_string() })?;
-            Ok(pool.install(|| part_in_current_pool(scene, settings, part, observer)))
-        }
-    }
+    Ok(super::on_threads(settings.threads, || part_in_current_pool(scene, settings, part, observer))?)
 }
 
 fn part_in_current_pool(
