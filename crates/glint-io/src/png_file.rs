@@ -37,10 +37,11 @@ pub(crate) fn encode_with(film: &Film, code: fn(f32) -> u8) -> Result<Vec<u8>, S
 
 /// An 8-bit RGB image as PNG bytes, the codes as they are (no transfer curve applied).
 ///
-/// Fast deflate with the Sub filter: on whitted at 1920x1080 that is 255 million instructions
-/// (callgrind) and 276 KB, against 702 million and 188 KB for the crate's default (balanced
-/// deflate, adaptive filters). Encoding runs on one core after the render, so it was a quarter
-/// of the wall time of a 1-sample render (docs/performance.md).
+/// Fast deflate with the Sub filter: on whitted at 1920x1080 the conversion and this encoding
+/// took 255 million instructions (callgrind) and 276 KB, against 702 million and 188 KB for the
+/// crate's default (balanced deflate, adaptive filters); the deflate itself is about 4 ms of it.
+/// It runs on one core after the render, so it was a quarter of the wall time of a 1-sample
+/// render (docs/performance.md).
 pub(crate) fn encode_rgb8(image: &Rgb8Image) -> Result<Vec<u8>, String> {
     let mut out = Vec::new();
     PngEncoder::new_with_quality(&mut out, CompressionType::Fast, FilterType::Sub)
