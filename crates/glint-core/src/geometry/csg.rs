@@ -150,6 +150,12 @@ impl Csg {
     {
         self.visit_kept(ray, t_max, false, stats, visit)
     }
+
+    /// Whether any kept hit lies within `t_max`, counting the parts' traversal work into
+    /// `stats`: the first one found ends the search.
+    pub fn occluded_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> bool {
+        self.visit_kept(ray, t_max, false, stats, &mut |_| ControlFlow::Break(())).is_break()
+    }
 }
 
 impl Intersect for Csg {
@@ -164,9 +170,8 @@ impl Intersect for Csg {
         self.visit_kept(ray, t_max, false, &mut Uncounted, visit)
     }
 
-    /// Any kept hit will do: the first one found ends the search.
     fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        self.visit_kept(ray, t_max, false, &mut Uncounted, &mut |_| ControlFlow::Break(())).is_break()
+        self.occluded_counted(ray, t_max, &mut Uncounted)
     }
 
     /// The child's own surface at the hit. The child's candidate (a mesh's triangle, a

@@ -105,10 +105,7 @@ impl Primitive {
         let (shape_ray, shift) = self.shape_ray(ray);
         match &self.shape {
             Shape::Mesh(mesh) => mesh.occluded_counted(&shape_ray, t_max - shift, stats),
-            // Any kept hit will do: the first one found ends the search.
-            Shape::Csg(csg) => {
-                csg.for_each_hit_counted(&shape_ray, t_max - shift, stats, &mut |_| ControlFlow::Break(())).is_break()
-            }
+            Shape::Csg(csg) => csg.occluded_counted(&shape_ray, t_max - shift, stats),
             shape => shape.occluded(&shape_ray, t_max - shift),
         }
     }
