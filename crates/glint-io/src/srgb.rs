@@ -32,9 +32,10 @@ pub fn srgb8_from_linear(linear: f32) -> u8 {
 /// A value's code is then read from a table indexed by the top 16 bits of its float (its
 /// exponent and 7 bits of mantissa), which holds the code at the start of that range of
 /// floats, and one comparison with the next threshold: each range holds at most one threshold
-/// (checked when the table is built, and by the test `no_bucket_holds_two_thresholds`), since
-/// the ranges narrow towards 0 as the steps between codes do. That is a load and a compare a
-/// channel instead of a binary search (1920x1080: 188 M instructions down to about 50 M).
+/// (the test `no_bucket_holds_two_thresholds` checks every range), since the ranges narrow
+/// towards 0 as the steps between codes do. That is a load and a compare a channel instead of
+/// a binary search (whitted 1920x1080, converting and writing the PNG: 241 M instructions down
+/// to 147 M).
 #[derive(Clone, Debug)]
 pub struct Srgb8Encoder {
     /// `bucket_codes[bits >> 16]`: the code of the smallest float with those top bits, for
@@ -55,8 +56,8 @@ impl Default for Srgb8Encoder {
 
 impl Srgb8Encoder {
     pub fn new() -> Self {
-        let mut thresholds = [0.0; 255];
-        for (code, threshold) in thresholds.iter_mut().enumerate() {
+        let mut next_threshold = [f32::INFINITY; 256];
+        for (code, threshold) in next_threshold[..255].iter_mut().enumerate() {
             // Invariant: the code at `low` is at most `code`, the code at `high` above it.
             let (mut low, mut high) = (0u32, 1.0f32.to_bits());
             while high - low > 1 {
@@ -69,11 +70,9 @@ impl Srgb8Encoder {
             }
             *threshold = f32::from_bits(high);
         }
-        let count = |linear: f32| thresholds.partition_point(|&threshold| threshold <= linear) as u8;
+        let count = |linear: f32| next_threshold.partition_point(|&threshold| threshold <= linear) as u8;
         let buckets = (1.0f32.to_bits() >> BUCKET_SHIFT) + 1;
         let bucket_codes = (0..buckets).map(|bucket| count(f32::from_bits(bucket << BUCKET_SHIFT))).collect();
-        let mut next_threshold = [f32::INFINITY; 256];
-        next_threshold[..255].copy_from_slice(&thresholds);
         Self { bucket_codes, next_threshold }
     }
 

@@ -4,7 +4,7 @@
 
 use super::mesh_data::{MeshData, MeshError, MeshReport};
 use super::triangle::barycentric_surface;
-use super::triangle_blocks::TriangleBlocks;
+use super::triangle_blocks::{LANES, TriangleBlocks};
 use super::vertex_indices::VertexIndices;
 use super::watertight::WatertightRay;
 use super::{Candidate, Intersect, LocalHit};
@@ -228,7 +228,7 @@ impl TriangleMesh {
             for (block, lanes) in TriangleBlocks::blocks_of(first, count) {
                 let mut candidates = prepared.candidates::<KX, KY, KZ>(self.corners.block(block), *limit) & lanes;
                 while candidates != 0 {
-                    let slot = block * 4 + candidates.trailing_zeros();
+                    let slot = block * LANES + candidates.trailing_zeros();
                     candidates &= candidates - 1;
                     let [p0, p1, p2] = self.corners(slot);
                     if let Some((t, u, v)) = prepared.intersect_axes::<KX, KY, KZ>(p0, p1, p2, *limit) {
