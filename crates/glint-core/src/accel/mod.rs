@@ -13,7 +13,7 @@ use std::ops::ControlFlow;
 
 /// Objects are costly to test (a transform, maybe a whole mesh), so the top level splits
 /// down to single objects where the area heuristic allows.
-const TOP_LEVEL: BuildOptions = BuildOptions { traversal_cost: 0.5, max_leaf_size: 4 };
+const TOP_LEVEL: BuildOptions = BuildOptions { traversal_cost: 0.5, max_leaf_size: 4, group: 1 };
 
 /// All primitives of a scene, searchable.
 #[derive(Clone, Debug, Default)]

@@ -2,8 +2,12 @@
 //! SAH-based Bounding Volume Hierarchies", IEEE Symposium on Interactive Ray Tracing 2007).
 //!
 //! At each node, the items' centroids are sorted into 16 bins per axis, and the split
-//! between bins that minimises `C_trav + (A_left N_left + A_right N_right) / A_node` wins,
-//! unless a leaf is cheaper. Each node costs two passes over its items: one bins them on all
+//! between bins that minimises `C_trav + (A_left C(N_left) + A_right C(N_right)) / A_node` wins,
+//! unless a leaf, `C(N)`, is cheaper. `C(N)` counts the tests a leaf of `N` items costs:
+//! `N` where items are tested one at a time, `ceil(N / 4)` where a leaf's items are tested
+//! four at once (a mesh's triangle blocks), as Embree's builders count its four-triangle
+//! leaves (Wald et al., "Embree: A Kernel Framework for Efficient CPU Ray Tracing", ACM TOG
+//! 2014, section 4.2). Each node costs two passes over its items: one bins them on all
 //! three axes at once, the other partitions them and gathers both children's bounds and
 //! centroid bounds on the way, so no child pass is spent on bounds. Subtrees of more than
 //! `PARALLEL_THRESHOLD` items are built in parallel (rayon::join); the result does not
@@ -30,6 +34,22 @@ pub struct BuildOptions {
     pub traversal_cost: f32,
     /// Leaves never hold more than this, even when a split does not pay (at most 65535).
     pub max_leaf_size: usize,
+    /// Items a leaf tests at once: a leaf of `n` items costs `ceil(n / group)` tests, and
+    /// its first item sits at a multiple of `group` in the item order, which is padded with
+    /// [`PADDING`] in between (so a leaf of four triangles is one block, not two halves).
+    /// 1 for items tested one at a time.
+    pub group: usize,
+}
+
+/// An item slot that holds no item: the padding before a leaf that starts a group.
+pub const PADDING: u32 = u32::MAX;
+
+impl BuildOptions {
+    /// The tests a leaf of `items` costs.
+    #[inline]
+    fn leaf_cost(&self, items: usize) -> f32 {
+        items.div_ceil(self.group) as f32
+    }
 }
 
 /// What the builder needs of each item: its bounds (the centroid is their centre).
@@ -85,12 +105,36 @@ pub fn build(mut items: Vec<BuildItem>, options: BuildOptions) -> (Vec<BvhNode>,
     if items.is_empty() {
         return (Vec::new(), Vec::new());
     }
-    let options = BuildOptions { max_leaf_size: options.max_leaf_size.clamp(1, usize::from(u16::MAX)), ..options };
+    let options = BuildOptions {
+        max_leaf_size: options.max_leaf_size.clamp(1, usize::from(u16::MAX)),
+        group: options.group.max(1),
+        ..options
+    };
     let extent = Extent::of(&items);
     let tree = build_top(&mut items, 0, extent, 0, &options);
     let mut nodes = Vec::with_capacity(2 * items.len() / options.max_leaf_size.max(1) + 1);
     flatten(tree, &mut nodes);
-    (nodes, items.iter().map(|item| item.index).collect())
+    let order = if options.group == 1 {
+        items.iter().map(|item| item.index).collect()
+    } else {
+        grouped_order(&mut nodes, &items, options.group)
+    };
+    (nodes, order)
+}
+
+/// The item order with every leaf moved to start at a multiple of `group`, [`PADDING`] in
+/// the gaps, and the leaves' first slots changed to match. Leaves lie in depth-first order
+/// with increasing, disjoint item ranges, so one pass moves them all.
+fn grouped_order(nodes: &mut [BvhNode], items: &[BuildItem], group: usize) -> Vec<u32> {
+    let mut order = Vec::with_capacity(items.len() + items.len() / 2);
+    for node in nodes.iter_mut().filter(|node| node.is_leaf()) {
+        let first = order.len().next_multiple_of(group);
+        order.resize(first, PADDING);
+        let items = &items[node.offset() as usize..(node.offset() + node.count()) as usize];
+        order.extend(items.iter().map(|item| item.index));
+        node.set_first_item(first as u32);
+    }
+    order
 }
 
 fn flatten(node: BuildNode, nodes: &mut Vec<BvhNode>) {
@@ -161,8 +205,8 @@ fn decide(items: &mut [BuildItem], extent: &Extent, depth: usize, options: &Buil
         return Decision::Split { axis, middle, extents: [Extent::of(left), Extent::of(right)] };
     }
     let binning = Binning::new(&centroids, items.len());
-    match best_split(items, &bounds, &binning, options.traversal_cost) {
-        Some(Split { cost, .. }) if cost >= items.len() as f32 && items.len() <= options.max_leaf_size => {
+    match best_split(items, &bounds, &binning, options) {
+        Some(Split { cost, .. }) if cost >= options.leaf_cost(items.len()) && items.len() <= options.max_leaf_size => {
             Decision::Leaf
         }
         Some(Split { axis, bin, .. }) => {
@@ -236,7 +280,7 @@ struct Split {
 }
 
 /// The cheapest split over all three axes, from one pass that bins every item on each.
-fn best_split(items: &[BuildItem], bounds: &Bounds3, binning: &Binning, traversal_cost: f32) -> Option<Split> {
+fn best_split(items: &[BuildItem], bounds: &Bounds3, binning: &Binning, options: &BuildOptions) -> Option<Split> {
     let bins = binning.count;
     let mut bin_bounds = [[Bounds3::EMPTY; BINS]; 3];
     let mut bin_counts = [[0u32; BINS]; 3];
@@ -271,9 +315,10 @@ fn best_split(items: &[BuildItem], bounds: &Bounds3, binning: &Binning, traversa
             if count == 0 || right_count[bin + 1] == 0 {
                 continue;
             }
-            let cost = traversal_cost
-                + (surface_area(&accumulated) * count as f32 + right_area[bin + 1] * right_count[bin + 1] as f32)
-                    / parent_area;
+            let (left_cost, right_cost) =
+                (options.leaf_cost(count as usize), options.leaf_cost(right_count[bin + 1] as usize));
+            let cost = options.traversal_cost
+                + (surface_area(&accumulated) * left_cost + right_area[bin + 1] * right_cost) / parent_area;
             if best.as_ref().is_none_or(|best| cost < best.cost) {
                 best = Some(Split { cost, axis, bin });
             }
@@ -319,11 +364,50 @@ mod tests {
                 BuildItem { bounds, index: k as u32 }
             })
             .collect();
-        let (nodes, order) = build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 8 });
+        let (nodes, order) = build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 8, group: 1 });
         assert_eq!(order.len(), 120);
         let mut sorted = order.clone();
         sorted.sort();
         assert_eq!(sorted, (0..120).collect::<Vec<u32>>());
         assert!(depth(&nodes, 0) <= MEDIAN_DEPTH + 8, "depth {}", depth(&nodes, 0));
+    }
+
+    /// Items scattered over a box, a few to a cluster, so leaves of every size arise.
+    fn scattered(count: u32) -> Vec<BuildItem> {
+        (0..count)
+            .map(|i| {
+                let corner = Vec3A::new((i * 37 % 101) as f32, (i * 53 % 89) as f32 * 0.5, (i % 7) as f32 * 3.0);
+                BuildItem { bounds: Bounds3::new(corner, corner + Vec3A::splat(0.7)), index: i }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn grouped_leaves_start_on_a_group_and_hold_every_item_once() {
+        let options = BuildOptions { traversal_cost: 2.0, max_leaf_size: 12, group: 4 };
+        let (nodes, order) = build(scattered(1000), options);
+        let leaves: Vec<&BvhNode> = nodes.iter().filter(|node| node.is_leaf()).collect();
+        let mut seen = vec![false; 1000];
+        let mut slots_in_leaves = 0;
+        for leaf in &leaves {
+            assert_eq!(leaf.offset() % 4, 0, "a leaf starts mid-block");
+            assert!(leaf.count() as usize <= options.max_leaf_size);
+            for &index in &order[leaf.offset() as usize..(leaf.offset() + leaf.count()) as usize] {
+                assert_ne!(index, PADDING, "padding inside a leaf");
+                assert!(!std::mem::replace(&mut seen[index as usize], true), "item {index} twice");
+            }
+            slots_in_leaves += leaf.count() as usize;
+        }
+        assert!(seen.iter().all(|&s| s), "an item in no leaf");
+        // Everything outside the leaves is padding, and less than a block before each leaf.
+        assert_eq!(order.iter().filter(|&&i| i == PADDING).count(), order.len() - slots_in_leaves);
+        assert!(order.len() < slots_in_leaves + 3 * leaves.len() + 1);
+        // Counted in blocks, a leaf of four costs what a leaf of one does: most leaves are
+        // whole blocks (with items one at a time the same items give leaves of any size).
+        let full = leaves.iter().filter(|leaf| leaf.count() % 4 == 0).count();
+        assert!(full * 2 > leaves.len(), "{full} of {} leaves are whole blocks", leaves.len());
+        let (ungrouped, _) = build(scattered(1000), BuildOptions { group: 1, ..options });
+        let ungrouped_full = ungrouped.iter().filter(|node| node.is_leaf() && node.count() % 4 == 0).count();
+        assert!(full > 2 * ungrouped_full, "{full} whole-block leaves grouped, {ungrouped_full} not");
     }
 }

@@ -8,7 +8,7 @@ mod build;
 mod node;
 mod wide;
 
-pub use build::{BuildItem, BuildOptions};
+pub use build::{BuildItem, BuildOptions, PADDING};
 pub use node::BvhNode;
 pub use wide::WideTree;
 
@@ -91,7 +91,8 @@ impl Bvh {
         self.binary_nodes
     }
 
-    /// Item indices in leaf order: `order()[i]` is the item in the `i`-th leaf slot.
+    /// Item indices in leaf order: `order()[i]` is the item in the `i`-th leaf slot, or
+    /// [`PADDING`] for a slot before a leaf that starts a group (see [`BuildOptions::group`]).
     pub fn order(&self) -> &[u32] {
         &self.order
     }
@@ -186,7 +187,7 @@ mod tests {
     fn axis_parallel_rays_on_shared_faces_reach_every_box_they_touch() {
         let boxes = grid();
         let items = boxes.iter().enumerate().map(|(i, &bounds)| BuildItem { bounds, index: i as u32 }).collect();
-        let bvh = Bvh::build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 2 });
+        let bvh = Bvh::build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 2, group: 1 });
         // Along x at y = 2 and z = 3 exactly: on the faces and edges shared by four rows of
         // boxes (direction components exactly zero, origins exactly on slab planes).
         let ray = Ray::new(Vec3A::new(-1.0, 2.0, 3.0), Vec3A::X);

@@ -35,6 +35,12 @@ impl BvhNode {
         self.offset = distance;
     }
 
+    /// Moves a leaf's items to start at slot `first`.
+    pub fn set_first_item(&mut self, first: u32) {
+        debug_assert!(self.is_leaf());
+        self.offset = first;
+    }
+
     pub fn bounds(&self) -> Bounds3 {
         Bounds3 { min: Vec3A::from_array(self.min), max: Vec3A::from_array(self.max) }
     }

@@ -8,14 +8,17 @@ use super::triangle_blocks::{LANES, TriangleBlocks};
 use super::vertex_indices::VertexIndices;
 use super::watertight::WatertightRay;
 use super::{Candidate, Intersect, LocalHit};
-use crate::bvh::{BuildItem, BuildOptions, Bvh, TraversalCounter, Uncounted};
+use crate::bvh::{BuildItem, BuildOptions, Bvh, PADDING, TraversalCounter, Uncounted};
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::ops::ControlFlow;
 use std::time::{Duration, Instant};
 
-/// A leaf of up to 8 triangles costs less than the nodes that would split it further: with
-/// the four-wide traversal, node visits (cache misses) are what incoherent rays pay for.
-const MESH_BUILD: BuildOptions = BuildOptions { traversal_cost: 4.0, max_leaf_size: 8 };
+/// Leaves are whole blocks of four triangles, tested at once, so the area heuristic counts
+/// blocks: a leaf of four triangles costs one test, of five two. A leaf of up to three blocks
+/// costs less than the nodes that would split it further: with the four-wide traversal, node
+/// visits (cache misses) are what incoherent rays pay for. Measured on the dragon
+/// (docs/performance.md): 8 or 16 triangles at most did worse on random rays or camera rays.
+const MESH_BUILD: BuildOptions = BuildOptions { traversal_cost: 2.0, max_leaf_size: 12, group: LANES as usize };
 
 /// The direction of the parity ray for [`TriangleMesh::contains`]: irrational-looking so it
 /// is parallel to no face or edge of a modelled mesh.
@@ -71,8 +74,13 @@ impl TriangleMesh {
         let mut bvh = Bvh::build(items, MESH_BUILD);
         let times = MeshBuildTimes { prepare: prepared - started, hierarchy: prepared.elapsed() };
         // Store the triangles in leaf order, so a leaf's triangles are contiguous and the
-        // hierarchy needs no index list.
-        let triangles: Vec<[u32; 3]> = bvh.order().iter().map(|&index| data.triangles[index as usize]).collect();
+        // hierarchy needs no index list. A padding slot (before a leaf that starts a block)
+        // holds a triangle of three times vertex 0, which no leaf's lanes include.
+        let triangles: Vec<[u32; 3]> = bvh
+            .order()
+            .iter()
+            .map(|&index| if index == PADDING { [0; 3] } else { data.triangles[index as usize] })
+            .collect();
         let corners =
             TriangleBlocks::new(triangles.iter().map(|triangle| triangle.map(|i| data.positions[i as usize])));
         // Without per-vertex attributes the index triangles have nothing left to look up.
@@ -81,8 +89,9 @@ impl TriangleMesh {
         } else {
             VertexIndices::none()
         };
-        let face_slots =
-            data.face_slots.as_ref().map(|slots| bvh.order().iter().map(|&index| slots[index as usize]).collect());
+        let face_slots = data.face_slots.as_ref().map(|slots| {
+            bvh.order().iter().map(|&index| if index == PADDING { 0 } else { slots[index as usize] }).collect()
+        });
         bvh.adopt_leaf_order();
         Ok(Self {
             corners,
@@ -105,8 +114,9 @@ impl TriangleMesh {
         self.times
     }
 
+    /// Triangles after preparation (without the padding slots of the block layout).
     pub fn triangle_count(&self) -> usize {
-        self.corners.len()
+        self.report.triangles
     }
 
     /// The number of material slots its faces use (1 without per-face materials).

@@ -26,7 +26,6 @@ const _: () = assert!(std::mem::size_of::<TriangleBlock>() == 144);
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct TriangleBlocks {
     blocks: Vec<TriangleBlock>,
-    triangles: usize,
 }
 
 impl TriangleBlocks {
@@ -44,11 +43,7 @@ impl TriangleBlocks {
                 }
             }
         }
-        Self { blocks, triangles }
-    }
-
-    pub fn len(&self) -> usize {
-        self.triangles
+        Self { blocks }
     }
 
     pub fn memory_bytes(&self) -> usize {
@@ -96,7 +91,7 @@ mod tests {
     #[test]
     fn every_slot_reads_back_its_corners() {
         let blocks = TriangleBlocks::new((0..11).map(triangle));
-        assert_eq!((blocks.len(), blocks.memory_bytes()), (11, 3 * 144));
+        assert_eq!(blocks.memory_bytes(), 3 * 144);
         for slot in 0..11 {
             let expected = triangle(slot).map(Vec3A::from_array);
             assert_eq!(blocks.corners(slot), expected, "slot {slot}");
