@@ -297,56 +297,67 @@ impl WideTree {
         F: FnMut(u32, u32, &mut f32) -> ControlFlow<()>,
     {
         let mut stack = [(0u32, 0.0f32); STACK];
-        let mut depth = 1usize;
+        let mut depth = 0usize;
         // Counted in locals, which stay in registers, and added to `stats` once.
         let (mut nodes, mut items) = (0u64, 0u64);
-        let flow = 'walk: {
-            while depth > 0 {
-                depth -= 1;
-                let (index, entry) = stack[depth];
-                if entry > *t_max {
-                    continue;
+        // The node to visit next: the nearest child of the last one goes there directly,
+        // without a trip through the stack; the stack holds the others.
+        let mut next = Some((0u32, 0.0f32));
+        let flow = 'walk: loop {
+            let (index, entry) = match next.take() {
+                Some(child) => child,
+                None if depth > 0 => {
+                    depth -= 1;
+                    stack[depth]
                 }
-                let node = &self.nodes[index as usize];
-                nodes += 1;
-                let (mut hits, near) = node.hit_by::<PARALLEL>(wide, *t_max);
-                if hits == 0 {
-                    continue;
-                }
-                // An array, not the vector: indexing a `Vec4` by a run-time lane is a jump
-                // table, an indirect branch the predictor misses about once a node.
-                let near = near.to_array();
-                // Leaves first, in lane order; their hits may shorten t_max for the rest.
-                let mut pending = [(0u32, 0.0f32); 4];
-                let mut pending_count = 0;
-                while hits != 0 {
-                    let lane = hits.trailing_zeros() as usize;
-                    hits &= hits - 1;
-                    let count = u32::from(node.count[lane]);
-                    if count > 0 {
-                        items += u64::from(count);
-                        if visit(node.child[lane], count, t_max).is_break() {
-                            break 'walk ControlFlow::Break(());
-                        }
-                    } else {
-                        pending[pending_count] = (node.child[lane], near[lane]);
-                        pending_count += 1;
+                None => break ControlFlow::Continue(()),
+            };
+            if entry > *t_max {
+                continue;
+            }
+            let node = &self.nodes[index as usize];
+            nodes += 1;
+            let (mut hits, near) = node.hit_by::<PARALLEL>(wide, *t_max);
+            if hits == 0 {
+                continue;
+            }
+            // An array, not the vector: indexing a `Vec4` by a run-time lane is a jump
+            // table, an indirect branch the predictor misses about once a node.
+            let near = near.to_array();
+            // Leaves first, in lane order; their hits may shorten t_max for the rest.
+            let mut pending = [(0u32, 0.0f32); 4];
+            let mut pending_count = 0;
+            while hits != 0 {
+                let lane = hits.trailing_zeros() as usize;
+                hits &= hits - 1;
+                let count = u32::from(node.count[lane]);
+                if count > 0 {
+                    items += u64::from(count);
+                    if visit(node.child[lane], count, t_max).is_break() {
+                        break 'walk ControlFlow::Break(());
                     }
-                }
-                let pending = &mut pending[..pending_count];
-                if near_first {
-                    // Farthest first onto the stack, so the nearest comes off first.
-                    pending.sort_unstable_by(|a, b| b.1.total_cmp(&a.1));
-                }
-                for &entry in pending.iter() {
-                    // Always true: STACK holds three entries for every level of this tree.
-                    if depth < STACK {
-                        stack[depth] = entry;
-                        depth += 1;
-                    }
+                } else {
+                    pending[pending_count] = (node.child[lane], near[lane]);
+                    pending_count += 1;
                 }
             }
-            ControlFlow::Continue(())
+            let pending = &mut pending[..pending_count];
+            if near_first && pending.len() > 1 {
+                // Farthest first: the nearest, last, is visited next, and the others come
+                // off the stack nearest first.
+                pending.sort_unstable_by(|a, b| b.1.total_cmp(&a.1));
+            }
+            let Some((&nearest, others)) = pending.split_last() else {
+                continue;
+            };
+            for &entry in others {
+                // Always true: STACK holds three entries for every level of this tree.
+                if depth < STACK {
+                    stack[depth] = entry;
+                    depth += 1;
+                }
+            }
+            next = Some(nearest);
         };
         stats.add(nodes, items);
         flow
