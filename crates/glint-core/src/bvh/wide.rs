@@ -158,23 +158,26 @@ pub struct WideTree {
 
 impl WideTree {
     /// Collapses a binary tree (depth first, relative second-child offsets).
+    ///
+    /// A node's interior children are stored next to each other, so the siblings a ray
+    /// visits after the nearest child are close in memory.
     pub fn collapse(binary: &[BvhNode]) -> Self {
         let mut tree = Self { nodes: Vec::with_capacity(binary.len() / 3 + 1), levels: 0 };
         if let Some(root) = binary.first() {
+            tree.nodes.push(WideNode::empty());
             if root.is_leaf() {
-                let mut node = WideNode::empty();
-                node.set(0, root.bounds(), root.offset(), root.count() as u16);
-                tree.nodes.push(node);
+                tree.nodes[0].set(0, root.bounds(), root.offset(), root.count() as u16);
                 tree.levels = 1;
             } else {
-                tree.add(binary, 0, 1);
+                tree.fill(binary, 0, 0, 1);
             }
         }
         tree
     }
 
-    /// Adds the wide node for binary interior node `index` at `level`; returns its index.
-    fn add(&mut self, binary: &[BvhNode], index: usize, level: usize) -> u32 {
+    /// Fills wide node `here` from binary interior node `index` at `level`, its interior
+    /// children in consecutive new nodes.
+    fn fill(&mut self, binary: &[BvhNode], index: usize, here: usize, level: usize) {
         self.levels = self.levels.max(level);
         let children = |i: usize| [i + 1, i + binary[i].offset() as usize];
         let mut lanes: Vec<usize> = children(index).to_vec();
@@ -190,18 +193,21 @@ impl WideTree {
             let opened = lanes.remove(lane);
             lanes.extend(children(opened));
         }
-        let here = self.nodes.len();
-        self.nodes.push(WideNode::empty());
+        let mut interior = Vec::with_capacity(4);
         for (lane, &child) in lanes.iter().enumerate() {
             let node = &binary[child];
-            let (target, count) = if node.is_leaf() {
-                (node.offset(), node.count() as u16)
+            if node.is_leaf() {
+                self.nodes[here].set(lane, node.bounds(), node.offset(), node.count() as u16);
             } else {
-                (self.add(binary, child, level + 1), 0)
-            };
-            self.nodes[here].set(lane, node.bounds(), target, count);
+                let slot = self.nodes.len();
+                self.nodes.push(WideNode::empty());
+                self.nodes[here].set(lane, node.bounds(), slot as u32, 0);
+                interior.push((child, slot));
+            }
         }
-        here as u32
+        for (child, slot) in interior {
+            self.fill(binary, child, slot, level + 1);
+        }
     }
 
     pub fn len(&self) -> usize {

@@ -66,15 +66,17 @@ impl TriangleBlocks {
         })
     }
 
-    /// The blocks that slots `first..first + count` lie in, each with a bit per lane that is
-    /// one of those slots.
+    /// The blocks of a leaf's slots `first..first + count`, each with a bit per lane that is
+    /// one of those slots. A leaf starts a block (`first` is a multiple of [`LANES`], see
+    /// [`crate::bvh::BuildOptions::group`]), so only its last block may be partly used.
     #[inline]
     pub fn blocks_of(first: u32, count: u32) -> impl Iterator<Item = (u32, u32)> {
-        let end = first + count;
-        (first / LANES..end.div_ceil(LANES)).map(move |block| {
-            let (block_first, block_end) = (block * LANES, block * LANES + LANES);
-            let (from, to) = (first.max(block_first) - block_first, end.min(block_end) - block_first);
-            (block, ((1u32 << to) - 1) & !((1u32 << from) - 1))
+        debug_assert!(first.is_multiple_of(LANES), "a leaf at slot {first} does not start a block");
+        let first_block = first / LANES;
+        (0..count.div_ceil(LANES)).map(move |index| {
+            let left = count - index * LANES;
+            let lanes = if left >= LANES { (1 << LANES) - 1 } else { (1 << left) - 1 };
+            (first_block + index, lanes)
         })
     }
 }
@@ -101,16 +103,15 @@ mod tests {
     }
 
     #[test]
-    fn a_run_of_slots_covers_its_blocks_with_exactly_its_lanes() {
+    fn a_leaf_covers_its_blocks_with_exactly_its_lanes() {
         let lanes = |first, count| TriangleBlocks::blocks_of(first, count).collect::<Vec<_>>();
         assert_eq!(lanes(0, 4), vec![(0, 0b1111)]);
-        assert_eq!(lanes(2, 1), vec![(0, 0b0100)]);
-        assert_eq!(lanes(3, 2), vec![(0, 0b1000), (1, 0b0001)]);
-        assert_eq!(lanes(5, 8), vec![(1, 0b1110), (2, 0b1111), (3, 0b0001)]);
-        assert_eq!(lanes(8, 4), vec![(2, 0b1111)]);
-        // Each slot in exactly one (block, lane), none outside the run.
-        for first in 0..9 {
-            for count in 1..=8 {
+        assert_eq!(lanes(0, 1), vec![(0, 0b0001)]);
+        assert_eq!(lanes(4, 7), vec![(1, 0b1111), (2, 0b0111)]);
+        assert_eq!(lanes(8, 12), vec![(2, 0b1111), (3, 0b1111), (4, 0b1111)]);
+        // Each slot in exactly one (block, lane), none outside the leaf.
+        for first in (0..16).step_by(4) {
+            for count in 1..=12 {
                 let slots: Vec<u32> = TriangleBlocks::blocks_of(first, count)
                     .flat_map(|(block, mask)| {
                         (0..4).filter(move |lane| mask & (1 << lane) != 0).map(move |l| block * 4 + l)
