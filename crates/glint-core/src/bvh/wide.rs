@@ -10,6 +10,7 @@
 use super::TraversalCounter;
 use super::node::BvhNode;
 use crate::math::{Bounds3, Ray, Vec3A};
+use arrayvec::ArrayVec;
 use glam::{BVec4A, Vec4};
 use std::ops::ControlFlow;
 
@@ -302,21 +303,18 @@ impl WideTree {
     where
         F: FnMut(u32, u32, &mut f32) -> ControlFlow<()>,
     {
-        let mut stack = [(0u32, 0.0f32); STACK];
-        let mut depth = 0usize;
+        // Pending nodes and their entry distances. An `ArrayVec` leaves its array
+        // uninitialised until pushed to: zeroing a plain array of 64 entries for every ray was
+        // a `memset` call, about 3 % of a random ray's instructions.
+        let mut stack: ArrayVec<(u32, f32), STACK> = ArrayVec::new();
         // Counted in locals, which stay in registers, and added to `stats` once.
         let (mut nodes, mut items) = (0u64, 0u64);
         // The node to visit next: the nearest child of the last one goes there directly,
         // without a trip through the stack; the stack holds the others.
         let mut next = Some((0u32, 0.0f32));
         let flow = 'walk: loop {
-            let (index, entry) = match next.take() {
-                Some(child) => child,
-                None if depth > 0 => {
-                    depth -= 1;
-                    stack[depth]
-                }
-                None => break ControlFlow::Continue(()),
+            let Some((index, entry)) = next.take().or_else(|| stack.pop()) else {
+                break ControlFlow::Continue(());
             };
             if entry > *t_max {
                 continue;
@@ -357,11 +355,8 @@ impl WideTree {
                 continue;
             };
             for &entry in others {
-                // Always true: STACK holds three entries for every level of this tree.
-                if depth < STACK {
-                    stack[depth] = entry;
-                    depth += 1;
-                }
+                // Never full: STACK holds three entries for every level of this tree.
+                let _ = stack.try_push(entry);
             }
             next = Some(nearest);
         };
