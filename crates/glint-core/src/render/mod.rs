@@ -315,12 +315,7 @@ fn render_in_current_pool(
     } else {
         trace_tiles(settings, observer, skip, rendered, |x, y, counters| renderer.pixel(x, y, counters))
     };
-    let mut film = Film::new(settings.width, settings.height);
-    for (tile, pixels) in traced.tiles.iter().zip(&traced.pixels) {
-        if let Some(pixels) = pixels {
-            film.write_tile(tile, pixels);
-        }
-    }
+    let film = Film::from_tiles(settings.width, settings.height, &traced.tiles, &traced.pixels);
     let stats = traced.stats(settings, start.elapsed());
     RenderOutput { film, stats, stopped: traced.stopped, tile_outcomes: traced.outcomes }
 }
