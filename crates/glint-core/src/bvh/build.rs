@@ -5,11 +5,12 @@
 //! between bins that minimises `C_trav + (A_left C(N_left) + A_right C(N_right)) / A_node` wins,
 //! unless a leaf, `C(N)`, is cheaper. `C(N)` counts the tests a leaf of `N` items costs:
 //! `N` where items are tested one at a time, `ceil(N / 4)` where a leaf's items are tested
-//! four at once (a mesh's triangle blocks), as Embree's builders count its four-triangle
-//! leaves (Wald et al., "Embree: A Kernel Framework for Efficient CPU Ray Tracing", ACM TOG
-//! 2014, section 4.2). Each node costs two passes over its items: one bins them on all
-//! three axes at once, the other partitions them and gathers both children's bounds and
-//! centroid bounds on the way, so no child pass is spent on bounds. Subtrees of more than
+//! four at once (a mesh's triangle blocks), as Embree's SAH builders count leaves in blocks
+//! of its four-triangle leaf primitives (their `logBlockSize` setting).
+//!
+//! Each node costs two passes over its items: one bins them on all three axes at once, the
+//! other partitions them and gathers both children's bounds and centroid bounds on the way,
+//! so no child pass is spent on bounds. Subtrees of more than
 //! `PARALLEL_THRESHOLD` items are built in parallel (rayon::join); the result does not
 //! depend on the thread count.
 

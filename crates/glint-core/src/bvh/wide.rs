@@ -35,19 +35,9 @@ pub struct WideNode {
 const _: () = assert!(std::mem::size_of::<WideNode>() == 128);
 
 /// Room for the pending children of one root-to-leaf path: at most three per level, and the
-/// wide tree is no deeper than the binary one (`MEDIAN_DEPTH + 32` levels).
+/// wide tree is no deeper than the binary one (`MEDIAN_DEPTH + 32` levels). The stack is not
+/// cleared for each ray (see [`WideTree::walk`]), so a small tree pays nothing for its size.
 const STACK_DEPTH: usize = 3 * (super::build::MEDIAN_DEPTH + 32) + 1;
-
-/// Traversal clears its stack for every ray, so a small tree should not pay for the deepest
-/// one's: a tree of up to 5 levels (the top level of most scenes) gets 16 entries, one of up to
-/// 21 (a mesh of millions of triangles: the dragon's has 13) 64, deeper ones all they need.
-const TINY_STACK: usize = 16;
-const SHALLOW_STACK: usize = 64;
-
-/// The levels a stack of `entries` can hold: three pending children a level, plus the root.
-const fn levels_for(entries: usize) -> usize {
-    (entries - 1) / 3
-}
 
 /// `1 + 2 gamma(3)`: far distances are widened by this so rounding never culls a box the ray
 /// touches (pbrt-v4, section 6.8.2).
@@ -280,19 +270,15 @@ impl WideTree {
         let wide = WideRay::new(ray);
         // Rays parallel to an axis are rare (but every shadow feeler of a sun straight
         // overhead is one): they take the NaN-safe slab test, the rest the plain one.
-        let (tiny, shallow) = (self.levels <= levels_for(TINY_STACK), self.levels <= levels_for(SHALLOW_STACK));
-        match (wide.parallel, tiny, shallow) {
-            (false, true, _) => self.walk::<false, TINY_STACK, C, F>(&wide, t_max, near_first, stats, visit),
-            (false, false, true) => self.walk::<false, SHALLOW_STACK, C, F>(&wide, t_max, near_first, stats, visit),
-            (false, false, false) => self.walk::<false, STACK_DEPTH, C, F>(&wide, t_max, near_first, stats, visit),
-            (true, true, _) => self.walk::<true, TINY_STACK, C, F>(&wide, t_max, near_first, stats, visit),
-            (true, false, true) => self.walk::<true, SHALLOW_STACK, C, F>(&wide, t_max, near_first, stats, visit),
-            (true, false, false) => self.walk::<true, STACK_DEPTH, C, F>(&wide, t_max, near_first, stats, visit),
+        if wide.parallel {
+            self.walk::<true, C, F>(&wide, t_max, near_first, stats, visit)
+        } else {
+            self.walk::<false, C, F>(&wide, t_max, near_first, stats, visit)
         }
     }
 
     #[inline]
-    fn walk<const PARALLEL: bool, const STACK: usize, C: TraversalCounter, F>(
+    fn walk<const PARALLEL: bool, C: TraversalCounter, F>(
         &self,
         wide: &WideRay,
         t_max: &mut f32,
@@ -306,7 +292,7 @@ impl WideTree {
         // Pending nodes and their entry distances. An `ArrayVec` leaves its array
         // uninitialised until pushed to: zeroing a plain array of 64 entries for every ray was
         // a `memset` call, about 3 % of a random ray's instructions.
-        let mut stack: ArrayVec<(u32, f32), STACK> = ArrayVec::new();
+        let mut stack: ArrayVec<(u32, f32), STACK_DEPTH> = ArrayVec::new();
         // Counted in locals, which stay in registers, and added to `stats` once.
         let (mut nodes, mut items) = (0u64, 0u64);
         // The node to visit next: the nearest child of the last one goes there directly,
@@ -355,7 +341,7 @@ impl WideTree {
                 continue;
             };
             for &entry in others {
-                // Never full: STACK holds three entries for every level of this tree.
+                // Never full: STACK_DEPTH holds three entries for every level of any tree.
                 let _ = stack.try_push(entry);
             }
             next = Some(nearest);
