@@ -54,11 +54,8 @@ impl Film {
 
     /// Copies a tile's pixels (row by row within the tile) into place.
     pub fn write_tile(&mut self, tile: &Tile, pixels: &[Color]) {
-        let width = tile.width() as usize;
-        for (row, y) in (tile.y0..tile.y1).enumerate() {
-            let start = self.index(tile.x0, y);
-            self.pixels[start..start + width].copy_from_slice(&pixels[row * width..(row + 1) * width]);
-        }
+        let first_row = tile.y0 as usize * self.width as usize;
+        place_tile(&mut self.pixels[first_row..], self.width as usize, tile, pixels);
     }
 
     /// A film of `width` x `height` made of rendered tiles (`None`: a tile left out, black),
@@ -84,13 +81,19 @@ impl Film {
             for (tile, pixels) in tiles.iter().zip(pixels) {
                 let Some(pixels) = pixels else { continue };
                 debug_assert_eq!(tile.y0 as usize % band_height, 0, "tiles not in the rows `tiles` makes");
-                let tile_width = tile.width() as usize;
-                for (row, source) in pixels.chunks_exact(tile_width).enumerate() {
-                    let start = row * width + tile.x0 as usize;
-                    band[start..start + tile_width].copy_from_slice(source);
-                }
+                place_tile(band, width, tile, pixels);
             }
         });
+    }
+}
+
+/// Copies a tile's pixels (row by row within the tile) into `rows`, the film's pixels from
+/// the start of the tile's first row on, `film_width` to a row.
+fn place_tile(rows: &mut [Color], film_width: usize, tile: &Tile, pixels: &[Color]) {
+    let tile_width = tile.width() as usize;
+    for row in 0..tile.height() as usize {
+        let start = row * film_width + tile.x0 as usize;
+        rows[start..start + tile_width].copy_from_slice(&pixels[row * tile_width..(row + 1) * tile_width]);
     }
 }
 
