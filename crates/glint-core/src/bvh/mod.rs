@@ -208,4 +208,33 @@ mod tests {
         // Pointing away from the grid: nothing.
         assert!(visited(&bvh, &Ray::new(Vec3A::new(-1.0, 2.0, 3.0), -Vec3A::X)).is_empty());
     }
+
+    #[test]
+    fn a_closest_hit_walk_tests_leaves_nearest_first_and_skips_those_beyond_a_hit() {
+        // Eight unit boxes in a row along x, one a leaf, with gaps between them.
+        let items = (0..8)
+            .map(|i| {
+                let corner = Vec3A::new(3.0 * i as f32, 0.0, 0.0);
+                BuildItem { bounds: Bounds3::new(corner, corner + Vec3A::ONE), index: i }
+            })
+            .collect();
+        let bvh = Bvh::build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 1, group: 1 });
+        for (origin, direction, nearest) in [(-1.0, 1.0, 0), (30.0, -1.0, 7)] {
+            let ray = Ray::new(Vec3A::new(origin, 0.5, 0.5), Vec3A::X * direction);
+            let mut tested = Vec::new();
+            let mut t_max = f32::INFINITY;
+            // Every box is "hit" at its entry: the first one tested lowers t_max below the
+            // others' entries, so it must be the nearest and the only one.
+            let _ = bvh.traverse(&ray, &mut t_max, true, &mut TraversalStats::default(), &mut |item, t_max| {
+                tested.push(item);
+                *t_max = t_max.min(
+                    ((3.0 * item as f32 - origin) * direction).min((3.0 * item as f32 + 1.0 - origin) * direction),
+                );
+                ControlFlow::Continue(())
+            });
+            assert_eq!(tested, vec![nearest], "ray from x = {origin}");
+            // Any order will do for every hit: all eight are tested.
+            assert_eq!(visited(&bvh, &ray), (0..8).collect::<Vec<u32>>());
+        }
+    }
 }

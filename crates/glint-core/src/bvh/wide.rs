@@ -139,6 +139,15 @@ impl WideRay {
     }
 }
 
+/// A child waiting to be visited: a node (`count` 0) or a leaf's item slots
+/// `index..index + count`, and the distance at which the ray enters its box.
+#[derive(Clone, Copy, Debug)]
+struct Pending {
+    index: u32,
+    count: u32,
+    entry: f32,
+}
+
 /// The four-wide tree.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct WideTree {
@@ -289,20 +298,27 @@ impl WideTree {
     where
         F: FnMut(u32, u32, &mut f32) -> ControlFlow<()>,
     {
-        // Pending nodes and their entry distances. An `ArrayVec` leaves its array
+        // Pending children and their entry distances. An `ArrayVec` leaves its array
         // uninitialised until pushed to: zeroing a plain array of 64 entries for every ray was
         // a `memset` call, about 3 % of a random ray's instructions.
-        let mut stack: ArrayVec<(u32, f32), STACK_DEPTH> = ArrayVec::new();
+        let mut stack: ArrayVec<Pending, STACK_DEPTH> = ArrayVec::new();
         // Counted in locals, which stay in registers, and added to `stats` once.
         let (mut nodes, mut items) = (0u64, 0u64);
-        // The node to visit next: the nearest child of the last one goes there directly,
+        // The child to visit next: the nearest child of the last node goes there directly,
         // without a trip through the stack; the stack holds the others.
-        let mut next = Some((0u32, 0.0f32));
+        let mut next = Some(Pending { index: 0, count: 0, entry: 0.0 });
         let flow = 'walk: loop {
-            let Some((index, entry)) = next.take().or_else(|| stack.pop()) else {
+            let Some(Pending { index, count, entry }) = next.take().or_else(|| stack.pop()) else {
                 break ControlFlow::Continue(());
             };
             if entry > *t_max {
+                continue;
+            }
+            if count > 0 {
+                items += u64::from(count);
+                if visit(index, count, t_max).is_break() {
+                    break 'walk ControlFlow::Break(());
+                }
                 continue;
             }
             let node = &self.nodes[index as usize];
@@ -314,28 +330,30 @@ impl WideTree {
             // An array, not the vector: indexing a `Vec4` by a run-time lane is a jump
             // table, an indirect branch the predictor misses about once a node.
             let near = near.to_array();
-            // Leaves first, in lane order; their hits may shorten t_max for the rest.
-            let mut pending = [(0u32, 0.0f32); 4];
+            let mut pending = [Pending { index: 0, count: 0, entry: 0.0 }; 4];
             let mut pending_count = 0;
             while hits != 0 {
                 let lane = hits.trailing_zeros() as usize;
                 hits &= hits - 1;
                 let count = u32::from(node.count[lane]);
-                if count > 0 {
+                if count > 0 && !near_first {
+                    // Any order will do: a leaf is tested at once, and may end the walk.
                     items += u64::from(count);
                     if visit(node.child[lane], count, t_max).is_break() {
                         break 'walk ControlFlow::Break(());
                     }
                 } else {
-                    pending[pending_count] = (node.child[lane], near[lane]);
+                    pending[pending_count] = Pending { index: node.child[lane], count, entry: near[lane] };
                     pending_count += 1;
                 }
             }
             let pending = &mut pending[..pending_count];
             if near_first && pending.len() > 1 {
                 // Farthest first: the nearest, last, is visited next, and the others come
-                // off the stack nearest first.
-                pending.sort_unstable_by(|a, b| b.1.total_cmp(&a.1));
+                // off the stack nearest first, leaves among them, so a leaf beyond a hit
+                // found nearer is never tested (Embree's BVH traversal orders its children
+                // the same way, leaves included).
+                sort_farthest_first(pending);
             }
             let Some((&nearest, others)) = pending.split_last() else {
                 continue;
@@ -348,6 +366,19 @@ impl WideTree {
         };
         stats.add(nodes, items);
         flow
+    }
+}
+
+/// Sorts at most four children by entry distance, farthest first: an insertion sort, which
+/// for so few is a handful of compares and no call, unlike the general `sort_unstable_by`.
+#[inline]
+fn sort_farthest_first(pending: &mut [Pending]) {
+    for sorted in 1..pending.len() {
+        let mut at = sorted;
+        while at > 0 && pending[at - 1].entry < pending[at].entry {
+            pending.swap(at - 1, at);
+            at -= 1;
+        }
     }
 }
 
