@@ -14,30 +14,40 @@ use arrayvec::ArrayVec;
 use glam::{BVec4A, Vec4};
 use std::ops::ControlFlow;
 
-/// A node of the 4-wide tree: 128 bytes, two cache lines.
+/// Children per node: 4 or 8. Eight, tested as two vectors of four (this crate's SIMD is
+/// SSE2 and NEON, four lanes), measured worse overall (docs/performance.md, "What issue 6
+/// changed"): on the dragon it fills nodes with 4.1 children, not 3.0, and cuts nodes by a
+/// third, random rays gain 4 % and camera rays lose 5 %, while the three POV-Ray scenes
+/// render no faster.
+pub const WIDTH: usize = 4;
+
+/// The four-lane vectors that hold a node's coordinates along one axis.
+const QUARTETS: usize = WIDTH / 4;
+
+/// A node of the wide tree: two cache lines (128 bytes) for every four children.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C, align(64))]
 pub struct WideNode {
-    min_x: Vec4,
-    min_y: Vec4,
-    min_z: Vec4,
-    max_x: Vec4,
-    max_y: Vec4,
-    max_z: Vec4,
+    min_x: [Vec4; QUARTETS],
+    min_y: [Vec4; QUARTETS],
+    min_z: [Vec4; QUARTETS],
+    max_x: [Vec4; QUARTETS],
+    max_y: [Vec4; QUARTETS],
+    max_z: [Vec4; QUARTETS],
     /// Interior child: its node index. Leaf child: its first item slot.
-    child: [u32; 4],
+    child: [u32; WIDTH],
     /// Leaf child: how many items; interior child: 0.
-    count: [u16; 4],
-    /// Which of the four lanes hold a child.
+    count: [u16; WIDTH],
+    /// Which lanes hold a child.
     occupied: u8,
 }
 
-const _: () = assert!(std::mem::size_of::<WideNode>() == 128);
+const _: () = assert!((WIDTH == 4 || WIDTH == 8) && std::mem::size_of::<WideNode>() == 32 * WIDTH);
 
 /// Room for the pending children of one root-to-leaf path: at most three per level, and the
 /// wide tree is no deeper than the binary one (`MEDIAN_DEPTH + 32` levels). The stack is not
 /// cleared for each ray (see [`WideTree::walk`]), so a small tree pays nothing for its size.
-const STACK_DEPTH: usize = 3 * (super::build::MEDIAN_DEPTH + 32) + 1;
+const STACK_DEPTH: usize = (WIDTH - 1) * (super::build::MEDIAN_DEPTH + 32) + 1;
 
 /// `1 + 2 gamma(3)`: far distances are widened by this so rounding never culls a box the ray
 /// touches (pbrt-v4, section 6.8.2).
@@ -46,48 +56,50 @@ const ROUNDING_WIDENING: f32 = 1.0 + 2.0 * (3.0 * f32::EPSILON * 0.5) / (1.0 - 3
 impl WideNode {
     fn empty() -> Self {
         Self {
-            min_x: Vec4::ZERO,
-            min_y: Vec4::ZERO,
-            min_z: Vec4::ZERO,
-            max_x: Vec4::ZERO,
-            max_y: Vec4::ZERO,
-            max_z: Vec4::ZERO,
-            child: [0; 4],
-            count: [0; 4],
+            min_x: [Vec4::ZERO; QUARTETS],
+            min_y: [Vec4::ZERO; QUARTETS],
+            min_z: [Vec4::ZERO; QUARTETS],
+            max_x: [Vec4::ZERO; QUARTETS],
+            max_y: [Vec4::ZERO; QUARTETS],
+            max_z: [Vec4::ZERO; QUARTETS],
+            child: [0; WIDTH],
+            count: [0; WIDTH],
             occupied: 0,
         }
     }
 
     fn set(&mut self, lane: usize, bounds: Bounds3, child: u32, count: u16) {
-        self.min_x[lane] = bounds.min.x;
-        self.min_y[lane] = bounds.min.y;
-        self.min_z[lane] = bounds.min.z;
-        self.max_x[lane] = bounds.max.x;
-        self.max_y[lane] = bounds.max.y;
-        self.max_z[lane] = bounds.max.z;
+        let (quartet, at) = (lane / 4, lane % 4);
+        self.min_x[quartet][at] = bounds.min.x;
+        self.min_y[quartet][at] = bounds.min.y;
+        self.min_z[quartet][at] = bounds.min.z;
+        self.max_x[quartet][at] = bounds.max.x;
+        self.max_y[quartet][at] = bounds.max.y;
+        self.max_z[quartet][at] = bounds.max.z;
         self.child[lane] = child;
         self.count[lane] = count;
         self.occupied |= 1 << lane;
     }
 
     fn bounds(&self) -> Bounds3 {
-        (0..4).filter(|lane| self.occupied & (1 << lane) != 0).fold(Bounds3::EMPTY, |bounds, lane| {
+        (0..WIDTH).filter(|lane| self.occupied & (1 << lane) != 0).fold(Bounds3::EMPTY, |bounds, lane| {
+            let (q, at) = (lane / 4, lane % 4);
             bounds.union(Bounds3 {
-                min: Vec3A::new(self.min_x[lane], self.min_y[lane], self.min_z[lane]),
-                max: Vec3A::new(self.max_x[lane], self.max_y[lane], self.max_z[lane]),
+                min: Vec3A::new(self.min_x[q][at], self.min_y[q][at], self.min_z[q][at]),
+                max: Vec3A::new(self.max_x[q][at], self.max_y[q][at], self.max_z[q][at]),
             })
         })
     }
 
-    /// The slab test of all four children: a bit per child the ray enters in `(0, t_max)`,
-    /// and the entry distances.
+    /// The slab test of all the children, four at a time: a bit per child the ray enters in
+    /// `(0, t_max)`, and the entry distances.
     ///
     /// With `PARALLEL`, the ray has a direction component that is exactly zero and its
     /// reciprocal is infinite: a slab plane through the origin then gives `0 * inf`, NaN,
     /// which is opened to the whole line (pbrt-v4, section 6.1.2), so a box the ray only
     /// touches along a face or an edge is still entered. Without, no NaN can arise.
     #[inline]
-    fn hit_by<const PARALLEL: bool>(&self, ray: &WideRay, t_max: f32) -> (u32, Vec4) {
+    fn hit_by<const PARALLEL: bool>(&self, ray: &WideRay, t_max: f32) -> (u32, [f32; WIDTH]) {
         let slab = |min: Vec4, max: Vec4, origin: Vec4, inverse: Vec4| {
             let (t0, t1) = ((min - origin) * inverse, (max - origin) * inverse);
             if PARALLEL {
@@ -99,14 +111,22 @@ impl WideNode {
                 (t0, t1)
             }
         };
-        let (tx0, tx1) = slab(self.min_x, self.max_x, ray.origin_x, ray.inverse_x);
-        let (ty0, ty1) = slab(self.min_y, self.max_y, ray.origin_y, ray.inverse_y);
-        let (tz0, tz1) = slab(self.min_z, self.max_z, ray.origin_z, ray.inverse_z);
-        let near = tx0.min(tx1).max(ty0.min(ty1)).max(tz0.min(tz1)).max(Vec4::ZERO);
-        let far = tx0.max(tx1).min(ty0.max(ty1)).min(tz0.max(tz1)) * ROUNDING_WIDENING;
-        let far = far.min(Vec4::splat(t_max));
-        let hit: BVec4A = near.cmple(far);
-        (hit.bitmask() & u32::from(self.occupied), near)
+        let t_max = Vec4::splat(t_max);
+        let mut hits = 0;
+        // An array, not vectors: the walk indexes it by a run-time lane, which on a `Vec4`
+        // is a jump table, an indirect branch the predictor misses about once a node.
+        let mut entries = [0.0; WIDTH];
+        for q in 0..QUARTETS {
+            let (tx0, tx1) = slab(self.min_x[q], self.max_x[q], ray.origin_x, ray.inverse_x);
+            let (ty0, ty1) = slab(self.min_y[q], self.max_y[q], ray.origin_y, ray.inverse_y);
+            let (tz0, tz1) = slab(self.min_z[q], self.max_z[q], ray.origin_z, ray.inverse_z);
+            let near = tx0.min(tx1).max(ty0.min(ty1)).max(tz0.min(tz1)).max(Vec4::ZERO);
+            let far = tx0.max(tx1).min(ty0.max(ty1)).min(tz0.max(tz1)) * ROUNDING_WIDENING;
+            let hit: BVec4A = near.cmple(far.min(t_max));
+            hits |= hit.bitmask() << (4 * q);
+            entries[4 * q..4 * q + 4].copy_from_slice(&near.to_array());
+        }
+        (hits & u32::from(self.occupied), entries)
     }
 }
 
@@ -181,8 +201,8 @@ impl WideTree {
         self.levels = self.levels.max(level);
         let children = |i: usize| [i + 1, i + binary[i].offset() as usize];
         let mut lanes: Vec<usize> = children(index).to_vec();
-        // Pull up the grandchildren of the largest interior child until there are four.
-        while lanes.len() < 4 {
+        // Pull up the grandchildren of the largest interior child until there are WIDTH.
+        while lanes.len() < WIDTH {
             let largest = lanes
                 .iter()
                 .enumerate()
@@ -193,7 +213,7 @@ impl WideTree {
             let opened = lanes.remove(lane);
             lanes.extend(children(opened));
         }
-        let mut interior = Vec::with_capacity(4);
+        let mut interior = Vec::with_capacity(WIDTH);
         for (lane, &child) in lanes.iter().enumerate() {
             let node = &binary[child];
             if node.is_leaf() {
@@ -234,7 +254,7 @@ impl WideTree {
     /// Leaf counts, for statistics: `(leaves, items)`.
     pub fn leaf_statistics(&self) -> (usize, usize) {
         self.nodes.iter().fold((0, 0), |(leaves, items), node| {
-            let leaf_lanes = (0..4).filter(|lane| node.occupied & (1 << lane) != 0 && node.count[*lane] > 0);
+            let leaf_lanes = (0..WIDTH).filter(|lane| node.occupied & (1 << lane) != 0 && node.count[*lane] > 0);
             leaf_lanes.fold((leaves, items), |(l, i), lane| (l + 1, i + usize::from(node.count[lane])))
         })
     }
@@ -327,10 +347,7 @@ impl WideTree {
             if hits == 0 {
                 continue;
             }
-            // An array, not the vector: indexing a `Vec4` by a run-time lane is a jump
-            // table, an indirect branch the predictor misses about once a node.
-            let near = near.to_array();
-            let mut pending = [Pending { index: 0, count: 0, entry: 0.0 }; 4];
+            let mut pending = [Pending { index: 0, count: 0, entry: 0.0 }; WIDTH];
             let mut pending_count = 0;
             while hits != 0 {
                 let lane = hits.trailing_zeros() as usize;
@@ -359,7 +376,7 @@ impl WideTree {
                 continue;
             };
             for &entry in others {
-                // Never full: STACK_DEPTH holds three entries for every level of any tree.
+                // Never full: STACK_DEPTH holds WIDTH - 1 entries for every level of any tree.
                 let _ = stack.try_push(entry);
             }
             next = Some(nearest);
@@ -369,7 +386,7 @@ impl WideTree {
     }
 }
 
-/// Sorts at most four children by entry distance, farthest first: an insertion sort, which
+/// Sorts a node's children by entry distance, farthest first: an insertion sort, which
 /// for so few is a handful of compares and no call, unlike the general `sort_unstable_by`.
 #[inline]
 fn sort_farthest_first(pending: &mut [Pending]) {
