@@ -3,7 +3,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
 use approx::assert_relative_eq;
-use glint_core::geometry::{AxisBox, Plane, Primitive, Shape, Sphere, Triangle};
+use glint_core::geometry::{AxisBox, Candidate, Plane, Primitive, Shape, Sphere, Triangle};
 use glint_core::math::{Ray, Transform, Vec3A};
 
 fn hit(primitive: &Primitive, ray: &Ray) -> Option<glint_core::geometry::SurfaceHit> {
@@ -94,5 +94,78 @@ fn world_bounds_contain_every_hit() {
         if let Some(found) = hit(&sphere, &Ray::new(origin, target - origin)) {
             assert!(found.point.cmpge(bounds.min - 1e-5).all() && found.point.cmple(bounds.max + 1e-5).all());
         }
+    }
+}
+
+#[test]
+fn a_record_without_uv_differs_from_the_full_one_in_uv_alone() {
+    use glint_core::geometry::{Capsule, Cone, Cylinder, SurfaceHit, Torus, UvNeed};
+    let shapes = [
+        Shape::Sphere(Sphere::new(Vec3A::new(0.1, 0.2, -0.1), 1.0)),
+        Shape::Cylinder(Cylinder { radius: 0.8, bottom: -1.0, top: 1.0, capped: true }),
+        Shape::Cone(Cone { bottom_radius: 1.0, top_radius: 0.3, height: 1.5, capped: true }),
+        Shape::Capsule(Capsule { radius: 0.5, length: 1.0 }),
+        Shape::Torus(Torus { major_radius: 1.0, minor_radius: 0.3 }),
+    ];
+    for shape in shapes {
+        let name = shape.kind_name();
+        let primitive = Primitive::new(shape, Transform::rotation_y(0.3));
+        let mut hits = 0;
+        let mut varied_uv = std::collections::HashSet::new();
+        for step in 0..400 {
+            // Rays from a ring around the shape, aimed at points scattered through it.
+            let angle = step as f32 * 0.37;
+            let origin = Vec3A::new(4.0 * angle.cos(), (step % 9) as f32 * 0.4 - 1.6, 4.0 * angle.sin());
+            let target = Vec3A::new(((step * 7) % 11) as f32 * 0.1 - 0.5, ((step * 3) % 13) as f32 * 0.15 - 0.9, 0.0);
+            let ray = Ray::new(origin, (target - origin).normalize());
+            let Some(candidate) = primitive.intersect(&ray, f32::INFINITY) else { continue };
+            let full = primitive.surface_hit(&ray, &candidate, 0);
+            let without = primitive.surface_hit_with(&ray, &candidate, 0, UvNeed::Unneeded);
+            assert_eq!(SurfaceHit { uv: full.uv, ..without }, full, "{name}, ray {step}");
+            assert_eq!(full, primitive.surface_hit_with(&ray, &candidate, 0, UvNeed::Needed));
+            varied_uv.insert((full.uv.x.to_bits(), full.uv.y.to_bits()));
+            hits += 1;
+        }
+        assert!(hits > 100, "{name}: only {hits} hits");
+        // The full records really carry coordinates, all different.
+        assert_eq!(varied_uv.len(), hits, "{name}");
+    }
+}
+
+#[test]
+fn a_scene_computes_surface_coordinates_only_for_objects_whose_material_reads_them() {
+    use glint_core::camera::Camera;
+    use glint_core::material::Material;
+    use glint_core::math::Color;
+    use glint_core::scene::{ObjectId, SceneBuilder};
+    use glint_core::texture::{Checker, PatternFrame, PatternSpace, Texture};
+    let checker = |space| {
+        Texture::Checker(Checker {
+            colors: [Color::WHITE, Color::BLACK],
+            frame: PatternFrame { space, pattern_from_object: Transform::IDENTITY },
+        })
+    };
+    let mut builder = SceneBuilder::new(Camera::look_at(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, 45.0).unwrap());
+    let materials = [
+        builder.add_material(Material { color: checker(PatternSpace::Surface), ..Material::default() }),
+        builder.add_material(Material { color: checker(PatternSpace::Solid), ..Material::default() }),
+        builder.add_material(Material::default()),
+    ];
+    for (index, material) in materials.into_iter().enumerate() {
+        let center = Vec3A::new(3.0 * index as f32, 0.0, 0.0);
+        builder
+            .add_object("ball", Shape::Sphere(Sphere::new(center, 1.0)), Transform::IDENTITY, material, true)
+            .unwrap();
+    }
+    let scene = builder.build();
+    for index in 0..3u32 {
+        // From above the ball, a little off its top: u = 0.5 + atan2(0.1, 0.1) / 2 pi = 0.625.
+        let ray = Ray::new(Vec3A::new(3.0 * index as f32 + 0.1, 5.0, 0.1), -Vec3A::Y);
+        let hit = scene.closest_hit(&ray, f32::INFINITY, &mut glint_core::bvh::Uncounted).unwrap();
+        assert_eq!(ObjectId(hit.primitive), ObjectId(index));
+        let full = scene.primitives()[index as usize].surface_hit(&ray, &Candidate::at(hit.t), index);
+        assert_relative_eq!(full.uv.x, 0.625, epsilon = 1e-6);
+        let expected_uv = if index == 0 { full.uv } else { glint_core::math::Vec2::ZERO };
+        assert_eq!(hit, glint_core::geometry::SurfaceHit { uv: expected_uv, ..full }, "ball {index}");
     }
 }

@@ -7,7 +7,7 @@
 //! tested on every ray.
 
 use crate::bvh::{BuildItem, BuildOptions, Bvh, TraversalCounter};
-use crate::geometry::{Candidate, Primitive, SurfaceHit};
+use crate::geometry::{Candidate, Primitive};
 use crate::math::Ray;
 use std::ops::ControlFlow;
 
@@ -46,12 +46,6 @@ impl Aggregate {
     /// The top-level hierarchy (for statistics and tests).
     pub fn bvh(&self) -> &Bvh {
         &self.bvh
-    }
-
-    /// The nearest hit with `0 < t < t_max`, counting the traversal's work into `stats`.
-    pub fn closest_hit<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<SurfaceHit> {
-        self.nearest(ray, t_max, stats)
-            .map(|(index, candidate)| self.primitives[index as usize].surface_hit(ray, &candidate, index))
     }
 
     /// Which primitive is hit nearest with `0 < t < t_max`, and where on it, without the
@@ -180,7 +174,7 @@ mod tests {
             let ray = Ray::new(origin, (target - origin).normalize());
             let expected = brute_force_closest(&aggregate, &ray);
             let stats = &mut TraversalStats::default();
-            let found = aggregate.closest_hit(&ray, f32::INFINITY, stats).map(|hit| (hit.primitive, hit.t));
+            let found = aggregate.nearest(&ray, f32::INFINITY, stats).map(|(index, candidate)| (index, candidate.t));
             assert_eq!(found, expected, "ray {step}");
             let mut all = 0;
             let _ = aggregate.for_each_hit(&ray, f32::INFINITY, stats, |_, _| {

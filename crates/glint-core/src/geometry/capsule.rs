@@ -58,6 +58,12 @@ impl Intersect for Capsule {
     }
 
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        let hit = self.surface_without_uv(ray, candidate);
+        let u = hit.normal.z.atan2(hit.normal.x) / TAU + 0.5;
+        LocalHit { uv: Vec2::new(u, (hit.point.y + self.radius) / (self.length + 2.0 * self.radius)), ..hit }
+    }
+
+    fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let point = ray.at(candidate.t);
         let core = self.core_point(point);
         let offset = point - core;
@@ -67,14 +73,7 @@ impl Intersect for Capsule {
         let point = core + offset;
         let point_error = gamma(5) * offset.abs() + gamma(1) * point.abs();
         let normal = offset / self.radius;
-        let u = normal.z.atan2(normal.x) / TAU + 0.5;
-        LocalHit {
-            point,
-            point_error,
-            normal,
-            shading_normal: normal,
-            uv: Vec2::new(u, (point.y + self.radius) / (self.length + 2.0 * self.radius)),
-        }
+        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO }
     }
 
     fn bounds(&self) -> Bounds3 {

@@ -91,6 +91,16 @@ impl Intersect for Cone {
     }
 
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        let hit = self.surface_without_uv(ray, candidate);
+        if candidate.part != SIDE {
+            return hit;
+        }
+        let u = hit.point.z.atan2(hit.point.x) / TAU + 0.5;
+        LocalHit { uv: Vec2::new(u, hit.point.y / self.height), ..hit }
+    }
+
+    /// The side's `uv` is left zero; a cap's is its `(x, z)`.
+    fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let travel = ray.direction * candidate.t;
         let point = ray.origin + travel;
         // The root was found in f64; the point carries the f32 evaluation's error, widened
@@ -99,14 +109,7 @@ impl Intersect for Cone {
         if candidate.part == SIDE {
             // The gradient of x^2 + z^2 - r(y)^2: (x, -k r(y), z).
             let normal = Vec3A::new(point.x, -self.slope() * self.radius_at(point.y), point.z);
-            let u = point.z.atan2(point.x) / TAU + 0.5;
-            return LocalHit {
-                point,
-                point_error,
-                normal,
-                shading_normal: normal,
-                uv: Vec2::new(u, point.y / self.height),
-            };
+            return LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO };
         }
         let y = if candidate.part == TOP { self.height } else { 0.0 };
         cap(point, point_error, candidate.part == TOP, y)

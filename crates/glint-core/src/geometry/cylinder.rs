@@ -76,6 +76,16 @@ impl Intersect for Cylinder {
     }
 
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        let hit = self.surface_without_uv(ray, candidate);
+        if candidate.part != SIDE {
+            return hit;
+        }
+        let u = hit.point.z.atan2(hit.point.x) / TAU + 0.5;
+        LocalHit { uv: Vec2::new(u, self.along(hit.point.y)), ..hit }
+    }
+
+    /// The side's `uv` is left zero; a cap's is its `(x, z)`.
+    fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let travel = ray.direction * candidate.t;
         let mut point = ray.origin + travel;
         let mut point_error = gamma(3) * (ray.origin.abs() + travel.abs());
@@ -89,14 +99,7 @@ impl Intersect for Cylinder {
             point_error.x = gamma(5) * point.x.abs();
             point_error.z = gamma(5) * point.z.abs();
             let normal = Vec3A::new(point.x, 0.0, point.z) / self.radius;
-            let u = point.z.atan2(point.x) / TAU + 0.5;
-            return LocalHit {
-                point,
-                point_error,
-                normal,
-                shading_normal: normal,
-                uv: Vec2::new(u, self.along(point.y)),
-            };
+            return LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO };
         }
         let y = if candidate.part == TOP { self.top } else { self.bottom };
         cap(point, point_error, candidate.part == TOP, y)

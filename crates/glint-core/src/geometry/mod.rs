@@ -36,7 +36,7 @@ pub use disk::Disk;
 pub use mesh::{MeshBuildTimes, TriangleMesh};
 pub use mesh_data::{MeshData, MeshError, MeshReport};
 pub use plane::Plane;
-pub use primitive::{Primitive, SurfaceHit};
+pub use primitive::{Primitive, SurfaceHit, UvNeed};
 pub use quad::Quad;
 pub use sphere::Sphere;
 pub use torus::Torus;
@@ -96,6 +96,13 @@ pub trait Intersect {
 
     /// The surface record of a candidate this shape returned for `ray`.
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit;
+
+    /// [`Intersect::surface`], except that `uv` may be left zero: for hits whose material
+    /// reads no surface coordinates. Shapes that find them by angles (a sphere's `atan2` and
+    /// `acos`) skip that work here; the rest of the record is the same to the bit.
+    fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        self.surface(ray, candidate)
+    }
 
     /// Object-space bounds; [`Bounds3::INFINITE`] for unbounded shapes.
     fn bounds(&self) -> Bounds3;
@@ -186,6 +193,11 @@ impl Intersect for Shape {
     #[inline]
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         dispatch!(self, shape => shape.surface(ray, candidate))
+    }
+
+    #[inline]
+    fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        dispatch!(self, shape => shape.surface_without_uv(ray, candidate))
     }
 
     fn bounds(&self) -> Bounds3 {

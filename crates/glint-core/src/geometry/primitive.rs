@@ -25,6 +25,7 @@ pub struct SurfaceHit {
     pub geometric_normal: Vec3A,
     /// Unit shading normal, on the same side as the geometric normal.
     pub shading_normal: Vec3A,
+    /// Surface coordinates; zero where they were not asked for ([`UvNeed::Unneeded`]).
     pub uv: Vec2,
     /// The hit point in object space, where solid patterns are evaluated.
     pub object_point: Vec3A,
@@ -32,6 +33,15 @@ pub struct SurfaceHit {
     pub primitive: u32,
     /// Which part of the shape was hit (a mesh's triangle), for per-part materials.
     pub part: u32,
+}
+
+/// Whether a surface record is to carry its surface coordinates: only textures read them,
+/// and on curved shapes they cost trigonometry.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum UvNeed {
+    Needed,
+    /// `uv` may be left zero.
+    Unneeded,
 }
 
 impl SurfaceHit {
@@ -151,8 +161,18 @@ impl Primitive {
 
     /// The world-space surface record of a candidate returned for `ray`.
     pub fn surface_hit(&self, ray: &Ray, candidate: &Candidate, primitive: u32) -> SurfaceHit {
+        self.surface_hit_with(ray, candidate, primitive, UvNeed::Needed)
+    }
+
+    /// [`Primitive::surface_hit`], with surface coordinates only where `uv` asks for them.
+    #[inline]
+    pub fn surface_hit_with(&self, ray: &Ray, candidate: &Candidate, primitive: u32, uv: UvNeed) -> SurfaceHit {
         let (shape_ray, shift) = self.shape_ray(ray);
-        let local = self.shape.surface(&shape_ray, &Candidate { t: candidate.t - shift, ..*candidate });
+        let candidate_here = Candidate { t: candidate.t - shift, ..*candidate };
+        let local = match uv {
+            UvNeed::Needed => self.shape.surface(&shape_ray, &candidate_here),
+            UvNeed::Unneeded => self.shape.surface_without_uv(&shape_ray, &candidate_here),
+        };
         if self.shape_in_world {
             return SurfaceHit {
                 t: candidate.t,

@@ -68,6 +68,14 @@ impl Intersect for Sphere {
     }
 
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        let hit = self.surface_without_uv(ray, candidate);
+        // u runs once around the y axis, v from the south pole (0) to the north pole (1).
+        let u = hit.normal.x.atan2(hit.normal.z) / TAU + 0.5;
+        let v = 1.0 - hit.normal.y.clamp(-1.0, 1.0).acos() / PI;
+        LocalHit { uv: Vec2::new(u, v), ..hit }
+    }
+
+    fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         // Re-project the hit onto the sphere, which bounds its error by gamma(5) of the
         // offset from the centre (pbrt-v4, section 6.8.5), plus the rounding of adding the
         // centre back.
@@ -77,10 +85,7 @@ impl Intersect for Sphere {
         let point = self.center + offset;
         let point_error = gamma(5) * offset.abs() + gamma(1) * point.abs();
         let normal = offset / self.radius;
-        // u runs once around the y axis, v from the south pole (0) to the north pole (1).
-        let u = normal.x.atan2(normal.z) / TAU + 0.5;
-        let v = 1.0 - normal.y.clamp(-1.0, 1.0).acos() / PI;
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::new(u, v) }
+        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO }
     }
 
     fn bounds(&self) -> Bounds3 {

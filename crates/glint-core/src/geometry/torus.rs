@@ -94,6 +94,15 @@ impl Intersect for Torus {
     }
 
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        let hit = self.surface_without_uv(ray, candidate);
+        let point = hit.point;
+        let around = point.z.atan2(point.x) / TAU + 0.5;
+        let ring = (point.x * point.x + point.z * point.z).sqrt() - self.major_radius;
+        let tube = point.y.atan2(ring) / TAU + 0.5;
+        LocalHit { uv: Vec2::new(around, tube), ..hit }
+    }
+
+    fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         // One Newton step in f64 along the gradient takes the point onto the surface.
         let mut p = ray.at(candidate.t).as_dvec3();
         let (value, gradient) = self.implicit(p);
@@ -105,10 +114,7 @@ impl Intersect for Torus {
         let extent = f64::from(self.major_radius + self.minor_radius) + p.abs().max_element();
         let point_error = Vec3A::splat((16.0 * f64::from(f32::EPSILON) * extent) as f32);
         let normal = gradient.as_vec3a();
-        let around = point.z.atan2(point.x) / TAU + 0.5;
-        let ring = (point.x * point.x + point.z * point.z).sqrt() - self.major_radius;
-        let tube = point.y.atan2(ring) / TAU + 0.5;
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::new(around, tube) }
+        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO }
     }
 
     fn bounds(&self) -> Bounds3 {

@@ -1,7 +1,7 @@
 use super::{Environment, Interior, MaterialId, ObjectId, Scene, SceneObject, ShadowRole};
 use crate::accel::Aggregate;
 use crate::camera::Camera;
-use crate::geometry::{Primitive, Shape};
+use crate::geometry::{Primitive, Shape, UvNeed};
 use crate::light::Light;
 use crate::material::Material;
 use crate::math::Transform;
@@ -135,6 +135,18 @@ impl SceneBuilder {
                 }
             })
             .collect();
+        let uv_needs = self
+            .objects
+            .iter()
+            .map(|object| {
+                let mut materials = std::iter::once(&object.material).chain(&object.more_materials);
+                if materials.any(|id| self.materials[id.0 as usize].color.reads_uv()) {
+                    UvNeed::Needed
+                } else {
+                    UvNeed::Unneeded
+                }
+            })
+            .collect();
         Scene {
             aggregate: Aggregate::new(self.primitives),
             objects: self.objects,
@@ -146,6 +158,7 @@ impl SceneBuilder {
             environment: self.environment,
             prioritized_interiors,
             shadow_roles,
+            uv_needs,
         }
     }
 }

@@ -8,7 +8,7 @@ pub use builder::{SceneBuilder, SceneError};
 
 use crate::accel::Aggregate;
 use crate::camera::Camera;
-use crate::geometry::Primitive;
+use crate::geometry::{Primitive, UvNeed};
 use crate::light::Light;
 use crate::material::Material;
 use crate::math::Color;
@@ -87,6 +87,9 @@ pub struct Scene {
     prioritized_interiors: Vec<Interior>,
     /// What shadow feelers do at each object.
     shadow_roles: Vec<ShadowRole>,
+    /// Whether each object's hits need surface coordinates: whether any of its materials
+    /// reads them.
+    uv_needs: Vec<UvNeed>,
 }
 
 impl Scene {

@@ -8,10 +8,13 @@ use std::ops::ControlFlow;
 
 impl Scene {
     /// The nearest hit with `0 < t < t_max`: for camera, reflected and refracted rays.
-    /// Each query adds its traversal work to `stats`.
+    /// Each query adds its traversal work to `stats`. The record's `uv` is zero unless a
+    /// material of the object hit reads surface coordinates.
     #[inline]
     pub fn closest_hit<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<SurfaceHit> {
-        self.aggregate.closest_hit(ray, t_max, stats)
+        let (index, candidate) = self.aggregate.nearest(ray, t_max, stats)?;
+        let uv = self.uv_needs[index as usize];
+        Some(self.primitives()[index as usize].surface_hit_with(ray, &candidate, index, uv))
     }
 
     /// The nearest hit's object and parameter `t` with `0 < t < t_max`, without building the

@@ -72,6 +72,18 @@ impl Texture {
         }
     }
 
+    /// Whether the texture reads the hit's surface coordinates (`uv`), which not every
+    /// surface record computes (see [`crate::geometry::Intersect::surface_without_uv`]).
+    pub fn reads_uv(&self) -> bool {
+        match self {
+            Texture::Solid(_) => false,
+            Texture::Checker(Checker { frame, .. })
+            | Texture::Stripes(Stripes { frame, .. })
+            | Texture::Gradient(Gradient { frame, .. })
+            | Texture::Rings(Rings { frame, .. }) => frame.space == PatternSpace::Surface,
+        }
+    }
+
     /// Whether any evaluation can give a non-black colour.
     pub fn is_black(&self) -> bool {
         match self {
