@@ -265,8 +265,12 @@ fn table(path: &Path, mesh: &TriangleMesh, load: Duration, results: &[Figures], 
     }
     let shape = HierarchyShape::of(mesh);
     out += &format!(
-        "hierarchy: {} four-wide nodes ({:.2} children each), {} leaves ({:.2} triangles each)\n",
-        shape.nodes, shape.children_per_node, shape.leaves, shape.triangles_per_leaf
+        "hierarchy: {} {}-wide nodes ({:.2} children each), {} leaves ({:.2} triangles each)\n",
+        shape.nodes,
+        glint_core::bvh::WIDTH,
+        shape.children_per_node,
+        shape.leaves,
+        shape.triangles_per_leaf
     );
     out += &format!(
         "memory per triangle (bytes)       {:>14.1}\nhits: primary {}, incoherent {}, occluded {}\n",
@@ -278,7 +282,7 @@ fn table(path: &Path, mesh: &TriangleMesh, load: Duration, results: &[Figures], 
     out
 }
 
-/// How full the four-wide tree is: what its memory per triangle comes from.
+/// How full the wide tree is: what its memory per triangle comes from.
 struct HierarchyShape {
     nodes: usize,
     leaves: usize,

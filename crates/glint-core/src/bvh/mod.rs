@@ -10,7 +10,7 @@ mod wide;
 
 pub use build::{BuildItem, BuildOptions, PADDING};
 pub use node::BvhNode;
-pub use wide::WideTree;
+pub use wide::{WIDTH, WideTree};
 
 /// What traversals cost: nodes visited and items tested (objects at the top level,
 /// triangles inside meshes). Summed per kind of ray into the render statistics.

@@ -1,4 +1,5 @@
-//! The hierarchy as traversal reads it: four children per node, their boxes tested at once.
+//! The hierarchy as traversal reads it: four children per node ([`WIDTH`]), their boxes
+//! tested at once.
 //!
 //! The binned SAH builder makes a binary tree (32-byte [`BvhNode`]s); it is then collapsed
 //! into a 4-wide tree, each node pulling up its children's children by surface area until
@@ -130,7 +131,7 @@ impl WideNode {
     }
 }
 
-/// A ray prepared for the four-wide slab test.
+/// A ray prepared for the slab test of a node's children, four lanes at a time.
 #[derive(Clone, Copy, Debug)]
 struct WideRay {
     origin_x: Vec4,
@@ -168,7 +169,7 @@ struct Pending {
     entry: f32,
 }
 
-/// The four-wide tree.
+/// The wide tree.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct WideTree {
     nodes: Vec<WideNode>,
@@ -298,20 +299,21 @@ impl WideTree {
         }
         let wide = WideRay::new(ray);
         // Rays parallel to an axis are rare (but every shadow feeler of a sun straight
-        // overhead is one): they take the NaN-safe slab test, the rest the plain one.
-        if wide.parallel {
-            self.walk::<true, C, F>(&wide, t_max, near_first, stats, visit)
-        } else {
-            self.walk::<false, C, F>(&wide, t_max, near_first, stats, visit)
+        // overhead is one): they take the NaN-safe slab test, the rest the plain one. The
+        // order is a constant of the walk too, so an any-hit walk carries no sorting code.
+        match (wide.parallel, near_first) {
+            (true, true) => self.walk::<true, true, C, F>(&wide, t_max, stats, visit),
+            (true, false) => self.walk::<true, false, C, F>(&wide, t_max, stats, visit),
+            (false, true) => self.walk::<false, true, C, F>(&wide, t_max, stats, visit),
+            (false, false) => self.walk::<false, false, C, F>(&wide, t_max, stats, visit),
         }
     }
 
     #[inline]
-    fn walk<const PARALLEL: bool, C: TraversalCounter, F>(
+    fn walk<const PARALLEL: bool, const NEAR_FIRST: bool, C: TraversalCounter, F>(
         &self,
         wide: &WideRay,
         t_max: &mut f32,
-        near_first: bool,
         stats: &mut C,
         visit: &mut F,
     ) -> ControlFlow<()>
@@ -334,7 +336,8 @@ impl WideTree {
             if entry > *t_max {
                 continue;
             }
-            if count > 0 {
+            // Only a nearest-first walk stacks leaves.
+            if NEAR_FIRST && count > 0 {
                 items += u64::from(count);
                 if visit(index, count, t_max).is_break() {
                     break 'walk ControlFlow::Break(());
@@ -353,7 +356,7 @@ impl WideTree {
                 let lane = hits.trailing_zeros() as usize;
                 hits &= hits - 1;
                 let count = u32::from(node.count[lane]);
-                if count > 0 && !near_first {
+                if count > 0 && !NEAR_FIRST {
                     // Any order will do: a leaf is tested at once, and may end the walk.
                     items += u64::from(count);
                     if visit(node.child[lane], count, t_max).is_break() {
@@ -365,7 +368,7 @@ impl WideTree {
                 }
             }
             let pending = &mut pending[..pending_count];
-            if near_first && pending.len() > 1 {
+            if NEAR_FIRST && pending.len() > 1 {
                 // Farthest first: the nearest, last, is visited next, and the others come
                 // off the stack nearest first, leaves among them, so a leaf beyond a hit
                 // found nearer is never tested (Embree's BVH traversal orders its children
