@@ -45,9 +45,10 @@ pub struct WideNode {
 
 const _: () = assert!((WIDTH == 4 || WIDTH == 8) && std::mem::size_of::<WideNode>() == 32 * WIDTH);
 
-/// Room for the pending children of one root-to-leaf path: at most three per level, and the
-/// wide tree is no deeper than the binary one (`MEDIAN_DEPTH + 32` levels). The stack is not
-/// cleared for each ray (see [`WideTree::walk`]), so a small tree pays nothing for its size.
+/// Room for the pending children of one root-to-leaf path: at most `WIDTH - 1` per level,
+/// and the wide tree is no deeper than the binary one (`MEDIAN_DEPTH + 32` levels). The stack
+/// is not cleared for each ray (see [`WideTree::walk`]), so a small tree pays nothing for its
+/// size.
 const STACK_DEPTH: usize = (WIDTH - 1) * (super::build::MEDIAN_DEPTH + 32) + 1;
 
 /// `1 + 2 gamma(3)`: far distances are widened by this so rounding never culls a box the ray
