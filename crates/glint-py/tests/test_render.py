@@ -84,14 +84,19 @@ def test_bad_settings_are_value_errors(small_scene_path):
 
 def test_ctrl_c_stops_a_render_with_keyboard_interrupt(small_scene_path):
     scene = glint.load(small_scene_path)
-    # The best of three: one render timed alone can be slowed many times over by a moment of
-    # other load (the Dask tests' workers shutting down), and a render sized from that
-    # estimate can then finish before the interrupt arrives.
-    small = math.inf
-    for _ in range(3):
-        start = time.perf_counter()
-        scene.render(width=64, height=48, samples=2, threads=1)
-        small = min(small, time.perf_counter() - start)
+
+    def seconds(width, height):
+        best = math.inf
+        for _ in range(3):
+            start = time.perf_counter()
+            scene.render(width=width, height=height, samples=2, threads=1)
+            best = min(best, time.perf_counter() - start)
+        return best
+
+    # The cost of 64 x 48 pixels without what every render call pays once (preparing the scene,
+    # starting the pool): a render sized from one small render's whole time can finish before
+    # the interrupt arrives. Best of three each, against moments of other load.
+    small = (seconds(128, 96) - seconds(64, 48)) / 3
     # k x k times that work takes some 4 s, well past the interrupt at 0.3 s.
     k = min(200, math.ceil(math.sqrt(4.0 / max(small, 1e-4))))
     timer = threading.Timer(0.3, _thread.interrupt_main)
