@@ -3,6 +3,7 @@ runs of samples, frames) put back together give the whole render bit for bit."""
 
 import _thread
 import math
+import signal
 import threading
 import time
 
@@ -99,13 +100,20 @@ def test_ctrl_c_stops_a_render_with_keyboard_interrupt(small_scene_path):
     small = (seconds(128, 96) - seconds(64, 48)) / 3
     # k x k times that work takes some 4 s, well past the interrupt at 0.3 s.
     k = min(200, math.ceil(math.sqrt(4.0 / max(small, 1e-4))))
+    # A process started in the background by a non-interactive shell (`cmd &`, as some CI
+    # runners do) inherits SIGINT ignored, and `interrupt_main` then does nothing: Ctrl-C's
+    # Python handler is installed for the test and the inherited one put back after.
+    inherited = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.3, _thread.interrupt_main)
     timer.start()
     start = time.perf_counter()
-    with pytest.raises(KeyboardInterrupt):
-        scene.render(width=64 * k, height=48 * k, samples=2, threads=1)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            scene.render(width=64 * k, height=48 * k, samples=2, threads=1)
+    finally:
+        timer.cancel()
+        signal.signal(signal.SIGINT, inherited)
     stopped_after = time.perf_counter() - start
-    timer.cancel()
     assert stopped_after < 0.3 + 1.5, (stopped_after, small * k * k)
 
 
