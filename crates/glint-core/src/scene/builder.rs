@@ -125,10 +125,9 @@ impl SceneBuilder {
             .objects
             .iter()
             .map(|object| {
-                let mut materials = std::iter::once(&object.material).chain(&object.more_materials);
                 if !object.casts_shadow {
                     ShadowRole::Ignored
-                } else if materials.any(|id| self.materials[id.0 as usize].is_transparent()) {
+                } else if object.materials().any(|id| self.materials[id.0 as usize].is_transparent()) {
                     ShadowRole::Transparent
                 } else {
                     ShadowRole::Opaque
@@ -139,8 +138,7 @@ impl SceneBuilder {
             .objects
             .iter()
             .map(|object| {
-                let mut materials = std::iter::once(&object.material).chain(&object.more_materials);
-                if materials.any(|id| self.materials[id.0 as usize].color.reads_uv()) {
+                if object.materials().any(|id| self.materials[id.0 as usize].color.reads_uv()) {
                     UvNeed::Needed
                 } else {
                     UvNeed::Unneeded

@@ -33,6 +33,13 @@ pub struct SceneObject {
     pub casts_shadow: bool,
 }
 
+impl SceneObject {
+    /// Every material the object wears: that of slot 0, then those of slots 1, 2, ...
+    pub fn materials(&self) -> impl Iterator<Item = MaterialId> + '_ {
+        std::iter::once(self.material).chain(self.more_materials.iter().copied())
+    }
+}
+
 /// What a shadow feeler does at an object, decided once per object when the scene is built
 /// so that a feeler's test of an object needs no material lookups.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
