@@ -9,6 +9,7 @@ use crate::diagnostic::{Diagnostics, Span};
 use crate::document::{Node, Value};
 use glint_core::geometry::{CsgOperation, Shape};
 use glint_core::math::Transform;
+use std::sync::LazyLock;
 
 /// Which material an object names.
 #[derive(Clone, Debug, PartialEq)]
@@ -97,7 +98,11 @@ impl Kind {
     }
 }
 
-/// Every kind's own keys: one kind's key on another gets "does not apply", not "unknown".
+/// Every kind's own keys, sorted: one kind's key on another gets "does not apply", not
+/// "unknown". Made once: many-spheres' 1,025 objects each made and sorted it, a quarter of
+/// the instructions of loading that scene (docs/performance.md).
+static ALL_KIND_KEYS: LazyLock<Vec<&'static str>> = LazyLock::new(all_kind_keys);
+
 fn all_kind_keys() -> Vec<&'static str> {
     let mut keys: Vec<&'static str> = kinds().iter().flat_map(|(_, kind)| kind.keys().iter().copied()).collect();
     keys.sort_unstable();
@@ -149,7 +154,7 @@ fn decode_object(
     let world_from_group = group.map_or(Transform::IDENTITY, |group| group.world_from_group);
 
     if kind == Some(Kind::Group) {
-        fields.ignore(&all_kind_keys().into_iter().filter(|key| *key != "objects").collect::<Vec<_>>());
+        fields.ignore(&ALL_KIND_KEYS.iter().copied().filter(|key| *key != "objects").collect::<Vec<_>>());
         let members = fields.required("objects", diagnostics);
         report_foreign_keys(&mut fields, Kind::Group, node, diagnostics);
         fields.finish(diagnostics);
@@ -276,7 +281,7 @@ fn list<'doc>(node: &'doc Node, what: &str, diagnostics: &mut Diagnostics) -> Ve
 /// Keys that belong to other kinds: "`radius` does not apply to a plane".
 fn report_foreign_keys(fields: &mut Fields, kind: Kind, node: &Node, diagnostics: &mut Diagnostics) {
     let Value::Table(entries) = &node.value else { return };
-    let all = all_kind_keys();
+    let all = ALL_KIND_KEYS.as_slice();
     let (own, kind_name) = (kind.keys(), kind.name());
     for entry in entries {
         if all.contains(&entry.key.as_str()) && !own.contains(&entry.key.as_str()) {
@@ -285,5 +290,5 @@ fn report_foreign_keys(fields: &mut Fields, kind: Kind, node: &Node, diagnostics
                 .set_help(format!("a {kind_name} takes {}", crate::suggest::quoted_list(own)));
         }
     }
-    fields.ignore(&all);
+    fields.ignore(all);
 }
