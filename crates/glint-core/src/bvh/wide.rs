@@ -41,6 +41,8 @@ pub struct WideNode {
     count: [u16; WIDTH],
     /// Which lanes hold a child.
     occupied: u8,
+    /// Which lanes hold a leaf child (`count > 0`).
+    leaves: u8,
 }
 
 const _: () = assert!((WIDTH == 4 || WIDTH == 8) && std::mem::size_of::<WideNode>() == 32 * WIDTH);
@@ -67,6 +69,7 @@ impl WideNode {
             child: [0; WIDTH],
             count: [0; WIDTH],
             occupied: 0,
+            leaves: 0,
         }
     }
 
@@ -81,6 +84,15 @@ impl WideNode {
         self.child[lane] = child;
         self.count[lane] = count;
         self.occupied |= 1 << lane;
+        if count > 0 {
+            self.leaves |= 1 << lane;
+        }
+    }
+
+    /// Lane `lane` as a pending child, entered at `entry`.
+    #[inline]
+    fn pending(&self, lane: usize, entry: f32) -> Pending {
+        Pending { index: self.child[lane], count: u32::from(self.count[lane]), entry }
     }
 
     fn bounds(&self) -> Bounds3 {
@@ -327,63 +339,100 @@ impl WideTree {
         let mut stack: ArrayVec<Pending, STACK_DEPTH> = ArrayVec::new();
         // Counted in locals, which stay in registers, and added to `stats` once.
         let (mut nodes, mut items) = (0u64, 0u64);
-        // The child to visit next: the nearest child of the last node goes there directly,
-        // without a trip through the stack; the stack holds the others.
-        let mut next = Some(Pending { index: 0, count: 0, entry: 0.0 });
+        // The child visited now: the nearest child of the last node comes here directly,
+        // without a trip through the stack; the stack holds the others. A push never fails:
+        // STACK_DEPTH holds WIDTH - 1 entries for every level of any tree.
+        let mut current = Pending { index: 0, count: 0, entry: 0.0 };
         let flow = 'walk: loop {
-            let Some(Pending { index, count, entry }) = next.take().or_else(|| stack.pop()) else {
-                break ControlFlow::Continue(());
-            };
-            if entry > *t_max {
-                continue;
-            }
-            // Only a nearest-first walk stacks leaves.
-            if NEAR_FIRST && count > 0 {
-                items += u64::from(count);
-                if visit(index, count, t_max).is_break() {
-                    break 'walk ControlFlow::Break(());
+            'visit: {
+                if current.entry > *t_max {
+                    break 'visit;
                 }
-                continue;
-            }
-            let node = &self.nodes[index as usize];
-            nodes += 1;
-            let (mut hits, near) = node.hit_by::<PARALLEL>(wide, *t_max);
-            if hits == 0 {
-                continue;
-            }
-            let mut pending = [Pending { index: 0, count: 0, entry: 0.0 }; WIDTH];
-            let mut pending_count = 0;
-            while hits != 0 {
-                let lane = hits.trailing_zeros() as usize;
-                hits &= hits - 1;
-                let count = u32::from(node.count[lane]);
-                if count > 0 && !NEAR_FIRST {
-                    // Any order will do: a leaf is tested at once, and may end the walk.
-                    items += u64::from(count);
-                    if visit(node.child[lane], count, t_max).is_break() {
+                // Only a nearest-first walk stacks leaves.
+                if NEAR_FIRST && current.count > 0 {
+                    items += u64::from(current.count);
+                    if visit(current.index, current.count, t_max).is_break() {
                         break 'walk ControlFlow::Break(());
                     }
-                } else {
-                    pending[pending_count] = Pending { index: node.child[lane], count, entry: near[lane] };
+                    break 'visit;
+                }
+                let node = &self.nodes[current.index as usize];
+                nodes += 1;
+                let (hits, near) = node.hit_by::<PARALLEL>(wide, *t_max);
+                if !NEAR_FIRST {
+                    // Any order will do: leaves are tested at once, in lane order, and may
+                    // end the walk; of the interior children, the last lane is visited next.
+                    let mut leaf_hits = hits & u32::from(node.leaves);
+                    while leaf_hits != 0 {
+                        let lane = leaf_hits.trailing_zeros() as usize;
+                        leaf_hits &= leaf_hits - 1;
+                        let count = u32::from(node.count[lane]);
+                        items += u64::from(count);
+                        if visit(node.child[lane], count, t_max).is_break() {
+                            break 'walk ControlFlow::Break(());
+                        }
+                    }
+                    let mut inner = hits & !u32::from(node.leaves);
+                    if inner == 0 {
+                        break 'visit;
+                    }
+                    let last = (u32::BITS - 1 - inner.leading_zeros()) as usize;
+                    inner &= !(1 << last);
+                    while inner != 0 {
+                        let lane = inner.trailing_zeros() as usize;
+                        inner &= inner - 1;
+                        let _ = stack.try_push(node.pending(lane, near[lane]));
+                    }
+                    current = node.pending(last, near[last]);
+                    continue 'walk;
+                }
+                // Nearest first, leaves among the others, so a leaf beyond a hit found
+                // nearer is never tested (Embree's BVH traversal orders its children the
+                // same way, leaves included). One or two children, the common cases, take
+                // no sort; the order is the insertion sort's of the general case either way.
+                if hits == 0 {
+                    break 'visit;
+                }
+                let first = hits.trailing_zeros() as usize;
+                let rest = hits & (hits - 1);
+                if rest == 0 {
+                    current = node.pending(first, near[first]);
+                    continue 'walk;
+                }
+                let second = rest.trailing_zeros() as usize;
+                if rest & (rest - 1) == 0 {
+                    let (a, b) = (node.pending(first, near[first]), node.pending(second, near[second]));
+                    let (farther, nearer) = if a.entry < b.entry { (b, a) } else { (a, b) };
+                    let _ = stack.try_push(farther);
+                    current = nearer;
+                    continue 'walk;
+                }
+                let mut pending = [current; WIDTH];
+                let mut pending_count = 0;
+                let mut lanes = hits;
+                while lanes != 0 {
+                    let lane = lanes.trailing_zeros() as usize;
+                    lanes &= lanes - 1;
+                    pending[pending_count] = node.pending(lane, near[lane]);
                     pending_count += 1;
                 }
-            }
-            let pending = &mut pending[..pending_count];
-            if NEAR_FIRST && pending.len() > 1 {
                 // Farthest first: the nearest, last, is visited next, and the others come
-                // off the stack nearest first, leaves among them, so a leaf beyond a hit
-                // found nearer is never tested (Embree's BVH traversal orders its children
-                // the same way, leaves included).
+                // off the stack nearest first.
+                let pending = &mut pending[..pending_count];
                 sort_farthest_first(pending);
+                let Some((&nearest, others)) = pending.split_last() else {
+                    break 'visit;
+                };
+                for &entry in others {
+                    let _ = stack.try_push(entry);
+                }
+                current = nearest;
+                continue 'walk;
             }
-            let Some((&nearest, others)) = pending.split_last() else {
-                continue;
-            };
-            for &entry in others {
-                // Never full: STACK_DEPTH holds WIDTH - 1 entries for every level of any tree.
-                let _ = stack.try_push(entry);
+            match stack.pop() {
+                Some(pending) => current = pending,
+                None => break ControlFlow::Continue(()),
             }
-            next = Some(nearest);
         };
         stats.add(nodes, items);
         flow
