@@ -99,8 +99,19 @@ fn world_bounds_contain_every_hit() {
 
 #[test]
 fn a_record_without_uv_differs_from_the_full_one_in_uv_alone() {
-    use glint_core::geometry::{Capsule, Cone, Cylinder, SurfaceHit, Torus, UvNeed};
+    use glint_core::geometry::{Capsule, Cone, Csg, CsgOperation, Cylinder, SurfaceHit, Torus, UvNeed};
+    // A tumbler: a cylinder minus a narrower one moved up, whose hits are its children's.
+    let outer = Primitive::new(
+        Shape::Cylinder(Cylinder { radius: 0.8, bottom: -1.0, top: 1.0, capped: true }),
+        Transform::IDENTITY,
+    );
+    let inner = Primitive::new(
+        Shape::Cylinder(Cylinder { radius: 0.6, bottom: -1.0, top: 1.0, capped: true }),
+        Transform::translation(Vec3A::new(0.0, 0.3, 0.0)),
+    );
+    let tumbler = Csg::new(CsgOperation::Difference, vec![outer, inner]).unwrap();
     let shapes = [
+        Shape::Csg(tumbler),
         Shape::Sphere(Sphere::new(Vec3A::new(0.1, 0.2, -0.1), 1.0)),
         Shape::Cylinder(Cylinder { radius: 0.8, bottom: -1.0, top: 1.0, capped: true }),
         Shape::Cone(Cone { bottom_radius: 1.0, top_radius: 0.3, height: 1.5, capped: true }),

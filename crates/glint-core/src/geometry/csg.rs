@@ -9,7 +9,7 @@
 //! closed shape whose normals point out. The media stack sees it as one object: entering and
 //! leaving follow the (turned) normals.
 
-use super::{Candidate, Intersect, LocalHit, Primitive};
+use super::{Candidate, Intersect, LocalHit, Primitive, UvNeed};
 use crate::bvh::{TraversalCounter, Uncounted};
 use crate::math::{Bounds3, Ray, Vec3A};
 use std::ops::ControlFlow;
@@ -34,6 +34,11 @@ pub enum CsgError {
 
 /// A part bit marking a hit on a subtracted child, whose normal is turned.
 const TURNED: u32 = 1 << 31;
+/// A part bit marking a hit that carries its child's own candidate: the child's part in the
+/// bits above the child's index, its `u` and `v` as they are. Its surface then needs no
+/// second intersection of the child. A child part too large for the bits left (a nested
+/// CSG's, whose own flag bits are set) is found again by intersecting the child.
+const CARRIED: u32 = 1 << 30;
 
 /// Children are placed in the CSG's own space by their transforms.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,6 +46,8 @@ pub struct Csg {
     operation: CsgOperation,
     children: Vec<Primitive>,
     bounds: Bounds3,
+    /// Bits of a candidate's part that hold the child's index.
+    index_bits: u32,
 }
 
 impl Csg {
@@ -59,7 +66,8 @@ impl Csg {
             }),
             CsgOperation::Difference => children[0].world_bounds(),
         };
-        Ok(Self { operation, children, bounds })
+        let index_bits = usize::BITS - (children.len() - 1).leading_zeros();
+        Ok(Self { operation, children, bounds, index_bits })
     }
 
     pub fn operation(&self) -> CsgOperation {
@@ -83,6 +91,18 @@ impl Csg {
             CsgOperation::Difference => (self.children[0].contains(point)
                 && others().filter(|(other, _)| *other != 0).all(|(_, child)| !child.contains(point)))
             .then_some(true),
+        }
+    }
+
+    /// The candidate of a kept hit on child `index`, carrying the child's own where it fits.
+    #[inline]
+    fn kept_candidate(&self, index: usize, turned: bool, child: &Candidate) -> Candidate {
+        let turned = if turned { TURNED } else { 0 };
+        if child.part >> (30 - self.index_bits) == 0 {
+            let part = CARRIED | turned | child.part << self.index_bits | index as u32;
+            Candidate { t: child.t, part, u: child.u, v: child.v }
+        } else {
+            Candidate { t: child.t, part: turned | index as u32, u: 0.0, v: 0.0 }
         }
     }
 
@@ -115,8 +135,7 @@ impl Csg {
                         if nearer_only {
                             limit = candidate.t;
                         }
-                        let part = index as u32 | if turned { TURNED } else { 0 };
-                        visit(Candidate { t: candidate.t, part, u: 0.0, v: 0.0 })
+                        visit(self.kept_candidate(index, turned, &candidate))
                     }
                     None => ControlFlow::Continue(()),
                 }
@@ -158,6 +177,42 @@ impl Csg {
     }
 }
 
+impl Csg {
+    /// The child's own surface at the hit. The child's candidate (a mesh's triangle, a
+    /// box's face) is the one carried in this candidate, or else found again by repeating
+    /// the child's intersection, which reproduces `t` bit for bit.
+    fn surface_with(&self, ray: &Ray, candidate: &Candidate, uv: UvNeed) -> LocalHit {
+        let index = (candidate.part & ((1 << self.index_bits) - 1)) as usize;
+        let sign = if candidate.part & TURNED != 0 { -1.0 } else { 1.0 };
+        let child = &self.children[index];
+        let mut own = Candidate::at(candidate.t);
+        if candidate.part & CARRIED != 0 {
+            own = Candidate {
+                part: (candidate.part & !(TURNED | CARRIED)) >> self.index_bits,
+                u: candidate.u,
+                v: candidate.v,
+                ..own
+            };
+        } else {
+            let _ = child.for_each_hit(ray, f32::INFINITY, &mut |found| {
+                if found.t == candidate.t {
+                    own = found;
+                    return ControlFlow::Break(());
+                }
+                ControlFlow::Continue(())
+            });
+        }
+        let hit = child.surface_hit_with(ray, &own, 0, uv);
+        LocalHit {
+            point: hit.point,
+            point_error: hit.point_error,
+            normal: hit.geometric_normal * sign,
+            shading_normal: hit.shading_normal * sign,
+            uv: hit.uv,
+        }
+    }
+}
+
 impl Intersect for Csg {
     fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
         self.intersect_counted(ray, t_max, &mut Uncounted)
@@ -174,29 +229,14 @@ impl Intersect for Csg {
         self.occluded_counted(ray, t_max, &mut Uncounted)
     }
 
-    /// The child's own surface at the hit. The child's candidate (a mesh's triangle, a
-    /// box's face) is found again by repeating its intersection, which reproduces `t` bit
-    /// for bit, so nothing of it needs to be carried in this candidate.
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
-        let index = (candidate.part & !TURNED) as usize;
-        let sign = if candidate.part & TURNED != 0 { -1.0 } else { 1.0 };
-        let child = &self.children[index];
-        let mut own = Candidate::at(candidate.t);
-        let _ = child.for_each_hit(ray, f32::INFINITY, &mut |found| {
-            if found.t == candidate.t {
-                own = found;
-                return ControlFlow::Break(());
-            }
-            ControlFlow::Continue(())
-        });
-        let hit = child.surface_hit(ray, &own, 0);
-        LocalHit {
-            point: hit.point,
-            point_error: hit.point_error,
-            normal: hit.geometric_normal * sign,
-            shading_normal: hit.shading_normal * sign,
-            uv: hit.uv,
-        }
+        self.surface_with(ray, candidate, UvNeed::Needed)
+    }
+
+    /// The child's record without its surface coordinates: a cylinder's side then skips
+    /// its `atan2`, as it does outside a CSG.
+    fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        self.surface_with(ray, candidate, UvNeed::Unneeded)
     }
 
     fn bounds(&self) -> Bounds3 {
@@ -318,6 +358,41 @@ mod tests {
             }
         }
         assert!(hit > 400, "{hit} of 1000 found a kept hit");
+    }
+
+    #[test]
+    fn a_carried_child_candidate_gives_the_surface_that_intersecting_the_child_again_finds() {
+        // A box minus a ball (the box's hits have face parts), and that CSG united with a
+        // ball: the nested CSG's parts carry flag bits of their own, too many to be carried.
+        let cube = Primitive::new(Shape::Box(AxisBox::new(Vec3A::splat(-1.0), Vec3A::splat(1.0))), Transform::IDENTITY);
+        let carved = Csg::new(CsgOperation::Difference, vec![cube, ball(0.3, 0.9)]).unwrap();
+        let nested = Csg::new(
+            CsgOperation::Union,
+            vec![Primitive::new(Shape::Csg(carved.clone()), Transform::IDENTITY), ball(0.0, 0.3)],
+        )
+        .unwrap();
+        let (mut carried, mut found_again) = (0, 0);
+        for csg in [&carved, &nested] {
+            for step in 0..300 {
+                let angle = step as f32 * 0.173;
+                let origin = Vec3A::new(3.0 * angle.cos(), (step % 7) as f32 * 0.3 - 0.9, 3.0 * angle.sin());
+                let target = Vec3A::new((step % 5) as f32 * 0.3 - 0.6, 0.1, (step % 3) as f32 * 0.4 - 0.4);
+                let ray = Ray::new(origin, (target - origin).normalize());
+                let _ = csg.for_each_hit(&ray, f32::INFINITY, &mut |candidate| {
+                    let uncarried =
+                        Candidate { part: candidate.part & !CARRIED & (TURNED | 1), u: 0.0, v: 0.0, ..candidate };
+                    if candidate.part & CARRIED != 0 {
+                        carried += 1;
+                        assert_eq!(csg.surface(&ray, &candidate), csg.surface(&ray, &uncarried), "ray {step}");
+                    } else {
+                        found_again += 1;
+                        assert_eq!(candidate, uncarried, "ray {step}");
+                    }
+                    ControlFlow::Continue(())
+                });
+            }
+        }
+        assert!(carried > 300 && found_again > 50, "{carried} carried, {found_again} found again");
     }
 
     #[test]
