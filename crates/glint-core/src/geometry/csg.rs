@@ -270,6 +270,26 @@ mod tests {
         Primitive::new(Shape::Sphere(Sphere::new(Vec3A::new(x, 0.0, 0.0), radius)), Transform::IDENTITY)
     }
 
+    /// The cube from -1 to 1 minus a ball at `(x, 0, 0)`.
+    fn carved_cube(x: f32, radius: f32) -> Csg {
+        let cube = Primitive::new(Shape::Box(AxisBox::new(Vec3A::splat(-1.0), Vec3A::splat(1.0))), Transform::IDENTITY);
+        Csg::new(CsgOperation::Difference, vec![cube, ball(x, radius)]).unwrap()
+    }
+
+    /// `csg` united with a ball of radius 0.3 at the origin: a CSG nested in a CSG.
+    fn with_small_ball(csg: Csg) -> Csg {
+        Csg::new(CsgOperation::Union, vec![Primitive::new(Shape::Csg(csg), Transform::IDENTITY), ball(0.0, 0.3)])
+            .unwrap()
+    }
+
+    /// Ray `step` of a fan from a ring of radius 3 at points scattered near the origin.
+    fn fan_ray(step: usize) -> Ray {
+        let angle = step as f32 * 0.173;
+        let origin = Vec3A::new(3.0 * angle.cos(), (step % 7) as f32 * 0.3 - 0.9, 3.0 * angle.sin());
+        let target = Vec3A::new((step % 5) as f32 * 0.3 - 0.6, 0.1, (step % 3) as f32 * 0.4 - 0.4);
+        Ray::new(origin, (target - origin).normalize())
+    }
+
     fn assert_close(found: &[f32], expected: &[f32]) {
         assert_eq!(found.len(), expected.len(), "{found:?}");
         for (t, e) in found.iter().zip(expected) {
@@ -341,14 +361,10 @@ mod tests {
     #[test]
     fn the_nearest_and_any_hit_agree_with_the_list_of_kept_hits() {
         // A box minus a ball, so that many rays meet hits that are not kept.
-        let cube = Primitive::new(Shape::Box(AxisBox::new(Vec3A::splat(-1.0), Vec3A::splat(1.0))), Transform::IDENTITY);
-        let carved = Csg::new(CsgOperation::Difference, vec![cube, ball(0.3, 0.9)]).unwrap();
+        let carved = carved_cube(0.3, 0.9);
         let mut hit = 0;
         for step in 0..500 {
-            let angle = step as f32 * 0.173;
-            let origin = Vec3A::new(3.0 * angle.cos(), (step % 7) as f32 * 0.3 - 0.9, 3.0 * angle.sin());
-            let target = Vec3A::new((step % 5) as f32 * 0.3 - 0.6, 0.1, (step % 3) as f32 * 0.4 - 0.4);
-            let ray = Ray::new(origin, (target - origin).normalize());
+            let ray = fan_ray(step);
             for t_max in [f32::INFINITY, 3.0] {
                 let all: Vec<f32> = ts(&carved, &ray).into_iter().filter(|t| *t < t_max).collect();
                 let nearest = carved.intersect(&ray, t_max).map(|c| c.t);
@@ -364,20 +380,12 @@ mod tests {
     fn a_carried_child_candidate_gives_the_surface_that_intersecting_the_child_again_finds() {
         // A box minus a ball (the box's hits have face parts), and that CSG united with a
         // ball: the nested CSG's parts carry flag bits of their own, too many to be carried.
-        let cube = Primitive::new(Shape::Box(AxisBox::new(Vec3A::splat(-1.0), Vec3A::splat(1.0))), Transform::IDENTITY);
-        let carved = Csg::new(CsgOperation::Difference, vec![cube, ball(0.3, 0.9)]).unwrap();
-        let nested = Csg::new(
-            CsgOperation::Union,
-            vec![Primitive::new(Shape::Csg(carved.clone()), Transform::IDENTITY), ball(0.0, 0.3)],
-        )
-        .unwrap();
+        let carved = carved_cube(0.3, 0.9);
+        let nested = with_small_ball(carved.clone());
         let (mut carried, mut found_again) = (0, 0);
         for csg in [&carved, &nested] {
             for step in 0..300 {
-                let angle = step as f32 * 0.173;
-                let origin = Vec3A::new(3.0 * angle.cos(), (step % 7) as f32 * 0.3 - 0.9, 3.0 * angle.sin());
-                let target = Vec3A::new((step % 5) as f32 * 0.3 - 0.6, 0.1, (step % 3) as f32 * 0.4 - 0.4);
-                let ray = Ray::new(origin, (target - origin).normalize());
+                let ray = fan_ray(step);
                 let _ = csg.for_each_hit(&ray, f32::INFINITY, &mut |candidate| {
                     let uncarried =
                         Candidate { part: candidate.part & !CARRIED & (TURNED | 1), u: 0.0, v: 0.0, ..candidate };
@@ -398,13 +406,8 @@ mod tests {
     #[test]
     fn csgs_nest() {
         // (a box minus a ball) united with a small ball inside the hole.
-        let cube = Primitive::new(Shape::Box(AxisBox::new(Vec3A::splat(-1.0), Vec3A::splat(1.0))), Transform::IDENTITY);
-        let carved = Csg::new(CsgOperation::Difference, vec![cube, ball(0.0, 0.9)]).unwrap();
-        let nested = Csg::new(
-            CsgOperation::Union,
-            vec![Primitive::new(Shape::Csg(carved), Transform::IDENTITY), ball(0.0, 0.3)],
-        )
-        .unwrap();
+        let carved = carved_cube(0.0, 0.9);
+        let nested = with_small_ball(carved);
         let ray = Ray::new(Vec3A::new(-5.0, 0.0, 0.0), Vec3A::X);
         assert_close(&ts(&nested, &ray), &[4.0, 4.1, 4.7, 5.3, 5.9, 6.0]);
         assert!(nested.contains(Vec3A::ZERO) && !nested.contains(Vec3A::new(0.5, 0.0, 0.0)));
