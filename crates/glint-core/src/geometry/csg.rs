@@ -98,7 +98,9 @@ impl Csg {
     #[inline]
     fn kept_candidate(&self, index: usize, turned: bool, child: &Candidate) -> Candidate {
         let turned = if turned { TURNED } else { 0 };
-        if child.part >> (30 - self.index_bits) == 0 {
+        // The bits above the index and below the flags; none are left for a CSG of 2^30
+        // children, which no memory holds.
+        if child.part >> 30u32.saturating_sub(self.index_bits) == 0 {
             let part = CARRIED | turned | child.part << self.index_bits | index as u32;
             Candidate { t: child.t, part, u: child.u, v: child.v }
         } else {
@@ -175,34 +177,13 @@ impl Csg {
     pub fn occluded_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> bool {
         self.visit_kept(ray, t_max, false, stats, &mut |_| ControlFlow::Break(())).is_break()
     }
-}
 
-impl Csg {
-    /// The child's own surface at the hit. The child's candidate (a mesh's triangle, a
-    /// box's face) is the one carried in this candidate, or else found again by repeating
-    /// the child's intersection, which reproduces `t` bit for bit.
+    /// The child's own surface at the hit, its normals turned for a subtracted child.
     fn surface_with(&self, ray: &Ray, candidate: &Candidate, uv: UvNeed) -> LocalHit {
         let index = (candidate.part & ((1 << self.index_bits) - 1)) as usize;
         let sign = if candidate.part & TURNED != 0 { -1.0 } else { 1.0 };
         let child = &self.children[index];
-        let mut own = Candidate::at(candidate.t);
-        if candidate.part & CARRIED != 0 {
-            own = Candidate {
-                part: (candidate.part & !(TURNED | CARRIED)) >> self.index_bits,
-                u: candidate.u,
-                v: candidate.v,
-                ..own
-            };
-        } else {
-            let _ = child.for_each_hit(ray, f32::INFINITY, &mut |found| {
-                if found.t == candidate.t {
-                    own = found;
-                    return ControlFlow::Break(());
-                }
-                ControlFlow::Continue(())
-            });
-        }
-        let hit = child.surface_hit_with(ray, &own, 0, uv);
+        let hit = child.surface_hit_with(ray, &self.child_candidate(child, ray, candidate), 0, uv);
         LocalHit {
             point: hit.point,
             point_error: hit.point_error,
@@ -210,6 +191,25 @@ impl Csg {
             shading_normal: hit.shading_normal * sign,
             uv: hit.uv,
         }
+    }
+
+    /// The child's candidate (a mesh's triangle, a box's face) of a kept hit: the one it
+    /// carries, or else the one found again by repeating the child's intersection, which
+    /// reproduces `t` bit for bit.
+    fn child_candidate(&self, child: &Primitive, ray: &Ray, candidate: &Candidate) -> Candidate {
+        if candidate.part & CARRIED != 0 {
+            let part = (candidate.part & !(TURNED | CARRIED)) >> self.index_bits;
+            return Candidate { part, ..*candidate };
+        }
+        let mut own = Candidate::at(candidate.t);
+        let _ = child.for_each_hit(ray, f32::INFINITY, &mut |found| {
+            if found.t == candidate.t {
+                own = found;
+                return ControlFlow::Break(());
+            }
+            ControlFlow::Continue(())
+        });
+        own
     }
 }
 
