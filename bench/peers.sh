@@ -102,6 +102,13 @@ PY
   fi
 }
 
+# One untimed run of each renderer first, so that the first timed run starts as the others do
+# and not right after the build: in the run of 2026-12-13 22:53 the first timed glint run took
+# 0.58 s against 0.50 and 0.52 s for the next two, with a fifth more CPU time.
+log "warming up: one untimed run of each renderer"
+"$glint" render examples/whitted.toml -W 64 -H 64 -s 1 -q -o "$povtmp/warm-up.png" >/dev/null 2>&1 || true
+povray -D -A +W64 +H64 +FN +Ibench/povray/whitted.pov +O"$povtmp/warm-up-pov.png" >/dev/null 2>&1 || true
+
 # The pairs: glint scene, POV-Ray scene, glint's max_depth (the .pov files default to the same).
 pairs="whitted:8 glass-stack:10 many-spheres:8"
 
