@@ -268,7 +268,7 @@ impl WideTree {
     /// Leaf counts, for statistics: `(leaves, items)`.
     pub fn leaf_statistics(&self) -> (usize, usize) {
         self.nodes.iter().fold((0, 0), |(leaves, items), node| {
-            let leaf_lanes = (0..WIDTH).filter(|lane| node.occupied & (1 << lane) != 0 && node.count[*lane] > 0);
+            let leaf_lanes = (0..WIDTH).filter(|lane| node.leaves & (1 << lane) != 0);
             leaf_lanes.fold((leaves, items), |(l, i), lane| (l + 1, i + usize::from(node.count[lane])))
         })
     }
