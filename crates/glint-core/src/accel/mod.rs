@@ -4,16 +4,34 @@
 //! The three traversals DESIGN.md principle 4 asks for: the nearest hit (camera, reflected and
 //! refracted rays), every hit (shadow feelers that multiply transparencies) and any hit (pure
 //! occlusion). Bounded primitives sit in a [`Bvh`]; unbounded ones (planes) are few and are
-//! tested on every ray.
+//! tested on every ray. Feelers to a light at a point can skip the hierarchy: a
+//! [`LightBuffer`] lists, for each direction from the light, the primitives in the way.
+
+mod light_buffer;
+
+pub use light_buffer::{FeelerSlabs, LightBuffer, Occluder};
 
 use crate::bvh::{BuildItem, BuildOptions, Bvh, TraversalCounter};
 use crate::geometry::{Candidate, Primitive};
-use crate::math::Ray;
+use crate::math::{Ray, Vec3A};
 use std::ops::ControlFlow;
 
 /// Objects are costly to test (a transform, maybe a whole mesh), so the top level splits
 /// down to single objects where the area heuristic allows.
 const TOP_LEVEL: BuildOptions = BuildOptions { traversal_cost: 0.5, max_leaf_size: 4, group: 1 };
+
+/// Below this many bounded primitives the top level is one wide node of leaves, which costs
+/// a feeler less than a light buffer's lookup; at and above it, feelers to a light at a point
+/// take the light buffer.
+const LIGHT_BUFFER_MIN_PRIMITIVES: usize = 17;
+
+/// A light buffer's cells along each edge of a cube face, per square root of the bounded
+/// primitives: 128 for 1,024 balls.
+const LIGHT_BUFFER_CELLS_PER_ROOT: f32 = 4.0;
+
+/// The most cells along a light buffer's face edge: 6 x 128 x 128 cells, 393 KB of cell
+/// starts a light.
+const LIGHT_BUFFER_MAX_RESOLUTION: usize = 128;
 
 /// All primitives of a scene, searchable.
 #[derive(Clone, Debug, Default)]
@@ -101,6 +119,74 @@ impl Aggregate {
             }
         })
         .is_break()
+    }
+
+    /// The light buffer of a light at `light` over this aggregate's bounded primitives, or
+    /// `None` when they are too few for one to pay, or too many for its memory.
+    pub fn light_buffer(&self, light: Vec3A) -> Option<LightBuffer> {
+        let bounds: Vec<_> = self
+            .primitives
+            .iter()
+            .enumerate()
+            .map(|(index, primitive)| (index as u32, primitive.world_bounds()))
+            .filter(|(_, bounds)| bounds.is_finite())
+            .collect();
+        if bounds.len() < LIGHT_BUFFER_MIN_PRIMITIVES {
+            return None;
+        }
+        let resolution = (LIGHT_BUFFER_CELLS_PER_ROOT * (bounds.len() as f32).sqrt()).ceil() as usize;
+        LightBuffer::build(light, &bounds, resolution.min(LIGHT_BUFFER_MAX_RESOLUTION))
+    }
+
+    /// What [`Aggregate::for_each_primitive_along`] does, for a shadow feeler that ends at the
+    /// light of `buffer` at `t = 1` (`ray.origin + ray.direction` is the light) with
+    /// `t_max <= 1`: it visits the unbounded primitives, then those the buffer lists for the
+    /// feeler's direction that come nearer the light than the feeler's origin. Any other
+    /// ray (or a zero direction) takes the hierarchy.
+    pub fn for_each_primitive_seen_from<C: TraversalCounter, F>(
+        &self,
+        buffer: &LightBuffer,
+        ray: &Ray,
+        t_max: f32,
+        stats: &mut C,
+        mut visit: F,
+    ) -> ControlFlow<()>
+    where
+        F: FnMut(u32, &Primitive, &mut C) -> ControlFlow<()>,
+    {
+        let lists = if t_max <= 1.0 { buffer.occluders(-ray.direction) } else { None };
+        let Some((everywhere, cell)) = lists else {
+            return self.for_each_primitive_along(ray, t_max, stats, visit);
+        };
+        // The feeler's points lie within its length of the light; the margin is the
+        // rounding of that length.
+        let reach = ray.direction.length() * (1.0 + 1e-5);
+        let slabs = FeelerSlabs::new(ray.origin, ray.direction, t_max);
+        let mut inner = C::default();
+        let mut flow = ControlFlow::Continue(());
+        'lists: {
+            for &index in &self.unbounded {
+                stats.add(0, 1);
+                if visit(index, &self.primitives[index as usize], &mut inner).is_break() {
+                    flow = ControlFlow::Break(());
+                    break 'lists;
+                }
+            }
+            for list in [everywhere, cell] {
+                for occluder in list.iter().take_while(|occluder| occluder.near < reach) {
+                    if !slabs.enters(&occluder.bounds) {
+                        continue;
+                    }
+                    stats.add(0, 1);
+                    if visit(occluder.index, &self.primitives[occluder.index as usize], &mut inner).is_break() {
+                        flow = ControlFlow::Break(());
+                        break 'lists;
+                    }
+                }
+            }
+        }
+        stats.merge_from(&inner);
+        flow
     }
 
     /// Calls `visit(index, primitive, counter)` for every primitive the ray may hit with

@@ -56,7 +56,7 @@ impl Tracer<'_> {
                 recorder.light(&contribution);
                 continue;
             }
-            let through = self.shadow_feeler::<R>(at, sample.target, counters);
+            let through = self.shadow_feeler::<R>(index, at, sample.target, counters);
             let outcome = if through.is_black() {
                 counters.shadow_blocked += 1;
                 FeelerOutcome::Blocked
@@ -89,6 +89,7 @@ impl Tracer<'_> {
     #[inline]
     fn shadow_feeler<R: TraceRecorder>(
         &self,
+        light: usize,
         at: &ShadingPoint,
         target: LightTarget,
         counters: &mut RayCounters,
@@ -103,9 +104,9 @@ impl Tracer<'_> {
             }
         };
         if R::COUNT_TRAVERSAL {
-            self.scene.transmittance(&feeler, t_max, &mut counters.shadow_traversal)
+            self.scene.transmittance_to_light(light, &feeler, t_max, &mut counters.shadow_traversal)
         } else {
-            self.scene.transmittance(&feeler, t_max, &mut Uncounted)
+            self.scene.transmittance_to_light(light, &feeler, t_max, &mut Uncounted)
         }
     }
 }

@@ -145,8 +145,14 @@ impl SceneBuilder {
                 }
             })
             .collect();
+        let aggregate = Aggregate::new(self.primitives);
+        let light_buffers = self
+            .lights
+            .iter()
+            .map(|light| light.position().and_then(|position| aggregate.light_buffer(position)))
+            .collect();
         Scene {
-            aggregate: Aggregate::new(self.primitives),
+            aggregate,
             objects: self.objects,
             interiors,
             materials: self.materials,
@@ -157,6 +163,7 @@ impl SceneBuilder {
             prioritized_interiors,
             shadow_roles,
             uv_needs,
+            light_buffers,
         }
     }
 }

@@ -6,7 +6,7 @@ mod queries;
 
 pub use builder::{SceneBuilder, SceneError};
 
-use crate::accel::Aggregate;
+use crate::accel::{Aggregate, LightBuffer};
 use crate::camera::Camera;
 use crate::geometry::{Primitive, UvNeed};
 use crate::light::Light;
@@ -97,6 +97,9 @@ pub struct Scene {
     /// Whether each object's hits need surface coordinates: whether any of its materials
     /// reads them.
     uv_needs: Vec<UvNeed>,
+    /// One for each light at a point, `None` for the others: the primitives in the way of
+    /// each direction from it.
+    light_buffers: Vec<Option<LightBuffer>>,
 }
 
 impl Scene {

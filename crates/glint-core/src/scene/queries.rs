@@ -1,8 +1,9 @@
 //! The three ray queries (DESIGN.md principle 4).
 
 use super::{Interior, ObjectId, Scene, ShadowRole};
+use crate::accel::LightBuffer;
 use crate::bvh::TraversalCounter;
-use crate::geometry::{Candidate, SurfaceHit};
+use crate::geometry::{Candidate, Primitive, SurfaceHit};
 use crate::math::{Color, Ray, Vec3A};
 use std::ops::ControlFlow;
 
@@ -36,21 +37,49 @@ impl Scene {
     /// higher-priority one is no interface at all (Schmidt and Budge 2002) and is not
     /// counted; it is recognised by testing the point against the higher-priority volumes.
     pub fn transmittance<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Color {
+        self.transmittance_through(None, ray, t_max, stats)
+    }
+
+    /// [`Scene::transmittance`] for a feeler to light `light` that ends at it at `t = 1`, as
+    /// [`crate::math::spawn_ray_to`] makes them: where the light is at a point, its light
+    /// buffer names the objects to test instead of the hierarchy. The answer is the same.
+    #[inline]
+    pub fn transmittance_to_light<C: TraversalCounter>(
+        &self,
+        light: usize,
+        ray: &Ray,
+        t_max: f32,
+        stats: &mut C,
+    ) -> Color {
+        let buffer = self.light_buffers.get(light).and_then(Option::as_ref);
+        self.transmittance_through(buffer, ray, t_max, stats)
+    }
+
+    #[inline]
+    fn transmittance_through<C: TraversalCounter>(
+        &self,
+        buffer: Option<&LightBuffer>,
+        ray: &Ray,
+        t_max: f32,
+        stats: &mut C,
+    ) -> Color {
         let mut through = Color::WHITE;
-        let _ = self.aggregate.for_each_primitive_along(ray, t_max, stats, |index, primitive, inner| {
-            match self.shadow_role(ObjectId(index)) {
-                ShadowRole::Ignored => ControlFlow::Continue(()),
-                // An opaque object blocks the light wherever it is hit: one any-hit test.
-                ShadowRole::Opaque if primitive.occluded_counted(ray, t_max, inner) => {
-                    through = Color::BLACK;
-                    ControlFlow::Break(())
-                }
-                ShadowRole::Opaque => ControlFlow::Continue(()),
-                ShadowRole::Transparent => primitive.for_each_hit_counted(ray, t_max, inner, &mut |candidate| {
-                    self.attenuate(&mut through, ObjectId(index), ray, &candidate)
-                }),
+        let visit = |index: u32, primitive: &Primitive, inner: &mut C| match self.shadow_role(ObjectId(index)) {
+            ShadowRole::Ignored => ControlFlow::Continue(()),
+            // An opaque object blocks the light wherever it is hit: one any-hit test.
+            ShadowRole::Opaque if primitive.occluded_counted(ray, t_max, inner) => {
+                through = Color::BLACK;
+                ControlFlow::Break(())
             }
-        });
+            ShadowRole::Opaque => ControlFlow::Continue(()),
+            ShadowRole::Transparent => primitive.for_each_hit_counted(ray, t_max, inner, &mut |candidate| {
+                self.attenuate(&mut through, ObjectId(index), ray, &candidate)
+            }),
+        };
+        let _ = match buffer {
+            Some(buffer) => self.aggregate.for_each_primitive_seen_from(buffer, ray, t_max, stats, visit),
+            None => self.aggregate.for_each_primitive_along(ray, t_max, stats, visit),
+        };
         through
     }
 

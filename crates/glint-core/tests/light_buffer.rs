@@ -1,0 +1,98 @@
+//! Shadow feelers to a point light through its light buffer find what they find down the
+//! hierarchy: the same light, blocked or attenuated alike.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
+use glint_core::bvh::{TraversalStats, Uncounted};
+use glint_core::camera::Camera;
+use glint_core::geometry::{Plane, Shape, Sphere};
+use glint_core::light::{Falloff, Light, PointLight};
+use glint_core::material::Material;
+use glint_core::math::{Color, Ray, Transform, Vec3A};
+use glint_core::scene::{Scene, SceneBuilder};
+use glint_core::texture::Texture;
+use proptest::prelude::*;
+
+const LIGHT: Vec3A = Vec3A::new(0.5, 3.0, -0.5);
+
+/// A floor, then 64 balls on a grid around and below the light, every third of glass (some
+/// overlapping their neighbours), one that casts no shadow, and a large glass ball around
+/// the light itself.
+fn balls_around_a_light() -> Scene {
+    let camera = Camera::look_at(Vec3A::new(0.0, 6.0, -12.0), Vec3A::ZERO, Vec3A::Y, 50.0).unwrap();
+    let mut builder = SceneBuilder::new(camera);
+    let glass = builder.add_material(Material {
+        color: Texture::Solid(Color::WHITE),
+        transparency: Color::new(0.9, 0.8, 0.7),
+        ior: 1.5,
+        ..Material::default()
+    });
+    let matte = builder.add_material(Material::default());
+    builder.add_object("floor", Shape::Plane(Plane), Transform::translation(-Vec3A::Y), matte, true).unwrap();
+    for index in 0..64 {
+        let center = Vec3A::new((index % 8) as f32 - 3.5, ((index * 5) % 3) as f32 * 0.7, (index / 8) as f32 - 3.5);
+        let radius = 0.3 + 0.05 * (index % 5) as f32;
+        let material = if index % 3 == 0 { glass } else { matte };
+        let shape = Shape::Sphere(Sphere::new(center, radius));
+        builder.add_object(format!("ball {index}"), shape, Transform::IDENTITY, material, index != 10).unwrap();
+    }
+    let around = Shape::Sphere(Sphere::new(LIGHT + Vec3A::new(0.1, 0.0, 0.0), 0.4));
+    builder.add_object("around the light", around, Transform::IDENTITY, glass, true).unwrap();
+    builder.add_light(Light::Point(PointLight {
+        position: LIGHT,
+        color: Color::WHITE,
+        intensity: 1.0,
+        falloff: Falloff::None,
+        ambient: Color::BLACK,
+    }));
+    builder.build()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn a_feeler_through_the_light_buffer_sees_what_it_sees_down_the_hierarchy(
+        origins in prop::collection::vec((-5.0f32..5.0, -1.0f32..3.0, -5.0f32..5.0), 64),
+    ) {
+        let scene = balls_around_a_light();
+        for (x, y, z) in origins {
+            let origin = Vec3A::new(x, y, z);
+            let feeler = Ray::new(origin, LIGHT - origin);
+            let walked = scene.transmittance(&feeler, 1.0, &mut Uncounted);
+            let looked_up = scene.transmittance_to_light(0, &feeler, 1.0, &mut Uncounted);
+            // Blocked alike; attenuated alike up to the order of the factors' products.
+            prop_assert_eq!(walked.is_black(), looked_up.is_black());
+            prop_assert_eq!(walked == Color::WHITE, looked_up == Color::WHITE);
+            let difference = walked
+                .to_array()
+                .iter()
+                .zip(looked_up.to_array())
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0f32, f32::max);
+            prop_assert!(difference < 1e-6, "{walked:?} against {looked_up:?} from {origin}");
+        }
+    }
+}
+
+#[test]
+fn feelers_through_the_light_buffer_walk_no_nodes_and_test_about_as_many_objects() {
+    let scene = balls_around_a_light();
+    let (mut walked, mut looked_up) = (TraversalStats::default(), TraversalStats::default());
+    let mut blocked = 0;
+    for step in 0..2_000 {
+        let angle = step as f32 * 0.37;
+        let origin = Vec3A::new(4.5 * angle.cos(), -0.99 + (step % 11) as f32 * 0.05, 4.5 * angle.sin());
+        let feeler = Ray::new(origin, LIGHT - origin);
+        let through = scene.transmittance(&feeler, 1.0, &mut walked);
+        assert_eq!(through, scene.transmittance_to_light(0, &feeler, 1.0, &mut looked_up));
+        blocked += usize::from(through.is_black());
+    }
+    // A feeler from the floor near the grid's edge meets a ball now and then.
+    assert!(blocked > 100 && blocked < 1_900, "{blocked} of 2,000 blocked");
+    assert_eq!(looked_up.nodes, 0);
+    assert!(walked.nodes >= 2_000);
+    // The buffer tests the objects whose boxes the feeler enters, as the hierarchy does, so
+    // the counts differ only by the order in which the walks meet a blocker.
+    let (walked_items, looked_up_items) = (walked.items as f64, looked_up.items as f64);
+    assert!((looked_up_items / walked_items - 1.0).abs() < 0.25, "{looked_up_items} against {walked_items}");
+}
