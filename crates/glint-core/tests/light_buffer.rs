@@ -59,7 +59,7 @@ proptest! {
             let origin = Vec3A::new(x, y, z);
             let feeler = Ray::new(origin, LIGHT - origin);
             let walked = scene.transmittance(&feeler, 1.0, &mut Uncounted);
-            let looked_up = scene.transmittance_to_light(0, &feeler, 1.0, &mut Uncounted);
+            let looked_up = scene.transmittance_to_light(0, &feeler, 1.0, None, &mut Uncounted);
             // Blocked alike; attenuated alike up to the order of the factors' products.
             prop_assert_eq!(walked.is_black(), looked_up.is_black());
             prop_assert_eq!(walked == Color::WHITE, looked_up == Color::WHITE);
@@ -84,7 +84,7 @@ fn feelers_through_the_light_buffer_walk_no_nodes_and_test_about_as_many_objects
         let origin = Vec3A::new(4.5 * angle.cos(), -0.99 + (step % 11) as f32 * 0.05, 4.5 * angle.sin());
         let feeler = Ray::new(origin, LIGHT - origin);
         let through = scene.transmittance(&feeler, 1.0, &mut walked);
-        assert_eq!(through, scene.transmittance_to_light(0, &feeler, 1.0, &mut looked_up));
+        assert_eq!(through, scene.transmittance_to_light(0, &feeler, 1.0, None, &mut looked_up));
         blocked += usize::from(through.is_black());
     }
     // A feeler from the floor near the grid's edge meets a ball now and then.

@@ -6,7 +6,7 @@
 mod common;
 
 use common::{shape, torus, unit_vector, vector};
-use glint_core::geometry::{Cone, Cylinder, Primitive, Shape, Sphere, SurfaceHit};
+use glint_core::geometry::{Cone, Cylinder, Primitive, Reentry, Shape, Sphere, SurfaceHit};
 use glint_core::math::{Ray, Transform, Vec3A, spawn_ray};
 use proptest::prelude::*;
 
@@ -114,6 +114,39 @@ proptest! {
         let leaving = spawn_ray(hit.point, hit.point_error, hit.geometric_normal, direction);
         let again = primitive.intersect(&leaving, f32::INFINITY);
         prop_assert!(again.is_none(), "re-hit at t = {:?} from {:?}", again.map(|c| c.t), hit.point);
+    }
+
+    /// What lets the queries skip the object a ray starts on ([`Shape::reentry`]): a flat
+    /// shape is not met again by a ray leaving it on either side, a convex one by a ray
+    /// leaving it outwards; and a convex one is closed, so a ray going in does meet it again.
+    #[test]
+    fn a_shape_that_a_ray_cannot_meet_again_is_not_met_again(
+        shape in shape(),
+        world_from_object in transform(),
+        from in unit_vector(),
+        aim in vector(1.0),
+        out in unit_vector(),
+        through in any::<bool>(),
+    ) {
+        let reentry = shape.reentry();
+        prop_assume!(reentry != Reentry::Possible);
+        let primitive = Primitive::new(shape, world_from_object);
+        let ray = aimed_ray(&primitive, from, aim);
+        let Some(hit) = first_hit(&primitive, &ray) else { return Ok(()) };
+        // Within a degree of the tangent plane the normal's own rounding decides (above).
+        prop_assume!(hit.geometric_normal.dot(ray.direction).abs() > 0.02);
+        let outward = hit.geometric_normal;
+        // A flat shape is left on either side; a convex one outwards, or inwards to check
+        // that it is met again.
+        let side = if through { -outward } else { outward };
+        let direction = if out.dot(side) > 0.05 { out } else { (out + side * 2.0).normalize() };
+        prop_assume!(direction.dot(side) > 0.05);
+        let leaving = spawn_ray(hit.point, hit.point_error, hit.geometric_normal, direction);
+        let again = primitive.intersect(&leaving, f32::INFINITY);
+        match (reentry, through) {
+            (Reentry::Inwards, true) => prop_assert!(again.is_some(), "a ray into a convex solid found no way out"),
+            _ => prop_assert!(again.is_none(), "met again at t = {:?} from {:?}", again.map(|c| c.t), hit.point),
+        }
     }
 
     #[test]

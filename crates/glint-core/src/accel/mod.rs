@@ -67,12 +67,22 @@ impl Aggregate {
     }
 
     /// Which primitive is hit nearest with `0 < t < t_max`, and where on it, without the
-    /// surface record: what a ray tracing library's intersection query returns.
-    pub fn nearest<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<(u32, Candidate)> {
+    /// surface record: what a ray tracing library's intersection query returns. Primitive
+    /// `left_behind`, which the ray starts on and cannot meet again, is not tested.
+    pub fn nearest<C: TraversalCounter>(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        left_behind: Option<u32>,
+        stats: &mut C,
+    ) -> Option<(u32, Candidate)> {
         let mut nearest: Option<(u32, Candidate)> = None;
         let mut t_nearest = t_max;
         let mut inner = C::default();
         let mut test = |index: u32, t_limit: &mut f32| {
+            if Some(index) == left_behind {
+                return ControlFlow::Continue(());
+            }
             if let Some(candidate) = self.primitives[index as usize].intersect_counted(ray, *t_limit, &mut inner) {
                 *t_limit = candidate.t;
                 nearest = Some((index, candidate));
@@ -260,7 +270,8 @@ mod tests {
             let ray = Ray::new(origin, (target - origin).normalize());
             let expected = brute_force_closest(&aggregate, &ray);
             let stats = &mut TraversalStats::default();
-            let found = aggregate.nearest(&ray, f32::INFINITY, stats).map(|(index, candidate)| (index, candidate.t));
+            let found =
+                aggregate.nearest(&ray, f32::INFINITY, None, stats).map(|(index, candidate)| (index, candidate.t));
             assert_eq!(found, expected, "ray {step}");
             let mut all = 0;
             let _ = aggregate.for_each_hit(&ray, f32::INFINITY, stats, |_, _| {

@@ -151,6 +151,20 @@ macro_rules! dispatch {
     };
 }
 
+/// Whether a ray that starts on a shape's surface can meet that shape again: what lets a
+/// shadow feeler, a reflected or a refracted ray skip the object it leaves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reentry {
+    /// A flat surface (a plane, a triangle, a disk, a quad): a ray that leaves it on either
+    /// side never meets it again.
+    Never,
+    /// A convex solid (a sphere, a box, a capped cylinder or cone, a capsule): a ray that
+    /// leaves its surface outwards never meets it again; one that goes inwards crosses it.
+    Inwards,
+    /// Anything else (a mesh, a torus, a CSG, an open tube): a ray may meet it again.
+    Possible,
+}
+
 impl Shape {
     /// The shape's kind as a user sees it in scene files and diagnostics.
     pub fn kind_name(&self) -> &'static str {
@@ -167,6 +181,18 @@ impl Shape {
             Shape::Capsule(_) => "capsule",
             Shape::Torus(_) => "torus",
             Shape::Csg(_) => "csg",
+        }
+    }
+
+    /// Whether a ray leaving the shape's surface can meet it again. An affine placement
+    /// keeps a flat shape flat and a convex one convex, so this holds in world space too.
+    pub fn reentry(&self) -> Reentry {
+        match self {
+            Shape::Plane(_) | Shape::Triangle(_) | Shape::Disk(_) | Shape::Quad(_) => Reentry::Never,
+            Shape::Sphere(_) | Shape::Box(_) | Shape::Capsule(_) => Reentry::Inwards,
+            Shape::Cylinder(cylinder) if cylinder.capped => Reentry::Inwards,
+            Shape::Cone(cone) if cone.capped => Reentry::Inwards,
+            Shape::Cylinder(_) | Shape::Cone(_) | Shape::Mesh(_) | Shape::Torus(_) | Shape::Csg(_) => Reentry::Possible,
         }
     }
 }

@@ -58,7 +58,7 @@ impl Tracer<'_> {
     ) -> Color {
         counters.tree_ray(state.kind, state.depth);
         recorder.ray(state.kind, state.depth, ray, state.coefficient);
-        let hit = self.closest_hit::<R>(ray, state.kind, counters);
+        let hit = self.closest_hit::<R>(ray, state.kind, None, counters);
         // "If there is no such intersection, return the color black."
         let Some(hit) = hit else {
             recorder.missed(Color::BLACK);

@@ -9,6 +9,7 @@ use crate::light::LightTarget;
 use crate::material::{Material, SpecularModel};
 use crate::math::optics::reflect;
 use crate::math::{Color, Ray, Vec3A, spawn_ray, spawn_ray_to};
+use crate::scene::ObjectId;
 
 /// A hit as shading sees it: normals already facing the incoming ray.
 #[derive(Clone, Copy, Debug)]
@@ -19,6 +20,10 @@ pub(super) struct ShadingPoint {
     pub shading_normal: Vec3A,
     /// Unit vector towards the viewer, `-I`.
     pub to_viewer: Vec3A,
+    /// The object hit, and its outward geometric normal (before any flip), for
+    /// [`crate::scene::Scene::left_behind`].
+    pub object: ObjectId,
+    pub outward_normal: Vec3A,
 }
 
 impl Tracer<'_> {
@@ -103,10 +108,11 @@ impl Tracer<'_> {
                 (spawn_ray(at.point, at.point_error, at.geometric_normal, to_light), f32::INFINITY)
             }
         };
+        let left_behind = self.scene.left_behind(at.object, at.outward_normal, feeler.direction);
         if R::COUNT_TRAVERSAL {
-            self.scene.transmittance_to_light(light, &feeler, t_max, &mut counters.shadow_traversal)
+            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, &mut counters.shadow_traversal)
         } else {
-            self.scene.transmittance_to_light(light, &feeler, t_max, &mut Uncounted)
+            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, &mut Uncounted)
         }
     }
 }

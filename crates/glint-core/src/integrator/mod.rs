@@ -92,12 +92,21 @@ pub struct RayState {
     pub weight: Color,
     /// The media the ray is inside.
     pub media: MediaStack,
+    /// The object the ray starts on and cannot meet again ([`Scene::left_behind`]).
+    pub left_behind: Option<ObjectId>,
 }
 
 impl RayState {
     /// A camera ray starting inside `media`.
     pub fn camera(media: MediaStack) -> Self {
-        Self { kind: RayKind::Camera, depth: 0, coefficient: Color::WHITE, weight: Color::WHITE, media }
+        Self {
+            kind: RayKind::Camera,
+            depth: 0,
+            coefficient: Color::WHITE,
+            weight: Color::WHITE,
+            media,
+            left_behind: None,
+        }
     }
 }
 
@@ -179,6 +188,8 @@ impl<'scene> Tracer<'scene> {
             geometric_normal: hit.geometric_normal * flip,
             shading_normal: hit.shading_normal * flip,
             to_viewer: -ray.direction,
+            object,
+            outward_normal: hit.geometric_normal,
         };
         recorder.hit(&HitRecord {
             surface: hit,
@@ -223,9 +234,12 @@ impl<'scene> Tracer<'scene> {
 
         // "if (material is reflective): reflectedRay = build reflected ray;
         //  color += material reflective coefficient * TraceRay(reflectedRay)"
-        if let Some(child) = self.child(state, RayKind::Reflected, reflected_weight, found.media, counters, recorder) {
+        if let Some(mut child) =
+            self.child(state, RayKind::Reflected, reflected_weight, found.media, counters, recorder)
+        {
             let direction = reflect(ray.direction, at.shading_normal).normalize();
             let reflected = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
+            child.left_behind = self.scene.left_behind(object, hit.geometric_normal, direction);
             counters.reflected += 1;
             color += reflected_weight * self.trace(&reflected, &child, counters, recorder);
         }
@@ -234,8 +248,10 @@ impl<'scene> Tracer<'scene> {
         //  refractedRay = build refracted ray;
         //  color += material transparency coefficient * TraceRay(refractedRay)"
         if let Transmission::Refracted { ray: refracted, media } = transmission
-            && let Some(child) = self.child(state, RayKind::Refracted, material.transparency, media, counters, recorder)
+            && let Some(mut child) =
+                self.child(state, RayKind::Refracted, material.transparency, media, counters, recorder)
         {
+            child.left_behind = self.scene.left_behind(object, hit.geometric_normal, refracted.direction);
             counters.refracted += 1;
             color += material.transparency * self.trace(&refracted, &child, counters, recorder);
         }
@@ -264,7 +280,7 @@ impl<'scene> Tracer<'scene> {
             recorder.pruned(kind, weight);
             return None;
         }
-        Some(RayState { kind, depth: parent.depth + 1, coefficient, weight, media })
+        Some(RayState { kind, depth: parent.depth + 1, coefficient, weight, media, left_behind: None })
     }
 
     /// The scene's closest hit along `ray`, its traversal counted for `kind` when the
@@ -274,12 +290,13 @@ impl<'scene> Tracer<'scene> {
         &self,
         ray: &Ray,
         kind: RayKind,
+        left_behind: Option<ObjectId>,
         counters: &mut RayCounters,
     ) -> Option<SurfaceHit> {
         if R::COUNT_TRAVERSAL {
-            self.scene.closest_hit(ray, f32::INFINITY, counters.traversal_of(kind))
+            self.scene.closest_hit_past(ray, f32::INFINITY, left_behind, counters.traversal_of(kind))
         } else {
-            self.scene.closest_hit(ray, f32::INFINITY, &mut Uncounted)
+            self.scene.closest_hit_past(ray, f32::INFINITY, left_behind, &mut Uncounted)
         }
     }
 
@@ -291,8 +308,9 @@ impl<'scene> Tracer<'scene> {
         let outside_ior = self.scene.environment().outside_ior;
         let mut ray = *ray;
         let mut media = state.media;
+        let mut left_behind = state.left_behind;
         for false_hits in 0..MAX_FALSE_HITS {
-            let hit = self.closest_hit::<R>(&ray, state.kind, counters)?;
+            let hit = self.closest_hit::<R>(&ray, state.kind, left_behind, counters)?;
             let Some(interior) = self.scene.interior_of(ObjectId(hit.primitive)) else {
                 return Some(Found { hit, media, transition: None, false_hits });
             };
@@ -310,6 +328,7 @@ impl<'scene> Tracer<'scene> {
             counters.continued += 1;
             media = transition.after;
             ray = spawn_ray(hit.point, hit.point_error, hit.geometric_normal, ray.direction);
+            left_behind = self.scene.left_behind(ObjectId(hit.primitive), hit.geometric_normal, ray.direction);
         }
         None
     }

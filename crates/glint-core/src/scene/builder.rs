@@ -145,6 +145,7 @@ impl SceneBuilder {
                 }
             })
             .collect();
+        let reentries = self.primitives.iter().map(|primitive| primitive.shape.reentry()).collect();
         let aggregate = Aggregate::new(self.primitives);
         let light_buffers = self
             .lights
@@ -164,6 +165,7 @@ impl SceneBuilder {
             shadow_roles,
             uv_needs,
             light_buffers,
+            reentries,
         }
     }
 }

@@ -8,7 +8,7 @@ pub use builder::{SceneBuilder, SceneError};
 
 use crate::accel::{Aggregate, LightBuffer};
 use crate::camera::Camera;
-use crate::geometry::{Primitive, UvNeed};
+use crate::geometry::{Primitive, Reentry, UvNeed};
 use crate::light::Light;
 use crate::material::Material;
 use crate::math::Color;
@@ -100,6 +100,8 @@ pub struct Scene {
     /// One for each light at a point, `None` for the others: the primitives in the way of
     /// each direction from it.
     light_buffers: Vec<Option<LightBuffer>>,
+    /// Whether a ray leaving each object can meet it again.
+    reentries: Vec<Reentry>,
 }
 
 impl Scene {

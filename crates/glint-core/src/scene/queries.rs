@@ -3,7 +3,7 @@
 use super::{Interior, ObjectId, Scene, ShadowRole};
 use crate::accel::LightBuffer;
 use crate::bvh::TraversalCounter;
-use crate::geometry::{Candidate, Primitive, SurfaceHit};
+use crate::geometry::{Candidate, Primitive, Reentry, SurfaceHit};
 use crate::math::{Color, Ray, Vec3A};
 use std::ops::ControlFlow;
 
@@ -13,7 +13,20 @@ impl Scene {
     /// material of the object hit reads surface coordinates.
     #[inline]
     pub fn closest_hit<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<SurfaceHit> {
-        let (index, candidate) = self.aggregate.nearest(ray, t_max, stats)?;
+        self.closest_hit_past(ray, t_max, None, stats)
+    }
+
+    /// [`Scene::closest_hit`] for a ray that starts on object `left_behind` and cannot meet
+    /// it again ([`Scene::left_behind`]): that object is not tested.
+    #[inline]
+    pub fn closest_hit_past<C: TraversalCounter>(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        left_behind: Option<ObjectId>,
+        stats: &mut C,
+    ) -> Option<SurfaceHit> {
+        let (index, candidate) = self.aggregate.nearest(ray, t_max, left_behind.map(|object| object.0), stats)?;
         let uv = self.uv_needs[index as usize];
         Some(self.primitives()[index as usize].surface_hit_with(ray, &candidate, index, uv))
     }
@@ -22,7 +35,7 @@ impl Scene {
     /// surface record (for benchmarks against ray tracing libraries' intersection queries).
     #[inline]
     pub fn nearest<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<(ObjectId, f32)> {
-        self.aggregate.nearest(ray, t_max, stats).map(|(index, candidate)| (ObjectId(index), candidate.t))
+        self.aggregate.nearest(ray, t_max, None, stats).map(|(index, candidate)| (ObjectId(index), candidate.t))
     }
 
     /// What fraction of light gets through along a shadow feeler, `0 < t < t_max`.
@@ -37,34 +50,40 @@ impl Scene {
     /// higher-priority one is no interface at all (Schmidt and Budge 2002) and is not
     /// counted; it is recognised by testing the point against the higher-priority volumes.
     pub fn transmittance<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Color {
-        self.transmittance_through(None, ray, t_max, stats)
+        self.transmittance_through(None, None, ray, t_max, stats)
     }
 
     /// [`Scene::transmittance`] for a feeler to light `light` that ends at it at `t = 1`, as
-    /// [`crate::math::spawn_ray_to`] makes them: where the light is at a point, its light
-    /// buffer names the objects to test instead of the hierarchy. The answer is the same.
+    /// [`crate::math::spawn_ray_to`] makes them, and starts on object `left_behind`, which it
+    /// cannot meet again ([`Scene::left_behind`]) and does not test. Where the light is at a
+    /// point, its light buffer names the objects to test instead of the hierarchy. The answer
+    /// is the same.
     #[inline]
     pub fn transmittance_to_light<C: TraversalCounter>(
         &self,
         light: usize,
         ray: &Ray,
         t_max: f32,
+        left_behind: Option<ObjectId>,
         stats: &mut C,
     ) -> Color {
         let buffer = self.light_buffers.get(light).and_then(Option::as_ref);
-        self.transmittance_through(buffer, ray, t_max, stats)
+        self.transmittance_through(buffer, left_behind, ray, t_max, stats)
     }
 
     #[inline]
     fn transmittance_through<C: TraversalCounter>(
         &self,
         buffer: Option<&LightBuffer>,
+        left_behind: Option<ObjectId>,
         ray: &Ray,
         t_max: f32,
         stats: &mut C,
     ) -> Color {
         let mut through = Color::WHITE;
+        let left_behind = left_behind.map(|object| object.0);
         let visit = |index: u32, primitive: &Primitive, inner: &mut C| match self.shadow_role(ObjectId(index)) {
+            _ if Some(index) == left_behind => ControlFlow::Continue(()),
             ShadowRole::Ignored => ControlFlow::Continue(()),
             // An opaque object blocks the light wherever it is hit: one any-hit test.
             ShadowRole::Opaque if primitive.occluded_counted(ray, t_max, inner) => {
@@ -118,6 +137,20 @@ impl Scene {
             visit(ObjectId(primitive), candidate.part, candidate.t);
             ControlFlow::Continue(())
         });
+    }
+
+    /// The object a ray cannot meet again when it starts on `object`'s surface, whose
+    /// outward geometric normal there is `outward_normal`, and goes in `direction`: the
+    /// object itself where its shape is flat, or convex and the ray leaves outwards
+    /// ([`Reentry`]); `None` where the ray may cross it again. The queries skip it, which
+    /// saves a test that could only miss.
+    #[inline]
+    pub fn left_behind(&self, object: ObjectId, outward_normal: Vec3A, direction: Vec3A) -> Option<ObjectId> {
+        match self.reentries[object.0 as usize] {
+            Reentry::Never => Some(object),
+            Reentry::Inwards if direction.dot(outward_normal) > 0.0 => Some(object),
+            Reentry::Inwards | Reentry::Possible => None,
+        }
     }
 
     fn is_inside_higher_priority(&self, point: Vec3A, interior: &Interior) -> bool {
