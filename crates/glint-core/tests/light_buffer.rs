@@ -1,5 +1,6 @@
 //! Shadow feelers to a point light through its light buffer find what they find down the
-//! hierarchy: the same light, blocked or attenuated alike.
+//! hierarchy: the same light, blocked or attenuated alike; camera rays through the camera's
+//! vista buffer find the same hits.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use glint_core::bvh::{TraversalStats, Uncounted};
@@ -15,10 +16,12 @@ use proptest::prelude::*;
 const LIGHT: Vec3A = Vec3A::new(0.5, 3.0, -0.5);
 
 /// A floor, then 64 balls on a grid around and below the light, every third of glass (some
-/// overlapping their neighbours), one that casts no shadow, and a large glass ball around
-/// the light itself.
+/// overlapping their neighbours), one that casts no shadow, 8 small balls on the floor, and
+/// a glass ball around the light itself.
+const EYE: Vec3A = Vec3A::new(0.0, 6.0, -12.0);
+
 fn balls_around_a_light() -> Scene {
-    let camera = Camera::look_at(Vec3A::new(0.0, 6.0, -12.0), Vec3A::ZERO, Vec3A::Y, 50.0).unwrap();
+    let camera = Camera::look_at(EYE, Vec3A::ZERO, Vec3A::Y, 50.0).unwrap();
     let mut builder = SceneBuilder::new(camera);
     let glass = builder.add_material(Material {
         color: Texture::Solid(Color::WHITE),
@@ -34,6 +37,11 @@ fn balls_around_a_light() -> Scene {
         let material = if index % 3 == 0 { glass } else { matte };
         let shape = Shape::Sphere(Sphere::new(center, radius));
         builder.add_object(format!("ball {index}"), shape, Transform::IDENTITY, material, index != 10).unwrap();
+    }
+    // Balls resting on the floor: a ray that grazes one meets the floor just behind it.
+    for index in 0..8 {
+        let ball = Shape::Sphere(Sphere::new(Vec3A::new(index as f32 - 3.5, -0.8, -4.5), 0.2));
+        builder.add_object(format!("pebble {index}"), ball, Transform::IDENTITY, matte, true).unwrap();
     }
     let around = Shape::Sphere(Sphere::new(LIGHT + Vec3A::new(0.1, 0.0, 0.0), 0.4));
     builder.add_object("around the light", around, Transform::IDENTITY, glass, true).unwrap();
@@ -95,4 +103,40 @@ fn feelers_through_the_light_buffer_walk_no_nodes_and_test_about_as_many_objects
     // the counts differ only by the order in which the walks meet a blocker.
     let (walked_items, looked_up_items) = (walked.items as f64, looked_up.items as f64);
     assert!((looked_up_items / walked_items - 1.0).abs() < 0.25, "{looked_up_items} against {walked_items}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn a_camera_ray_through_the_vista_buffer_finds_the_hit_it_finds_down_the_hierarchy(
+        directions in prop::collection::vec((-1.0f32..1.0, -1.0f32..0.3, 0.2f32..1.0), 64),
+    ) {
+        let scene = balls_around_a_light();
+        for (x, y, z) in directions {
+            let ray = Ray::new(EYE, Vec3A::new(x, y, z).normalize());
+            let walked = scene.closest_hit(&ray, f32::INFINITY, &mut Uncounted);
+            let looked_up = scene.closest_hit_from_camera(&ray, f32::INFINITY, &mut Uncounted);
+            prop_assert_eq!(walked, looked_up);
+        }
+    }
+}
+
+#[test]
+fn camera_rays_through_the_vista_buffer_walk_no_nodes_and_others_walk_the_hierarchy() {
+    let scene = balls_around_a_light();
+    let (mut from_eye, mut elsewhere) = (TraversalStats::default(), TraversalStats::default());
+    let mut hits = 0;
+    for step in 0..1_000 {
+        let (column, row) = ((step % 40) as f32 / 40.0, (step / 40) as f32 / 25.0);
+        let direction = (Vec3A::new(column - 0.5, -0.2 - 0.6 * row, 1.0)).normalize();
+        let from_eye_hit = scene.closest_hit_from_camera(&Ray::new(EYE, direction), f32::INFINITY, &mut from_eye);
+        hits += usize::from(from_eye_hit.is_some());
+        // A ray from anywhere else is no camera ray of this camera: it takes the hierarchy.
+        let _ = scene.closest_hit_from_camera(&Ray::new(EYE + Vec3A::X, direction), f32::INFINITY, &mut elsewhere);
+    }
+    assert!(hits > 500, "{hits} of 1,000 hit");
+    assert_eq!(from_eye.nodes, 0);
+    assert!(from_eye.items >= 1_000, "the floor, at least, is tested by every ray");
+    assert!(elsewhere.nodes >= 1_000);
 }

@@ -135,7 +135,7 @@ pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &
         "rays spawned per hit        {:.3} (the seed's bound n + 2 = {} with n = {lights} lights)",
         derived.spawned_per_hit, derived.bound_per_hit
     );
-    if stats.rays.camera_traversal.nodes > 0 {
+    if stats.rays.camera_traversal.nodes > 0 || stats.rays.camera_traversal.items > 0 {
         let _ = writeln!(out, "BVH work per ray            {:>10}  {:>10}", "nodes", "tests");
         for (label, count, traversal) in traversal_rows(stats) {
             let (nodes, items) = per_ray(&traversal, count);

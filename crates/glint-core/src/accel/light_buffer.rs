@@ -7,6 +7,10 @@
 //! cell can be in its way, and of those only the ones nearer the light than the feeler's
 //! origin. One cell lookup replaces the walk down the hierarchy that a feeler would make
 //! otherwise. POV-Ray has the same device under the same name.
+//!
+//! The camera has one as well, POV-Ray's vista buffer: every camera ray starts at the eye, so
+//! the cell of its direction lists the objects it can hit, nearest the eye first, and the
+//! search stops at the first object farther than the nearest hit found.
 
 use crate::math::{Bounds3, Vec3A};
 
@@ -35,34 +39,33 @@ pub struct Occluder {
     pub near: f32,
 }
 
-/// A feeler's segment, `origin + t * direction` for `0 < t < t_max`, set up for slab tests
-/// against occluders' bounds: the test the hierarchy makes of a box, so a feeler tests the
-/// objects whose boxes it enters, as it would down the hierarchy.
+/// A ray, `origin + t * direction`, set up for slab tests against occluders' bounds: the
+/// test the hierarchy makes of a box, so a ray tests the objects whose boxes it enters, as
+/// it would down the hierarchy.
 #[derive(Clone, Copy, Debug)]
-pub struct FeelerSlabs {
+pub struct RaySlabs {
     origin: Vec3A,
     inverse: Vec3A,
-    t_max: f32,
 }
 
-impl FeelerSlabs {
+impl RaySlabs {
     #[inline]
-    pub fn new(origin: Vec3A, direction: Vec3A, t_max: f32) -> Self {
-        Self { origin, inverse: direction.recip(), t_max }
+    pub fn new(origin: Vec3A, direction: Vec3A) -> Self {
+        Self { origin, inverse: direction.recip() }
     }
 
-    /// Whether the segment enters `bounds`. A direction component that is exactly zero
+    /// Whether the ray enters `bounds` with `0 < t < t_max`. A direction component that is exactly zero
     /// gives an infinite reciprocal, and a slab plane through the origin then `0 * inf`,
     /// NaN, which is opened to the whole line (pbrt-v4, section 6.1.2).
     #[inline]
-    pub fn enters(&self, bounds: &Bounds3) -> bool {
+    pub fn enters(&self, bounds: &Bounds3, t_max: f32) -> bool {
         let t0 = (bounds.min - self.origin) * self.inverse;
         let t1 = (bounds.max - self.origin) * self.inverse;
         let t0 = Vec3A::select(t0.is_nan_mask(), Vec3A::NEG_INFINITY, t0);
         let t1 = Vec3A::select(t1.is_nan_mask(), Vec3A::INFINITY, t1);
         let near = t0.min(t1).max_element().max(0.0);
         let far = t0.max(t1).min_element() * ROUNDING_WIDENING;
-        near <= far.min(self.t_max)
+        near <= far.min(t_max)
     }
 }
 

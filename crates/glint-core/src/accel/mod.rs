@@ -9,7 +9,7 @@
 
 mod light_buffer;
 
-pub use light_buffer::{FeelerSlabs, LightBuffer, Occluder};
+pub use light_buffer::{LightBuffer, Occluder, RaySlabs};
 
 use crate::bvh::{BuildItem, BuildOptions, Bvh, TraversalCounter};
 use crate::geometry::{Candidate, Primitive};
@@ -98,6 +98,52 @@ impl Aggregate {
         nearest
     }
 
+    /// [`Aggregate::nearest`] for a ray from the point of `buffer` (a camera ray from the
+    /// eye): the unbounded primitives, then those the buffer lists for the ray's direction,
+    /// nearest the point first, until one is farther than the nearest hit found. Any other
+    /// ray (or a zero direction) takes the hierarchy.
+    pub fn nearest_seen_from<C: TraversalCounter>(
+        &self,
+        buffer: &LightBuffer,
+        ray: &Ray,
+        t_max: f32,
+        stats: &mut C,
+    ) -> Option<(u32, Candidate)> {
+        let Some((everywhere, cell)) = buffer.occluders(ray.direction) else {
+            return self.nearest(ray, t_max, None, stats);
+        };
+        let mut nearest: Option<(u32, Candidate)> = None;
+        let mut t_nearest = t_max;
+        let mut inner = C::default();
+        let mut test = |index: u32, t_limit: &mut f32| {
+            if let Some(candidate) = self.primitives[index as usize].intersect_counted(ray, *t_limit, &mut inner) {
+                *t_limit = candidate.t;
+                nearest = Some((index, candidate));
+            }
+        };
+        for &index in &self.unbounded {
+            stats.add(0, 1);
+            test(index, &mut t_nearest);
+        }
+        // Distances from the point are `t` times the direction's length; the margin is the
+        // rounding of that length.
+        let length = ray.direction.length() * (1.0 + 1e-5);
+        let slabs = RaySlabs::new(ray.origin, ray.direction);
+        for list in [everywhere, cell] {
+            for occluder in list {
+                if occluder.near > t_nearest * length {
+                    break;
+                }
+                if slabs.enters(&occluder.bounds, t_nearest) {
+                    stats.add(0, 1);
+                    test(occluder.index, &mut t_nearest);
+                }
+            }
+        }
+        stats.merge_from(&inner);
+        nearest
+    }
+
     /// Calls `visit(primitive, candidate)` for every hit with `0 < t < t_max`, in no
     /// particular order, until it breaks.
     pub fn for_each_hit<C: TraversalCounter, F>(
@@ -171,7 +217,7 @@ impl Aggregate {
         // The feeler's points lie within its length of the light; the margin is the
         // rounding of that length.
         let reach = ray.direction.length() * (1.0 + 1e-5);
-        let slabs = FeelerSlabs::new(ray.origin, ray.direction, t_max);
+        let slabs = RaySlabs::new(ray.origin, ray.direction);
         let mut inner = C::default();
         let mut flow = ControlFlow::Continue(());
         'lists: {
@@ -184,7 +230,7 @@ impl Aggregate {
             }
             for list in [everywhere, cell] {
                 for occluder in list.iter().take_while(|occluder| occluder.near < reach) {
-                    if !slabs.enters(&occluder.bounds) {
+                    if !slabs.enters(&occluder.bounds, t_max) {
                         continue;
                     }
                     stats.add(0, 1);

@@ -152,6 +152,7 @@ impl SceneBuilder {
             .iter()
             .map(|light| light.position().and_then(|position| aggregate.light_buffer(position)))
             .collect();
+        let vista_buffer = aggregate.light_buffer(self.camera.position());
         Scene {
             aggregate,
             objects: self.objects,
@@ -165,6 +166,7 @@ impl SceneBuilder {
             shadow_roles,
             uv_needs,
             light_buffers,
+            vista_buffer,
             reentries,
         }
     }

@@ -100,6 +100,8 @@ pub struct Scene {
     /// One for each light at a point, `None` for the others: the primitives in the way of
     /// each direction from it.
     light_buffers: Vec<Option<LightBuffer>>,
+    /// The same seen from the camera, for camera rays: POV-Ray's vista buffer.
+    vista_buffer: Option<LightBuffer>,
     /// Whether a ray leaving each object can meet it again.
     reentries: Vec<Reentry>,
 }

@@ -31,6 +31,26 @@ impl Scene {
         Some(self.primitives()[index as usize].surface_hit_with(ray, &candidate, index, uv))
     }
 
+    /// [`Scene::closest_hit`] for a camera ray: one from the camera's position takes the
+    /// camera's vista buffer where the scene has one ([`LightBuffer`]). The hit is the same.
+    #[inline]
+    pub fn closest_hit_from_camera<C: TraversalCounter>(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        stats: &mut C,
+    ) -> Option<SurfaceHit> {
+        let found = match &self.vista_buffer {
+            Some(buffer) if ray.origin == self.camera.position() => {
+                self.aggregate.nearest_seen_from(buffer, ray, t_max, stats)
+            }
+            _ => self.aggregate.nearest(ray, t_max, None, stats),
+        };
+        let (index, candidate) = found?;
+        let uv = self.uv_needs[index as usize];
+        Some(self.primitives()[index as usize].surface_hit_with(ray, &candidate, index, uv))
+    }
+
     /// The nearest hit's object and parameter `t` with `0 < t < t_max`, without building the
     /// surface record (for benchmarks against ray tracing libraries' intersection queries).
     #[inline]
