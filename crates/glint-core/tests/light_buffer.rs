@@ -1,12 +1,12 @@
-//! Shadow feelers to a point light through its light buffer find what they find down the
-//! hierarchy: the same light, blocked or attenuated alike; camera rays through the camera's
-//! vista buffer find the same hits.
+//! Shadow feelers through their light's buffer, to a point light or a directional one, find
+//! what they find down the hierarchy: the same light, blocked or attenuated alike; camera
+//! rays through the camera's vista buffer find the same hits.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use glint_core::bvh::{TraversalStats, Uncounted};
 use glint_core::camera::Camera;
 use glint_core::geometry::{Plane, Shape, Sphere};
-use glint_core::light::{Falloff, Light, PointLight};
+use glint_core::light::{DirectionalLight, Falloff, Light, PointLight};
 use glint_core::material::Material;
 use glint_core::math::{Color, Ray, Transform, Vec3A};
 use glint_core::scene::{Scene, SceneBuilder};
@@ -18,6 +18,9 @@ const LIGHT: Vec3A = Vec3A::new(0.5, 3.0, -0.5);
 /// A floor, then 64 balls on a grid around and below the light, every third of glass (some
 /// overlapping their neighbours), one that casts no shadow, 8 small balls on the floor, and
 /// a glass ball around the light itself.
+/// The directional light shines down and a little sideways: towards it is up and back.
+const TOWARDS_SUN: Vec3A = Vec3A::new(-0.19245009, 0.9622505, -0.19245009);
+
 const EYE: Vec3A = Vec3A::new(0.0, 6.0, -12.0);
 
 fn balls_around_a_light() -> Scene {
@@ -50,6 +53,12 @@ fn balls_around_a_light() -> Scene {
         color: Color::WHITE,
         intensity: 1.0,
         falloff: Falloff::None,
+        ambient: Color::BLACK,
+    }));
+    builder.add_light(Light::Directional(DirectionalLight {
+        direction: -TOWARDS_SUN,
+        color: Color::WHITE,
+        intensity: 1.0,
         ambient: Color::BLACK,
     }));
     builder.build()
@@ -139,4 +148,47 @@ fn camera_rays_through_the_vista_buffer_walk_no_nodes_and_others_walk_the_hierar
     assert_eq!(from_eye.nodes, 0);
     assert!(from_eye.items >= 1_000, "the floor, at least, is tested by every ray");
     assert!(elsewhere.nodes >= 1_000);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn a_feeler_to_a_directional_light_through_its_buffer_sees_what_it_sees_down_the_hierarchy(
+        origins in prop::collection::vec((-6.0f32..6.0, -1.0f32..3.0, -6.0f32..6.0), 64),
+    ) {
+        let scene = balls_around_a_light();
+        for (x, y, z) in origins {
+            let origin = Vec3A::new(x, y, z);
+            let feeler = Ray::new(origin, TOWARDS_SUN);
+            let walked = scene.transmittance(&feeler, f32::INFINITY, &mut Uncounted);
+            let looked_up = scene.transmittance_to_light(1, &feeler, f32::INFINITY, None, &mut Uncounted);
+            prop_assert_eq!(walked.is_black(), looked_up.is_black());
+            prop_assert_eq!(walked == Color::WHITE, looked_up == Color::WHITE);
+            let difference = walked
+                .to_array()
+                .iter()
+                .zip(looked_up.to_array())
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0f32, f32::max);
+            prop_assert!(difference < 1e-6, "{walked:?} against {looked_up:?} from {origin}");
+        }
+    }
+}
+
+#[test]
+fn feelers_to_a_directional_light_walk_no_nodes_and_others_walk_the_hierarchy() {
+    let scene = balls_around_a_light();
+    let (mut along, mut askew) = (TraversalStats::default(), TraversalStats::default());
+    let mut blocked = 0;
+    for step in 0..2_000 {
+        let origin = Vec3A::new((step % 50) as f32 * 0.2 - 5.0, -0.99, (step / 50) as f32 * 0.25 - 5.0);
+        let through = scene.transmittance_to_light(1, &Ray::new(origin, TOWARDS_SUN), f32::INFINITY, None, &mut along);
+        blocked += usize::from(through.is_black());
+        // Not the light's own direction: no feeler of it, so down the hierarchy.
+        let _ = scene.transmittance_to_light(1, &Ray::new(origin, Vec3A::Y), f32::INFINITY, None, &mut askew);
+    }
+    assert!(blocked > 100 && blocked < 1_900, "{blocked} of 2,000 blocked");
+    assert_eq!(along.nodes, 0);
+    assert!(askew.nodes >= 2_000);
 }

@@ -12,62 +12,13 @@
 //! the cell of its direction lists the objects it can hit, nearest the eye first, and the
 //! search stops at the first object farther than the nearest hit found.
 
-use crate::math::{Bounds3, Vec3A};
+use super::cell_lists::{CellLists, CellOccluders, MAX_ENTRIES, Occluder, WIDE_SHARE};
+use crate::math::{Bounds3, Ray, Vec3A};
 
 /// How far past a cell's edge an object's projection is stretched, in face coordinates
 /// (which run from -1 to 1): well above the rounding of the lookup's two products and of
 /// the build's quotients, so an object seen through a cell's edge lands in both cells.
 const EDGE_MARGIN: f32 = 1e-4;
-
-/// An object that covers more than this share of the cells is listed once, among those
-/// tested by every feeler, rather than in every cell.
-const WIDE_SHARE: f32 = 0.25;
-
-/// `1 + 2 gamma(3)`, as the hierarchy widens its far distances (pbrt-v4, section 6.8.2).
-const ROUNDING_WIDENING: f32 = 1.0 + 2.0 * (3.0 * f32::EPSILON * 0.5) / (1.0 - 3.0 * f32::EPSILON * 0.5);
-
-/// The most entries a light buffer holds over all its cells (48 MB): past it, the light's
-/// feelers take the hierarchy.
-const MAX_ENTRIES: usize = 1 << 20;
-
-/// One object of a cell: which primitive, its world bounds, and how near the light they come.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Occluder {
-    pub bounds: Bounds3,
-    pub index: u32,
-    /// The distance from the light to the nearest point of the object's bounds, rounded down.
-    pub near: f32,
-}
-
-/// A ray, `origin + t * direction`, set up for slab tests against occluders' bounds: the
-/// test the hierarchy makes of a box, so a ray tests the objects whose boxes it enters, as
-/// it would down the hierarchy.
-#[derive(Clone, Copy, Debug)]
-pub struct RaySlabs {
-    origin: Vec3A,
-    inverse: Vec3A,
-}
-
-impl RaySlabs {
-    #[inline]
-    pub fn new(origin: Vec3A, direction: Vec3A) -> Self {
-        Self { origin, inverse: direction.recip() }
-    }
-
-    /// Whether the ray enters `bounds` with `0 < t < t_max`. A direction component that is exactly zero
-    /// gives an infinite reciprocal, and a slab plane through the origin then `0 * inf`,
-    /// NaN, which is opened to the whole line (pbrt-v4, section 6.1.2).
-    #[inline]
-    pub fn enters(&self, bounds: &Bounds3, t_max: f32) -> bool {
-        let t0 = (bounds.min - self.origin) * self.inverse;
-        let t1 = (bounds.max - self.origin) * self.inverse;
-        let t0 = Vec3A::select(t0.is_nan_mask(), Vec3A::NEG_INFINITY, t0);
-        let t1 = Vec3A::select(t1.is_nan_mask(), Vec3A::INFINITY, t1);
-        let near = t0.min(t1).max_element().max(0.0);
-        let far = t0.max(t1).min_element() * ROUNDING_WIDENING;
-        near <= far.min(t_max)
-    }
-}
 
 /// The cells of one point light. Built once with the scene; read by every feeler to it.
 #[derive(Clone, Debug, Default)]
@@ -76,12 +27,9 @@ pub struct LightBuffer {
     resolution: usize,
     /// Half the resolution, for turning face coordinates into cells.
     half_resolution: f32,
-    /// Cell `c` lists `occluders[starts[c]..starts[c + 1]]`, nearest the light first.
-    starts: Vec<u32>,
-    occluders: Vec<Occluder>,
-    /// Objects every feeler tests: those whose bounds hold the light, and those that cover
-    /// much of the cube. Nearest the light first.
-    everywhere: Vec<Occluder>,
+    /// Each cell's objects nearest the light first; every ray tests those whose bounds hold
+    /// the light, and those that cover much of the cube.
+    lists: CellLists,
 }
 
 impl LightBuffer {
@@ -119,42 +67,36 @@ impl LightBuffer {
                 return None;
             }
         }
-        // A counting sort by cell, then each cell's few objects by distance.
-        let mut starts = vec![0u32; cell_count + 1];
-        for &(cell, _) in &listed {
-            starts[cell as usize + 1] += 1;
-        }
-        for cell in 0..cell_count {
-            starts[cell + 1] += starts[cell];
-        }
-        let mut next = starts.clone();
-        let mut occluders = vec![Occluder { bounds: Bounds3::EMPTY, index: 0, near: 0.0 }; listed.len()];
-        for (cell, occluder) in listed {
-            occluders[next[cell as usize] as usize] = occluder;
-            next[cell as usize] += 1;
-        }
-        let nearest_first = |a: &Occluder, b: &Occluder| a.near.total_cmp(&b.near).then(a.index.cmp(&b.index));
-        for cell in 0..cell_count {
-            occluders[starts[cell] as usize..starts[cell + 1] as usize].sort_unstable_by(nearest_first);
-        }
-        everywhere.sort_unstable_by(nearest_first);
-        Some(Self { resolution, half_resolution: 0.5 * resolution as f32, starts, occluders, everywhere })
+        let lists = CellLists::new(cell_count, listed, everywhere);
+        Some(Self { resolution, half_resolution: 0.5 * resolution as f32, lists })
     }
 
-    /// The objects that may stand between the light and a point seen from it in direction
-    /// `from_light` (any length): those every feeler tests, then the cell's, each list
-    /// nearest the light first. `None` for a zero or non-finite direction.
-    #[inline]
-    pub fn occluders(&self, from_light: Vec3A) -> Option<(&[Occluder], &[Occluder])> {
-        let cell = self.cell(from_light)?;
-        let (start, end) = (self.starts[cell] as usize, self.starts[cell + 1] as usize);
-        Some((&self.everywhere, &self.occluders[start..end]))
+    /// The objects a ray from the buffer's point in direction `direction` (any length) may
+    /// hit, nearest the point first, with the limit at `t = 1`, the direction's length (and
+    /// the margin of its rounding): an object whose key is at or past `t` times the limit is
+    /// farther than the ray has gone at `t`. `None` for a zero or non-finite direction.
+    #[inline(always)]
+    pub fn from_point(&self, direction: Vec3A) -> Option<CellOccluders<'_>> {
+        let cell = self.cell(direction)?;
+        Some(self.lists.occluders(Some(cell), direction.length() * (1.0 + 1e-5)))
+    }
+
+    /// The objects that may stand in the way of a shadow feeler that ends at the buffer's
+    /// point at `t = 1` (`ray.origin + ray.direction` is the light) and runs for `t < t_max`
+    /// with `t_max <= 1`; `None` for any other ray. Every point of the feeler is seen from the
+    /// light in its direction reversed, within its length of the light.
+    #[inline(always)]
+    pub fn along_feeler(&self, ray: &Ray, t_max: f32) -> Option<CellOccluders<'_>> {
+        if t_max > 1.0 {
+            return None;
+        }
+        self.from_point(-ray.direction)
     }
 
     /// The cell through which the light sees direction `from_light`: the face of its
     /// largest component (the first of equal ones), then the other two components divided
     /// by that one.
-    #[inline]
+    #[inline(always)]
     fn cell(&self, from_light: Vec3A) -> Option<usize> {
         let size = from_light.abs();
         let (axis, major) = if size.x >= size.y && size.x >= size.z {
@@ -179,7 +121,7 @@ impl LightBuffer {
 
     /// Entries over all cells and of the list every feeler tests (for statistics).
     pub fn entries(&self) -> (usize, usize) {
-        (self.occluders.len(), self.everywhere.len())
+        self.lists.entries()
     }
 }
 
@@ -291,8 +233,8 @@ mod tests {
     }
 
     fn listed(buffer: &LightBuffer, from_light: Vec3A) -> Vec<u32> {
-        let Some((everywhere, cell)) = buffer.occluders(from_light) else { return Vec::new() };
-        everywhere.iter().chain(cell).map(|occluder| occluder.index).collect()
+        let Some(lists) = buffer.from_point(from_light) else { return Vec::new() };
+        lists.everywhere.iter().chain(lists.cell).map(|occluder| occluder.index).collect()
     }
 
     fn coordinate() -> impl Strategy<Value = f32> {
@@ -322,7 +264,8 @@ mod tests {
             let buffer = LightBuffer::build(light, &bounds, resolution).unwrap();
             for &origin in &points {
                 let from_light = origin - light;
-                let Some((everywhere, cell)) = buffer.occluders(from_light) else { continue };
+                let Some(lists) = buffer.from_point(from_light) else { continue };
+                let (everywhere, cell) = (lists.everywhere, lists.cell);
                 for (index, object) in &bounds {
                     if segment_meets(light, origin, object) {
                         let entry = everywhere.iter().chain(cell).find(|occluder| occluder.index == *index);
@@ -358,7 +301,8 @@ mod tests {
         assert_eq!(listed(&buffer, Vec3A::new(20.0, 0.0, 0.0)), vec![7, 9]);
         assert_eq!(listed(&buffer, Vec3A::new(-20.0, 0.0, 0.0)), vec![7]);
         assert_eq!(listed(&buffer, Vec3A::new(20.0, 5.0, 0.0)), vec![7]);
-        let (everywhere, cell) = buffer.occluders(Vec3A::X).unwrap_or_default();
+        let lists = buffer.from_point(Vec3A::X).unwrap();
+        let (everywhere, cell) = (lists.everywhere, lists.cell);
         assert_eq!(everywhere, [Occluder { bounds: around, index: 7, near: 0.0 }]);
         assert!((cell[0].near - 10.0).abs() < 1e-3 && cell[0].near <= 10.0);
         // Four cells of face +x meet at the axis: the box is in those four and no other.
@@ -370,8 +314,8 @@ mod tests {
         let far = Bounds3::new(Vec3A::new(-0.1, 8.0, -0.1), Vec3A::new(0.1, 8.2, 0.1));
         let near = Bounds3::new(Vec3A::new(-0.1, 3.0, -0.1), Vec3A::new(0.1, 3.2, 0.1));
         let buffer = LightBuffer::build(Vec3A::ZERO, &[(0, far), (1, near)], 2).unwrap();
-        let (_, cell) = buffer.occluders(Vec3A::new(0.01, 1.0, 0.01)).unwrap_or_default();
-        let order: Vec<u32> = cell.iter().map(|occluder| occluder.index).collect();
+        let lists = buffer.from_point(Vec3A::new(0.01, 1.0, 0.01)).unwrap();
+        let order: Vec<u32> = lists.cell.iter().map(|occluder| occluder.index).collect();
         assert_eq!(order, vec![1, 0]);
     }
 

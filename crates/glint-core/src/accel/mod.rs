@@ -7,13 +7,17 @@
 //! tested on every ray. Feelers to a light at a point can skip the hierarchy: a
 //! [`LightBuffer`] lists, for each direction from the light, the primitives in the way.
 
+mod cell_lists;
 mod light_buffer;
+mod parallel_buffer;
 
-pub use light_buffer::{LightBuffer, Occluder, RaySlabs};
+pub use cell_lists::{CellOccluders, Occluder, RaySlabs};
+pub use light_buffer::LightBuffer;
+pub use parallel_buffer::ParallelBuffer;
 
 use crate::bvh::{BuildItem, BuildOptions, Bvh, TraversalCounter};
 use crate::geometry::{Candidate, Primitive};
-use crate::math::{Ray, Vec3A};
+use crate::math::{Bounds3, Ray, Vec3A};
 use std::ops::ControlFlow;
 
 /// Objects are costly to test (a transform, maybe a whole mesh), so the top level splits
@@ -28,6 +32,35 @@ const LIGHT_BUFFER_MIN_PRIMITIVES: usize = 17;
 /// A light buffer's cells along each edge of a cube face, per square root of the bounded
 /// primitives: 128 for 1,024 balls.
 const LIGHT_BUFFER_CELLS_PER_ROOT: f32 = 4.0;
+
+/// The same for the single face of a directional light's buffer, which sees the whole scene:
+/// 256 for 1,024 balls.
+const PARALLEL_BUFFER_CELLS_PER_ROOT: f32 = 8.0;
+
+/// The most cells along a directional light buffer's edge: 256 x 256 cells, 262 KB of cell
+/// starts.
+const PARALLEL_BUFFER_MAX_RESOLUTION: usize = 256;
+
+/// The cells a light's shadow feelers read instead of walking the hierarchy.
+#[derive(Clone, Debug)]
+pub enum FeelerCells {
+    /// For a light at a point.
+    Point(LightBuffer),
+    /// For a light in a direction.
+    Direction(ParallelBuffer),
+}
+
+impl FeelerCells {
+    /// The objects that may stand in the way of `ray` with `0 < t < t_max`, if it is a
+    /// feeler of this light; `None` for any other ray.
+    #[inline(always)]
+    pub fn along_feeler(&self, ray: &Ray, t_max: f32) -> Option<CellOccluders<'_>> {
+        match self {
+            FeelerCells::Point(buffer) => buffer.along_feeler(ray, t_max),
+            FeelerCells::Direction(buffer) => buffer.along_feeler(ray, t_max),
+        }
+    }
+}
 
 /// The most cells along a light buffer's face edge: 6 x 128 x 128 cells, 393 KB of cell
 /// starts a light.
@@ -109,7 +142,7 @@ impl Aggregate {
         t_max: f32,
         stats: &mut C,
     ) -> Option<(u32, Candidate)> {
-        let Some((everywhere, cell)) = buffer.occluders(ray.direction) else {
+        let Some(lists) = buffer.from_point(ray.direction) else {
             return self.nearest(ray, t_max, None, stats);
         };
         let mut nearest: Option<(u32, Candidate)> = None;
@@ -125,13 +158,10 @@ impl Aggregate {
             stats.add(0, 1);
             test(index, &mut t_nearest);
         }
-        // Distances from the point are `t` times the direction's length; the margin is the
-        // rounding of that length.
-        let length = ray.direction.length() * (1.0 + 1e-5);
         let slabs = RaySlabs::new(ray.origin, ray.direction);
-        for list in [everywhere, cell] {
+        for list in [lists.everywhere, lists.cell] {
             for occluder in list {
-                if occluder.near > t_nearest * length {
+                if occluder.near > t_nearest * lists.limit {
                     break;
                 }
                 if slabs.enters(&occluder.bounds, t_nearest) {
@@ -180,6 +210,21 @@ impl Aggregate {
     /// The light buffer of a light at `light` over this aggregate's bounded primitives, or
     /// `None` when they are too few for one to pay, or too many for its memory.
     pub fn light_buffer(&self, light: Vec3A) -> Option<LightBuffer> {
+        let bounds = self.bounded_for_buffers()?;
+        let resolution = (LIGHT_BUFFER_CELLS_PER_ROOT * (bounds.len() as f32).sqrt()).ceil() as usize;
+        LightBuffer::build(light, &bounds, resolution.min(LIGHT_BUFFER_MAX_RESOLUTION))
+    }
+
+    /// The light buffer of a directional light towards `towards_light` (a unit vector, as
+    /// its feelers carry it), or `None` as for [`Aggregate::light_buffer`].
+    pub fn parallel_buffer(&self, towards_light: Vec3A) -> Option<ParallelBuffer> {
+        let bounds = self.bounded_for_buffers()?;
+        let resolution = (PARALLEL_BUFFER_CELLS_PER_ROOT * (bounds.len() as f32).sqrt()).ceil() as usize;
+        ParallelBuffer::build(towards_light, &bounds, resolution.min(PARALLEL_BUFFER_MAX_RESOLUTION))
+    }
+
+    /// The bounded primitives and their bounds, if they are enough for buffers to pay.
+    fn bounded_for_buffers(&self) -> Option<Vec<(u32, Bounds3)>> {
         let bounds: Vec<_> = self
             .primitives
             .iter()
@@ -187,21 +232,16 @@ impl Aggregate {
             .map(|(index, primitive)| (index as u32, primitive.world_bounds()))
             .filter(|(_, bounds)| bounds.is_finite())
             .collect();
-        if bounds.len() < LIGHT_BUFFER_MIN_PRIMITIVES {
-            return None;
-        }
-        let resolution = (LIGHT_BUFFER_CELLS_PER_ROOT * (bounds.len() as f32).sqrt()).ceil() as usize;
-        LightBuffer::build(light, &bounds, resolution.min(LIGHT_BUFFER_MAX_RESOLUTION))
+        (bounds.len() >= LIGHT_BUFFER_MIN_PRIMITIVES).then_some(bounds)
     }
 
-    /// What [`Aggregate::for_each_primitive_along`] does, for a shadow feeler that ends at the
-    /// light of `buffer` at `t = 1` (`ray.origin + ray.direction` is the light) with
-    /// `t_max <= 1`: it visits the unbounded primitives, then those the buffer lists for the
-    /// feeler's direction that come nearer the light than the feeler's origin. Any other
-    /// ray (or a zero direction) takes the hierarchy.
+    /// What [`Aggregate::for_each_primitive_along`] does, for a shadow feeler of the light
+    /// of `cells`: it visits the unbounded primitives, then those the cells list for the
+    /// feeler that it may meet before the light and whose boxes it enters. Any other ray
+    /// takes the hierarchy.
     pub fn for_each_primitive_seen_from<C: TraversalCounter, F>(
         &self,
-        buffer: &LightBuffer,
+        cells: &FeelerCells,
         ray: &Ray,
         t_max: f32,
         stats: &mut C,
@@ -210,13 +250,9 @@ impl Aggregate {
     where
         F: FnMut(u32, &Primitive, &mut C) -> ControlFlow<()>,
     {
-        let lists = if t_max <= 1.0 { buffer.occluders(-ray.direction) } else { None };
-        let Some((everywhere, cell)) = lists else {
+        let Some(lists) = cells.along_feeler(ray, t_max) else {
             return self.for_each_primitive_along(ray, t_max, stats, visit);
         };
-        // The feeler's points lie within its length of the light; the margin is the
-        // rounding of that length.
-        let reach = ray.direction.length() * (1.0 + 1e-5);
         let slabs = RaySlabs::new(ray.origin, ray.direction);
         let mut inner = C::default();
         let mut flow = ControlFlow::Continue(());
@@ -228,8 +264,8 @@ impl Aggregate {
                     break 'lists;
                 }
             }
-            for list in [everywhere, cell] {
-                for occluder in list.iter().take_while(|occluder| occluder.near < reach) {
+            for list in [lists.everywhere, lists.cell] {
+                for occluder in list.iter().take_while(|occluder| occluder.near < lists.limit) {
                     if !slabs.enters(&occluder.bounds, t_max) {
                         continue;
                     }

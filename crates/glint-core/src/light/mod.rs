@@ -80,15 +80,6 @@ impl Light {
         }
     }
 
-    /// Where the light is, for the lights at a point; `None` for a directional light.
-    pub fn position(&self) -> Option<Vec3A> {
-        match self {
-            Light::Point(light) => Some(light.position),
-            Light::Directional(_) => None,
-            Light::Spot(light) => Some(light.position),
-        }
-    }
-
     pub fn kind_name(&self) -> &'static str {
         match self {
             Light::Point(_) => "point",

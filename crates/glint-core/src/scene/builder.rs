@@ -1,8 +1,8 @@
 use super::{Environment, Interior, MaterialId, ObjectId, Scene, SceneObject, ShadowRole};
-use crate::accel::Aggregate;
+use crate::accel::{Aggregate, FeelerCells};
 use crate::camera::Camera;
 use crate::geometry::{Primitive, Shape, UvNeed};
-use crate::light::Light;
+use crate::light::{Light, PointLight, SpotLight};
 use crate::material::Material;
 use crate::math::Transform;
 
@@ -150,7 +150,12 @@ impl SceneBuilder {
         let light_buffers = self
             .lights
             .iter()
-            .map(|light| light.position().and_then(|position| aggregate.light_buffer(position)))
+            .map(|light| match light {
+                Light::Point(PointLight { position, .. }) | Light::Spot(SpotLight { position, .. }) => {
+                    aggregate.light_buffer(*position).map(FeelerCells::Point)
+                }
+                Light::Directional(light) => aggregate.parallel_buffer(-light.direction).map(FeelerCells::Direction),
+            })
             .collect();
         let vista_buffer = aggregate.light_buffer(self.camera.position());
         Scene {

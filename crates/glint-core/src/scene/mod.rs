@@ -6,7 +6,7 @@ mod queries;
 
 pub use builder::{SceneBuilder, SceneError};
 
-use crate::accel::{Aggregate, LightBuffer};
+use crate::accel::{Aggregate, FeelerCells, LightBuffer};
 use crate::camera::Camera;
 use crate::geometry::{Primitive, Reentry, UvNeed};
 use crate::light::Light;
@@ -97,9 +97,9 @@ pub struct Scene {
     /// Whether each object's hits need surface coordinates: whether any of its materials
     /// reads them.
     uv_needs: Vec<UvNeed>,
-    /// One for each light at a point, `None` for the others: the primitives in the way of
-    /// each direction from it.
-    light_buffers: Vec<Option<LightBuffer>>,
+    /// One for each light: the primitives in the way of its feelers, by their direction
+    /// (`None` where the scene is too small for them to pay).
+    light_buffers: Vec<Option<FeelerCells>>,
     /// The same seen from the camera, for camera rays: POV-Ray's vista buffer.
     vista_buffer: Option<LightBuffer>,
     /// Whether a ray leaving each object can meet it again.

@@ -1,7 +1,7 @@
 //! The three ray queries (DESIGN.md principle 4).
 
 use super::{Interior, ObjectId, Scene, ShadowRole};
-use crate::accel::LightBuffer;
+use crate::accel::FeelerCells;
 use crate::bvh::TraversalCounter;
 use crate::geometry::{Candidate, Primitive, Reentry, SurfaceHit};
 use crate::math::{Color, Ray, Vec3A};
@@ -87,14 +87,14 @@ impl Scene {
         left_behind: Option<ObjectId>,
         stats: &mut C,
     ) -> Color {
-        let buffer = self.light_buffers.get(light).and_then(Option::as_ref);
-        self.transmittance_through(buffer, left_behind, ray, t_max, stats)
+        let cells = self.light_buffers.get(light).and_then(Option::as_ref);
+        self.transmittance_through(cells, left_behind, ray, t_max, stats)
     }
 
     #[inline]
     fn transmittance_through<C: TraversalCounter>(
         &self,
-        buffer: Option<&LightBuffer>,
+        cells: Option<&FeelerCells>,
         left_behind: Option<ObjectId>,
         ray: &Ray,
         t_max: f32,
@@ -115,8 +115,8 @@ impl Scene {
                 self.attenuate(&mut through, ObjectId(index), ray, &candidate)
             }),
         };
-        let _ = match buffer {
-            Some(buffer) => self.aggregate.for_each_primitive_seen_from(buffer, ray, t_max, stats, visit),
+        let _ = match cells {
+            Some(cells) => self.aggregate.for_each_primitive_seen_from(cells, ray, t_max, stats, visit),
             None => self.aggregate.for_each_primitive_along(ray, t_max, stats, visit),
         };
         through
