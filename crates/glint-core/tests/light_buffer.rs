@@ -114,6 +114,18 @@ fn feelers_through_the_light_buffer_walk_no_nodes_and_test_about_as_many_objects
     assert!((looked_up_items / walked_items - 1.0).abs() < 0.25, "{looked_up_items} against {walked_items}");
 }
 
+/// The nearest hit by testing every object, in order: the first of equal distances wins.
+fn nearest_of_all(scene: &Scene, ray: &Ray) -> Option<(u32, f32)> {
+    let mut nearest: Option<(u32, f32)> = None;
+    for (index, primitive) in scene.primitives().iter().enumerate() {
+        let limit = nearest.map_or(f32::INFINITY, |(_, t)| t);
+        if let Some(candidate) = primitive.intersect(ray, limit) {
+            nearest = Some((index as u32, candidate.t));
+        }
+    }
+    nearest
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
@@ -124,25 +136,24 @@ proptest! {
         let scene = balls_around_a_light();
         for (x, y, z) in directions {
             let ray = Ray::new(EYE, Vec3A::new(x, y, z).normalize());
-            let walked = scene.closest_hit(&ray, f32::INFINITY, &mut Uncounted);
-            let looked_up = scene.closest_hit_from_camera(&ray, f32::INFINITY, &mut Uncounted);
-            prop_assert_eq!(walked, looked_up);
+            let looked_up = scene.closest_hit(&ray, f32::INFINITY, &mut Uncounted).map(|hit| (hit.primitive, hit.t));
+            prop_assert_eq!(looked_up, nearest_of_all(&scene, &ray));
         }
     }
 }
 
 #[test]
-fn camera_rays_through_the_vista_buffer_walk_no_nodes_and_others_walk_the_hierarchy() {
+fn rays_from_the_eye_take_the_vista_buffer_and_others_walk_the_hierarchy() {
     let scene = balls_around_a_light();
     let (mut from_eye, mut elsewhere) = (TraversalStats::default(), TraversalStats::default());
     let mut hits = 0;
     for step in 0..1_000 {
         let (column, row) = ((step % 40) as f32 / 40.0, (step / 40) as f32 / 25.0);
         let direction = (Vec3A::new(column - 0.5, -0.2 - 0.6 * row, 1.0)).normalize();
-        let from_eye_hit = scene.closest_hit_from_camera(&Ray::new(EYE, direction), f32::INFINITY, &mut from_eye);
+        let from_eye_hit = scene.closest_hit(&Ray::new(EYE, direction), f32::INFINITY, &mut from_eye);
         hits += usize::from(from_eye_hit.is_some());
         // A ray from anywhere else is no camera ray of this camera: it takes the hierarchy.
-        let _ = scene.closest_hit_from_camera(&Ray::new(EYE + Vec3A::X, direction), f32::INFINITY, &mut elsewhere);
+        let _ = scene.closest_hit(&Ray::new(EYE + Vec3A::X, direction), f32::INFINITY, &mut elsewhere);
     }
     assert!(hits > 500, "{hits} of 1,000 hit");
     assert_eq!(from_eye.nodes, 0);

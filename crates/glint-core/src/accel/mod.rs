@@ -134,7 +134,9 @@ impl Aggregate {
     /// [`Aggregate::nearest`] for a ray from the point of `buffer` (a camera ray from the
     /// eye): the unbounded primitives, then those the buffer lists for the ray's direction,
     /// nearest the point first, until one is farther than the nearest hit found. Any other
-    /// ray (or a zero direction) takes the hierarchy.
+    /// ray (or a zero direction) takes the hierarchy. Kept out of line: the closest-hit
+    /// query it branches from is inlined into the tracer, and a camera ray is one of many.
+    #[inline(never)]
     pub fn nearest_seen_from<C: TraversalCounter>(
         &self,
         buffer: &LightBuffer,

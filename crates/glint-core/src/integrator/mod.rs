@@ -293,13 +293,10 @@ impl<'scene> Tracer<'scene> {
         left_behind: Option<ObjectId>,
         counters: &mut RayCounters,
     ) -> Option<SurfaceHit> {
-        match (kind, R::COUNT_TRAVERSAL) {
-            (RayKind::Camera, true) => {
-                self.scene.closest_hit_from_camera(ray, f32::INFINITY, counters.traversal_of(kind))
-            }
-            (RayKind::Camera, false) => self.scene.closest_hit_from_camera(ray, f32::INFINITY, &mut Uncounted),
-            (_, true) => self.scene.closest_hit_past(ray, f32::INFINITY, left_behind, counters.traversal_of(kind)),
-            (_, false) => self.scene.closest_hit_past(ray, f32::INFINITY, left_behind, &mut Uncounted),
+        if R::COUNT_TRAVERSAL {
+            self.scene.closest_hit_past(ray, f32::INFINITY, left_behind, counters.traversal_of(kind))
+        } else {
+            self.scene.closest_hit_past(ray, f32::INFINITY, left_behind, &mut Uncounted)
         }
     }
 

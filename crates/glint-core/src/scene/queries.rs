@@ -10,7 +10,9 @@ use std::ops::ControlFlow;
 impl Scene {
     /// The nearest hit with `0 < t < t_max`: for camera, reflected and refracted rays.
     /// Each query adds its traversal work to `stats`. The record's `uv` is zero unless a
-    /// material of the object hit reads surface coordinates.
+    /// material of the object hit reads surface coordinates. A ray from the camera's
+    /// position (every camera ray) takes the camera's vista buffer where the scene has one
+    /// ([`crate::accel::LightBuffer`]) instead of the hierarchy; the hit is the same.
     #[inline]
     pub fn closest_hit<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<SurfaceHit> {
         self.closest_hit_past(ray, t_max, None, stats)
@@ -26,25 +28,11 @@ impl Scene {
         left_behind: Option<ObjectId>,
         stats: &mut C,
     ) -> Option<SurfaceHit> {
-        let (index, candidate) = self.aggregate.nearest(ray, t_max, left_behind.map(|object| object.0), stats)?;
-        let uv = self.uv_needs[index as usize];
-        Some(self.primitives()[index as usize].surface_hit_with(ray, &candidate, index, uv))
-    }
-
-    /// [`Scene::closest_hit`] for a camera ray: one from the camera's position takes the
-    /// camera's vista buffer where the scene has one ([`LightBuffer`]). The hit is the same.
-    #[inline]
-    pub fn closest_hit_from_camera<C: TraversalCounter>(
-        &self,
-        ray: &Ray,
-        t_max: f32,
-        stats: &mut C,
-    ) -> Option<SurfaceHit> {
         let found = match &self.vista_buffer {
-            Some(buffer) if ray.origin == self.camera.position() => {
+            Some(buffer) if left_behind.is_none() && ray.origin == self.camera.position() => {
                 self.aggregate.nearest_seen_from(buffer, ray, t_max, stats)
             }
-            _ => self.aggregate.nearest(ray, t_max, None, stats),
+            _ => self.aggregate.nearest(ray, t_max, left_behind.map(|object| object.0), stats),
         };
         let (index, candidate) = found?;
         let uv = self.uv_needs[index as usize];
