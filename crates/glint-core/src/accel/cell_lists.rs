@@ -44,12 +44,18 @@ pub(super) struct CellLists {
 }
 
 impl CellLists {
-    /// Lists for `cell_count` cells from `(cell, occluder)` pairs and the objects every ray
-    /// tests, each list sorted by key, then index.
-    pub(super) fn new(cell_count: usize, listed: Vec<(u32, Occluder)>, mut everywhere: Vec<Occluder>) -> Self {
+    /// Lists for `cell_count` cells from `(cell, object)` pairs, `object` indexing `objects`,
+    /// and the objects every ray tests, each list sorted by key, then index. The pairs are
+    /// small so that building them for a scene of many objects moves little memory.
+    pub(super) fn new(
+        cell_count: usize,
+        listed: &[(u32, u32)],
+        objects: &[Occluder],
+        mut everywhere: Vec<Occluder>,
+    ) -> Self {
         // A counting sort by cell, then each cell's few objects by key.
         let mut starts = vec![0u32; cell_count + 1];
-        for &(cell, _) in &listed {
+        for &(cell, _) in listed {
             starts[cell as usize + 1] += 1;
         }
         for cell in 0..cell_count {
@@ -57,13 +63,17 @@ impl CellLists {
         }
         let mut next = starts.clone();
         let mut occluders = vec![Occluder { bounds: Bounds3::EMPTY, index: 0, near: 0.0 }; listed.len()];
-        for (cell, occluder) in listed {
-            occluders[next[cell as usize] as usize] = occluder;
+        for &(cell, object) in listed {
+            occluders[next[cell as usize] as usize] = objects[object as usize];
             next[cell as usize] += 1;
         }
         let by_key = |a: &Occluder, b: &Occluder| a.near.total_cmp(&b.near).then(a.index.cmp(&b.index));
         for cell in 0..cell_count {
-            occluders[starts[cell] as usize..starts[cell + 1] as usize].sort_unstable_by(by_key);
+            let (start, end) = (starts[cell] as usize, starts[cell + 1] as usize);
+            // Most cells of a cube hold no object or one.
+            if end - start > 1 {
+                occluders[start..end].sort_unstable_by(by_key);
+            }
         }
         everywhere.sort_unstable_by(by_key);
         Self { starts, occluders, everywhere }

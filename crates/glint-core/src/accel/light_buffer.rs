@@ -40,7 +40,8 @@ impl LightBuffer {
         let resolution = resolution.max(1);
         let cell_count = 6 * resolution * resolution;
         let wide_cells = (WIDE_SHARE * cell_count as f32) as usize;
-        let mut listed: Vec<(u32, Occluder)> = Vec::new();
+        let mut listed: Vec<(u32, u32)> = Vec::new();
+        let mut objects = Vec::new();
         let mut everywhere = Vec::new();
         for &(index, object) in bounds {
             let from_light = Bounds3 { min: object.min - light, max: object.max - light };
@@ -55,11 +56,13 @@ impl LightBuffer {
                 everywhere.push(occluder);
                 continue;
             }
+            let object = objects.len() as u32;
+            objects.push(occluder);
             for rectangle in &rectangles {
                 for row in rectangle.rows.0..=rectangle.rows.1 {
                     for column in rectangle.columns.0..=rectangle.columns.1 {
                         let cell = (rectangle.face * resolution + row) * resolution + column;
-                        listed.push((cell as u32, occluder));
+                        listed.push((cell as u32, object));
                     }
                 }
             }
@@ -67,7 +70,7 @@ impl LightBuffer {
                 return None;
             }
         }
-        let lists = CellLists::new(cell_count, listed, everywhere);
+        let lists = CellLists::new(cell_count, &listed, &objects, everywhere);
         Some(Self { resolution, half_resolution: 0.5 * resolution as f32, lists })
     }
 

@@ -73,7 +73,8 @@ impl ParallelBuffer {
             Self { towards_light, across, corner, cells_per_unit, resolution, lists: CellLists::default() };
         let cell_count = resolution * resolution;
         let wide_cells = (WIDE_SHARE * cell_count as f32) as usize;
-        let mut listed: Vec<(u32, Occluder)> = Vec::new();
+        let mut listed: Vec<(u32, u32)> = Vec::new();
+        let mut objects = Vec::new();
         let mut everywhere = Vec::new();
         for (index, object, [u_low, u_high, v_low, v_high], reach) in projected {
             // Sorted ascending: the object reaching farthest towards the light first.
@@ -84,16 +85,18 @@ impl ParallelBuffer {
                 everywhere.push(occluder);
                 continue;
             }
+            let object = objects.len() as u32;
+            objects.push(occluder);
             for row in rows.0..=rows.1 {
                 for column in columns.0..=columns.1 {
-                    listed.push(((row * resolution + column) as u32, occluder));
+                    listed.push(((row * resolution + column) as u32, object));
                 }
             }
             if listed.len() > MAX_ENTRIES {
                 return None;
             }
         }
-        buffer.lists = CellLists::new(cell_count, listed, everywhere);
+        buffer.lists = CellLists::new(cell_count, &listed, &objects, everywhere);
         Some(buffer)
     }
 
