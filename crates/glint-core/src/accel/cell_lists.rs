@@ -124,3 +124,42 @@ impl RaySlabs {
         near <= far.min(t_max)
     }
 }
+
+/// What the buffers' property tests share: random boxes and points, and an exact answer to
+/// whether a ray's stretch meets a box.
+#[cfg(test)]
+pub(super) mod test_support {
+    use crate::math::{Bounds3, Vec3A};
+    use proptest::prelude::*;
+
+    /// Whether `start + t * direction` for `0 <= t <= t_end` meets the closed box: a slab
+    /// test in exact division, with no widening.
+    pub fn stretch_meets(start: Vec3A, direction: Vec3A, t_end: f32, bounds: &Bounds3) -> bool {
+        let (mut enter, mut leave) = (0.0f32, t_end);
+        let (start, along) = (start.to_array(), direction.to_array());
+        let (min, max) = (bounds.min.to_array(), bounds.max.to_array());
+        for axis in 0..3 {
+            if along[axis] == 0.0 {
+                if start[axis] < min[axis] || start[axis] > max[axis] {
+                    return false;
+                }
+                continue;
+            }
+            let t0 = (min[axis] - start[axis]) / along[axis];
+            let t1 = (max[axis] - start[axis]) / along[axis];
+            enter = enter.max(t0.min(t1));
+            leave = leave.min(t0.max(t1));
+        }
+        enter <= leave
+    }
+
+    pub fn point() -> impl Strategy<Value = Vec3A> {
+        (-10.0f32..10.0, -10.0f32..10.0, -10.0f32..10.0).prop_map(|(x, y, z)| Vec3A::new(x, y, z))
+    }
+
+    /// A box up to 2 on each side, possibly flat.
+    pub fn small_box() -> impl Strategy<Value = Bounds3> {
+        (point(), 0.0f32..2.0, 0.0f32..2.0, 0.0f32..2.0)
+            .prop_map(|(corner, x, y, z)| Bounds3::new(corner, corner + Vec3A::new(x, y, z)))
+    }
+}

@@ -212,45 +212,13 @@ fn cell_range((low, high): (f32, f32), resolution: usize) -> Option<(usize, usiz
 
 #[cfg(test)]
 mod tests {
+    use super::super::cell_lists::test_support::{point, small_box, stretch_meets};
     use super::*;
     use proptest::prelude::*;
-
-    /// Whether the segment from `a` to `b` meets the closed box (slab test).
-    fn segment_meets(a: Vec3A, b: Vec3A, bounds: &Bounds3) -> bool {
-        let (mut enter, mut leave) = (0.0f32, 1.0f32);
-        let direction = (b - a).to_array();
-        let (start, min, max) = (a.to_array(), bounds.min.to_array(), bounds.max.to_array());
-        for axis in 0..3 {
-            if direction[axis] == 0.0 {
-                if start[axis] < min[axis] || start[axis] > max[axis] {
-                    return false;
-                }
-                continue;
-            }
-            let t0 = (min[axis] - start[axis]) / direction[axis];
-            let t1 = (max[axis] - start[axis]) / direction[axis];
-            enter = enter.max(t0.min(t1));
-            leave = leave.min(t0.max(t1));
-        }
-        enter <= leave
-    }
 
     fn listed(buffer: &LightBuffer, from_light: Vec3A) -> Vec<u32> {
         let Some(lists) = buffer.from_point(from_light) else { return Vec::new() };
         lists.everywhere.iter().chain(lists.cell).map(|occluder| occluder.index).collect()
-    }
-
-    fn coordinate() -> impl Strategy<Value = f32> {
-        -10.0f32..10.0
-    }
-
-    fn point() -> impl Strategy<Value = Vec3A> {
-        (coordinate(), coordinate(), coordinate()).prop_map(|(x, y, z)| Vec3A::new(x, y, z))
-    }
-
-    fn small_box() -> impl Strategy<Value = Bounds3> {
-        (point(), 0.0f32..2.0, 0.0f32..2.0, 0.0f32..2.0)
-            .prop_map(|(corner, x, y, z)| Bounds3::new(corner, corner + Vec3A::new(x, y, z)))
     }
 
     proptest! {
@@ -270,7 +238,7 @@ mod tests {
                 let Some(lists) = buffer.from_point(from_light) else { continue };
                 let (everywhere, cell) = (lists.everywhere, lists.cell);
                 for (index, object) in &bounds {
-                    if segment_meets(light, origin, object) {
+                    if stretch_meets(light, origin - light, 1.0, object) {
                         let entry = everywhere.iter().chain(cell).find(|occluder| occluder.index == *index);
                         prop_assert!(entry.is_some(), "box {index} {object:?} meets the feeler from {origin} but is not listed");
                         if let Some(entry) = entry {

@@ -139,37 +139,9 @@ impl ParallelBuffer {
 
 #[cfg(test)]
 mod tests {
+    use super::super::cell_lists::test_support::{point, small_box, stretch_meets};
     use super::*;
     use proptest::prelude::*;
-
-    /// Whether the half-line from `origin` along `direction` meets the closed box.
-    fn half_line_meets(origin: Vec3A, direction: Vec3A, bounds: &Bounds3) -> bool {
-        let (mut enter, mut leave) = (0.0f32, f32::INFINITY);
-        let (start, along) = (origin.to_array(), direction.to_array());
-        let (min, max) = (bounds.min.to_array(), bounds.max.to_array());
-        for axis in 0..3 {
-            if along[axis] == 0.0 {
-                if start[axis] < min[axis] || start[axis] > max[axis] {
-                    return false;
-                }
-                continue;
-            }
-            let t0 = (min[axis] - start[axis]) / along[axis];
-            let t1 = (max[axis] - start[axis]) / along[axis];
-            enter = enter.max(t0.min(t1));
-            leave = leave.min(t0.max(t1));
-        }
-        enter <= leave
-    }
-
-    fn point() -> impl Strategy<Value = Vec3A> {
-        (-10.0f32..10.0, -10.0f32..10.0, -10.0f32..10.0).prop_map(|(x, y, z)| Vec3A::new(x, y, z))
-    }
-
-    fn small_box() -> impl Strategy<Value = Bounds3> {
-        (point(), 0.0f32..2.0, 0.0f32..2.0, 0.0f32..2.0)
-            .prop_map(|(corner, x, y, z)| Bounds3::new(corner, corner + Vec3A::new(x, y, z)))
-    }
 
     proptest! {
         /// Every box a feeler's half-line meets is listed for it, short of the limit.
@@ -186,7 +158,7 @@ mod tests {
                 let feeler = Ray::new(origin, direction);
                 let lists = buffer.along_feeler(&feeler, f32::INFINITY).unwrap();
                 for (index, object) in &bounds {
-                    if half_line_meets(origin, direction, object) {
+                    if stretch_meets(origin, direction, f32::INFINITY, object) {
                         let entry = lists.everywhere.iter().chain(lists.cell).find(|occluder| occluder.index == *index);
                         prop_assert!(entry.is_some(), "box {index} {object:?} meets the feeler from {origin} but is not listed");
                         prop_assert!(entry.is_some_and(|entry| entry.near < lists.limit));
