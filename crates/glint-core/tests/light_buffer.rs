@@ -64,6 +64,16 @@ fn balls_around_a_light() -> Scene {
     builder.build()
 }
 
+/// Blocked alike, free alike, and attenuated alike up to the order of the factors' products.
+fn same_light(walked: Color, looked_up: Color, origin: Vec3A) -> Result<(), TestCaseError> {
+    prop_assert_eq!(walked.is_black(), looked_up.is_black());
+    prop_assert_eq!(walked == Color::WHITE, looked_up == Color::WHITE);
+    let difference =
+        walked.to_array().iter().zip(looked_up.to_array()).map(|(a, b)| (a - b).abs()).fold(0.0f32, f32::max);
+    prop_assert!(difference < 1e-6, "{walked:?} against {looked_up:?} from {origin}");
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
@@ -77,16 +87,7 @@ proptest! {
             let feeler = Ray::new(origin, LIGHT - origin);
             let walked = scene.transmittance(&feeler, 1.0, &mut Uncounted);
             let looked_up = scene.transmittance_to_light(0, &feeler, 1.0, None, &mut Uncounted);
-            // Blocked alike; attenuated alike up to the order of the factors' products.
-            prop_assert_eq!(walked.is_black(), looked_up.is_black());
-            prop_assert_eq!(walked == Color::WHITE, looked_up == Color::WHITE);
-            let difference = walked
-                .to_array()
-                .iter()
-                .zip(looked_up.to_array())
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0f32, f32::max);
-            prop_assert!(difference < 1e-6, "{walked:?} against {looked_up:?} from {origin}");
+            same_light(walked, looked_up, origin)?;
         }
     }
 }
@@ -174,15 +175,7 @@ proptest! {
             let feeler = Ray::new(origin, TOWARDS_SUN);
             let walked = scene.transmittance(&feeler, f32::INFINITY, &mut Uncounted);
             let looked_up = scene.transmittance_to_light(1, &feeler, f32::INFINITY, None, &mut Uncounted);
-            prop_assert_eq!(walked.is_black(), looked_up.is_black());
-            prop_assert_eq!(walked == Color::WHITE, looked_up == Color::WHITE);
-            let difference = walked
-                .to_array()
-                .iter()
-                .zip(looked_up.to_array())
-                .map(|(a, b)| (a - b).abs())
-                .fold(0.0f32, f32::max);
-            prop_assert!(difference < 1e-6, "{walked:?} against {looked_up:?} from {origin}");
+            same_light(walked, looked_up, origin)?;
         }
     }
 }

@@ -257,28 +257,19 @@ impl Aggregate {
         };
         let slabs = RaySlabs::new(ray.origin, ray.direction);
         let mut inner = C::default();
-        let mut flow = ControlFlow::Continue(());
-        'lists: {
-            for &index in &self.unbounded {
-                stats.add(0, 1);
-                if visit(index, &self.primitives[index as usize], &mut inner).is_break() {
-                    flow = ControlFlow::Break(());
-                    break 'lists;
-                }
-            }
+        let mut visit_listed = || {
+            self.visit_unbounded(stats, &mut inner, &mut visit)?;
             for list in [lists.everywhere, lists.cell] {
                 for occluder in list.iter().take_while(|occluder| occluder.near < lists.limit) {
-                    if !slabs.enters(&occluder.bounds, t_max) {
-                        continue;
-                    }
-                    stats.add(0, 1);
-                    if visit(occluder.index, &self.primitives[occluder.index as usize], &mut inner).is_break() {
-                        flow = ControlFlow::Break(());
-                        break 'lists;
+                    if slabs.enters(&occluder.bounds, t_max) {
+                        stats.add(0, 1);
+                        visit(occluder.index, &self.primitives[occluder.index as usize], &mut inner)?;
                     }
                 }
             }
-        }
+            ControlFlow::Continue(())
+        };
+        let flow = visit_listed();
         stats.merge_from(&inner);
         flow
     }
@@ -299,21 +290,27 @@ impl Aggregate {
         F: FnMut(u32, &Primitive, &mut C) -> ControlFlow<()>,
     {
         let mut inner = C::default();
-        let mut test = |index: u32, _t_limit: &mut f32| visit(index, &self.primitives[index as usize], &mut inner);
-        let mut limit = t_max;
-        let mut flow = ControlFlow::Continue(());
-        for &index in &self.unbounded {
-            stats.add(0, 1);
-            if test(index, &mut limit).is_break() {
-                flow = ControlFlow::Break(());
-                break;
-            }
-        }
+        let mut flow = self.visit_unbounded(stats, &mut inner, &mut visit);
         if flow.is_continue() {
+            let mut test = |index: u32, _t_limit: &mut f32| visit(index, &self.primitives[index as usize], &mut inner);
+            let mut limit = t_max;
             flow = self.bvh.traverse(ray, &mut limit, false, stats, &mut test);
         }
         stats.merge_from(&inner);
         flow
+    }
+
+    /// Visits the unbounded primitives, which every ray tests, counting each as a test.
+    #[inline]
+    fn visit_unbounded<C: TraversalCounter, F>(&self, stats: &mut C, inner: &mut C, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(u32, &Primitive, &mut C) -> ControlFlow<()>,
+    {
+        for &index in &self.unbounded {
+            stats.add(0, 1);
+            visit(index, &self.primitives[index as usize], inner)?;
+        }
+        ControlFlow::Continue(())
     }
 }
 
