@@ -20,7 +20,8 @@ use crate::math::{Bounds3, Ray, Vec3A};
 /// the build's quotients, so an object seen through a cell's edge lands in both cells.
 const EDGE_MARGIN: f32 = 1e-4;
 
-/// The cells of one point light. Built once with the scene; read by every feeler to it.
+/// The cells around one point: a point light's, read by its feelers, or the camera's, read
+/// by camera rays. Built once with the scene.
 #[derive(Clone, Debug, Default)]
 pub struct LightBuffer {
     /// Cells along each edge of a cube face.
@@ -35,7 +36,7 @@ pub struct LightBuffer {
 impl LightBuffer {
     /// Cells for a light at `light` over the bounded objects `bounds` (their primitive index
     /// and world bounds), `resolution` cells along each edge of each face; `None` if the
-    /// objects would fill more than [`MAX_ENTRIES`] entries.
+    /// objects would fill more than `MAX_ENTRIES` (2^20) entries.
     pub fn build(light: Vec3A, bounds: &[(u32, Bounds3)], resolution: usize) -> Option<Self> {
         let resolution = resolution.max(1);
         let cell_count = 6 * resolution * resolution;

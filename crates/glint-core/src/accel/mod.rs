@@ -4,8 +4,9 @@
 //! The three traversals DESIGN.md principle 4 asks for: the nearest hit (camera, reflected and
 //! refracted rays), every hit (shadow feelers that multiply transparencies) and any hit (pure
 //! occlusion). Bounded primitives sit in a [`Bvh`]; unbounded ones (planes) are few and are
-//! tested on every ray. Feelers to a light at a point can skip the hierarchy: a
-//! [`LightBuffer`] lists, for each direction from the light, the primitives in the way.
+//! tested on every ray. In scenes of many objects, shadow feelers and camera rays skip the
+//! hierarchy: a [`LightBuffer`] lists, for each direction from a point light or the eye, the
+//! primitives that way, and a [`ParallelBuffer`] does the same across a directional light.
 
 mod cell_lists;
 mod light_buffer;
@@ -25,8 +26,7 @@ use std::ops::ControlFlow;
 const TOP_LEVEL: BuildOptions = BuildOptions { traversal_cost: 0.5, max_leaf_size: 4, group: 1 };
 
 /// Below this many bounded primitives the top level is one wide node of leaves, which costs
-/// a feeler less than a light buffer's lookup; at and above it, feelers to a light at a point
-/// take the light buffer.
+/// a ray less than a buffer's lookup; at and above it, the lights and the camera get buffers.
 const LIGHT_BUFFER_MIN_PRIMITIVES: usize = 17;
 
 /// A light buffer's cells along each edge of a cube face, per square root of the bounded

@@ -35,7 +35,7 @@ pub struct ParallelBuffer {
 impl ParallelBuffer {
     /// Cells for a light towards `towards_light` (a unit vector) over the bounded objects
     /// `bounds` (their primitive index and world bounds), `resolution` cells along each edge;
-    /// `None` without objects, or if they would fill more than [`MAX_ENTRIES`] entries.
+    /// `None` without objects, or if they would fill more than `MAX_ENTRIES` (2^20) entries.
     pub fn build(towards_light: Vec3A, bounds: &[(u32, Bounds3)], resolution: usize) -> Option<Self> {
         let resolution = resolution.max(1);
         let across = <[Vec3A; 2]>::from(towards_light.any_orthonormal_pair());

@@ -61,11 +61,11 @@ impl Scene {
         self.transmittance_through(None, None, ray, t_max, stats)
     }
 
-    /// [`Scene::transmittance`] for a feeler to light `light` that ends at it at `t = 1`, as
-    /// [`crate::math::spawn_ray_to`] makes them, and starts on object `left_behind`, which it
-    /// cannot meet again ([`Scene::left_behind`]) and does not test. Where the light is at a
-    /// point, its light buffer names the objects to test instead of the hierarchy. The answer
-    /// is the same.
+    /// [`Scene::transmittance`] for a feeler to light `light`, as the integrator spawns them
+    /// (to a point light ending at it at `t = 1`, to a directional light along its direction),
+    /// that starts on object `left_behind`, which it cannot meet again ([`Scene::left_behind`])
+    /// and does not test. Where the light has a buffer, its cells name the objects to test
+    /// instead of the hierarchy; any other ray takes the hierarchy. The answer is the same.
     #[inline]
     pub fn transmittance_to_light<C: TraversalCounter>(
         &self,
