@@ -96,8 +96,36 @@ impl Texture {
     }
 }
 
-/// `floor` as an integer, saturating far from the origin instead of overflowing.
+/// `floor` as an integer, saturating far from the origin instead of overflowing (and 0 for
+/// NaN): `coordinate.floor() as i64` for every input. Written with the truncating
+/// conversion, since on the baseline x86-64 target (SSE2, no `roundss`) `f32::floor` is a
+/// call into the runtime library: 1.8 % of whitted's instructions, all in its checkerboard.
 #[inline]
 fn cell(coordinate: f32) -> i64 {
-    coordinate.floor() as i64
+    let truncated = coordinate as i64;
+    // Truncation rounds a negative fraction up; a saturated or integral value is exact.
+    if (truncated as f32) > coordinate { truncated.saturating_sub(1) } else { truncated }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::cell;
+
+    /// `cell` against `floor` on a stride through every `f32` bit pattern (both signs, the
+    /// subnormals, the infinities and NaNs), and on the values either side of each integer
+    /// near the origin, where truncation and flooring part.
+    #[test]
+    fn a_cell_is_the_floor_for_every_kind_of_float() {
+        let stride = 65_537;
+        let patterns = (0..=u32::MAX / stride).map(|step| step * stride);
+        let near_integers = (-300..=300).flat_map(|whole| {
+            let whole = whole as f32;
+            [whole, whole.next_down(), whole.next_up(), whole - 0.5, whole + 0.5].map(f32::to_bits)
+        });
+        let specials = [0.0f32, -0.0, f32::MAX, f32::MIN, 9.3e18, -9.3e18, 8_388_607.5, -8_388_607.5].map(f32::to_bits);
+        for bits in patterns.chain(near_integers).chain(specials) {
+            let coordinate = f32::from_bits(bits);
+            assert_eq!(cell(coordinate), coordinate.floor() as i64, "{coordinate:e} ({bits:#010x})");
+        }
+    }
 }
