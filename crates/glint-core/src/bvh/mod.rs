@@ -142,19 +142,21 @@ impl Bvh {
     /// (see [`Bvh::adopt_leaf_order`]): `visit(first, count, t_max)` gets the leaf's slots
     /// `first..first + count`.
     #[inline]
-    pub fn traverse_leaves<C: TraversalCounter, F>(
+    pub fn traverse_leaves<C: TraversalCounter, P, F>(
         &self,
         ray: &Ray,
         t_max: &mut f32,
         near_first: bool,
         stats: &mut C,
+        prefetch_leaf: &P,
         visit: &mut F,
     ) -> ControlFlow<()>
     where
+        P: Fn(u32, u32),
         F: FnMut(u32, u32, &mut f32) -> ControlFlow<()>,
     {
         debug_assert!(self.order.is_empty(), "leaf slots are items only once the leaf order is adopted");
-        self.tree.traverse_leaves(ray, t_max, near_first, stats, visit)
+        self.tree.traverse_leaves(ray, t_max, near_first, stats, prefetch_leaf, visit)
     }
 }
 
@@ -235,6 +237,51 @@ mod tests {
             assert_eq!(tested, vec![nearest], "ray from x = {origin}");
             // Any order will do for every hit: all eight are tested.
             assert_eq!(visited(&bvh, &ray), (0..8).collect::<Vec<u32>>());
+        }
+    }
+
+    /// The leaves a walk announced for prefetching, and those it visited with whether each
+    /// had been announced by then, for a ray along the diagonal of a grid of `side`^3 unit
+    /// boxes in leaves of two.
+    fn announced_and_visited(side: usize, near_first: bool) -> (Vec<u32>, Vec<(u32, bool)>) {
+        let items = (0..side * side * side)
+            .map(|i| {
+                let corner = Vec3A::new((i % side) as f32, ((i / side) % side) as f32, (i / side / side) as f32);
+                BuildItem { bounds: Bounds3::new(corner, corner + Vec3A::ONE), index: i as u32 }
+            })
+            .collect();
+        let mut bvh = Bvh::build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 2, group: 1 });
+        bvh.adopt_leaf_order();
+        let announced = std::cell::RefCell::new(Vec::new());
+        let mut visited = Vec::new();
+        let ray = Ray::new(Vec3A::splat(-1.0), Vec3A::new(1.0, 1.1, 1.2).normalize());
+        let _ = bvh.traverse_leaves(
+            &ray,
+            &mut f32::INFINITY.clone(),
+            near_first,
+            &mut TraversalStats::default(),
+            &|first, _count| announced.borrow_mut().push(first),
+            &mut |first, _count, _t_max| {
+                visited.push((first, announced.borrow().contains(&first)));
+                ControlFlow::Continue(())
+            },
+        );
+        (announced.into_inner(), visited)
+    }
+
+    #[test]
+    fn a_large_tree_announces_each_leaf_before_the_walk_visits_it_and_a_small_one_none() {
+        for near_first in [true, false] {
+            // 24^3 boxes, 6,912 leaves: well past PREFETCH_MIN_BYTES of nodes.
+            let (announced, visited) = announced_and_visited(24, near_first);
+            assert!(visited.len() > 20, "{} leaves visited", visited.len());
+            assert!(visited.iter().all(|&(_, was_announced)| was_announced), "{visited:?}");
+            // Announced are the leaves entered; the closest-hit walk does not visit those
+            // beyond a hit, but with no hit here it visits them all, once each.
+            assert_eq!(announced.len(), visited.len());
+            // 4^3 boxes, 32 leaves: the nodes fit in the caches, and nothing is announced.
+            let (announced, visited) = announced_and_visited(4, near_first);
+            assert!(announced.is_empty() && !visited.is_empty());
         }
     }
 }

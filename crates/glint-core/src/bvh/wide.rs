@@ -53,6 +53,11 @@ const _: () = assert!((WIDTH == 4 || WIDTH == 8) && std::mem::size_of::<WideNode
 /// size.
 const STACK_DEPTH: usize = (WIDTH - 1) * (super::build::MEDIAN_DEPTH + 32) + 1;
 
+/// The smallest tree whose walks prefetch: 512 nodes, about 1,500 leaves. Below it the
+/// nodes stay in the caches, and the prefetches only add instructions (many-spheres' top
+/// level, 1,024 balls in 43 KB: 0.5 % more).
+const PREFETCH_MIN_BYTES: usize = 64 * 1024;
+
 /// `1 + 2 gamma(3)`: far distances are widened by this so rounding never culls a box the ray
 /// touches (pbrt-v4, section 6.8.2).
 const ROUNDING_WIDENING: f32 = 1.0 + 2.0 * (3.0 * f32::EPSILON * 0.5) / (1.0 - 3.0 * f32::EPSILON * 0.5);
@@ -188,6 +193,9 @@ pub struct WideTree {
     nodes: Vec<WideNode>,
     /// Levels from the root to the deepest node.
     levels: usize,
+    /// Whether a walk prefetches the children it enters: only a tree too large for the
+    /// caches ([`PREFETCH_MIN_BYTES`]) gains by it.
+    prefetches: bool,
 }
 
 impl WideTree {
@@ -196,7 +204,7 @@ impl WideTree {
     /// A node's interior children are stored next to each other, so the siblings a ray
     /// visits after the nearest child are close in memory.
     pub fn collapse(binary: &[BvhNode]) -> Self {
-        let mut tree = Self { nodes: Vec::with_capacity(binary.len() / 3 + 1), levels: 0 };
+        let mut tree = Self { nodes: Vec::with_capacity(binary.len() / 3 + 1), levels: 0, prefetches: false };
         if let Some(root) = binary.first() {
             tree.nodes.push(WideNode::empty());
             if root.is_leaf() {
@@ -206,6 +214,7 @@ impl WideTree {
                 tree.fill(binary, 0, 0, 1);
             }
         }
+        tree.prefetches = tree.memory_bytes() >= PREFETCH_MIN_BYTES;
         tree
     }
 
@@ -288,23 +297,34 @@ impl WideTree {
     where
         F: FnMut(u32, &mut f32) -> ControlFlow<()>,
     {
-        self.traverse_leaves(ray, t_max, near_first, stats, &mut |first: u32, count: u32, t_max: &mut f32| {
-            (first..first + count).try_for_each(|slot| visit(slot, t_max))
-        })
+        self.traverse_leaves(
+            ray,
+            t_max,
+            near_first,
+            stats,
+            &|_, _| {},
+            &mut |first: u32, count: u32, t_max: &mut f32| {
+                (first..first + count).try_for_each(|slot| visit(slot, t_max))
+            },
+        )
     }
 
     /// [`WideTree::traverse`] a leaf at a time: `visit(first, count, t_max)` gets the leaf's
-    /// slots `first..first + count`, so it can test several items at once.
+    /// slots `first..first + count`, so it can test several items at once. A leaf the ray
+    /// enters is announced to `prefetch_leaf(first, count)` when its box is tested, before
+    /// it is visited, so the items can start loading into the cache.
     #[inline]
-    pub fn traverse_leaves<C: TraversalCounter, F>(
+    pub fn traverse_leaves<C: TraversalCounter, P, F>(
         &self,
         ray: &Ray,
         t_max: &mut f32,
         near_first: bool,
         stats: &mut C,
+        prefetch_leaf: &P,
         visit: &mut F,
     ) -> ControlFlow<()>
     where
+        P: Fn(u32, u32),
         F: FnMut(u32, u32, &mut f32) -> ControlFlow<()>,
     {
         if self.nodes.is_empty() {
@@ -315,22 +335,24 @@ impl WideTree {
         // overhead is one): they take the NaN-safe slab test, the rest the plain one. The
         // order is a constant of the walk too, so an any-hit walk carries no sorting code.
         match (wide.parallel, near_first) {
-            (true, true) => self.walk::<true, true, C, F>(&wide, t_max, stats, visit),
-            (true, false) => self.walk::<true, false, C, F>(&wide, t_max, stats, visit),
-            (false, true) => self.walk::<false, true, C, F>(&wide, t_max, stats, visit),
-            (false, false) => self.walk::<false, false, C, F>(&wide, t_max, stats, visit),
+            (true, true) => self.walk::<true, true, C, P, F>(&wide, t_max, stats, prefetch_leaf, visit),
+            (true, false) => self.walk::<true, false, C, P, F>(&wide, t_max, stats, prefetch_leaf, visit),
+            (false, true) => self.walk::<false, true, C, P, F>(&wide, t_max, stats, prefetch_leaf, visit),
+            (false, false) => self.walk::<false, false, C, P, F>(&wide, t_max, stats, prefetch_leaf, visit),
         }
     }
 
     #[inline]
-    fn walk<const PARALLEL: bool, const NEAR_FIRST: bool, C: TraversalCounter, F>(
+    fn walk<const PARALLEL: bool, const NEAR_FIRST: bool, C: TraversalCounter, P, F>(
         &self,
         wide: &WideRay,
         t_max: &mut f32,
         stats: &mut C,
+        prefetch_leaf: &P,
         visit: &mut F,
     ) -> ControlFlow<()>
     where
+        P: Fn(u32, u32),
         F: FnMut(u32, u32, &mut f32) -> ControlFlow<()>,
     {
         // Pending children and their entry distances. An `ArrayVec` leaves its array
@@ -359,6 +381,7 @@ impl WideTree {
                 let node = &self.nodes[current.index as usize];
                 nodes += 1;
                 let (hits, near) = node.hit_by::<PARALLEL>(wide, *t_max);
+                self.prefetch(node, hits, prefetch_leaf);
                 if !NEAR_FIRST {
                     // Any order will do: leaves are tested at once, in lane order, and may
                     // end the walk; of the interior children, the last lane is visited next.
@@ -436,6 +459,31 @@ impl WideTree {
         };
         stats.add(nodes, items);
         flow
+    }
+}
+
+impl WideTree {
+    /// Starts loading the children of `node` in lanes `entered` into the cache (in a tree that
+    /// [`WideTree::prefetches`]): a node's two cache lines, a leaf's items by `prefetch_leaf`.
+    /// Their misses then overlap one another and the work before each is reached, instead of
+    /// stalling the walk one at a time.
+    #[inline(always)]
+    fn prefetch<P: Fn(u32, u32)>(&self, node: &WideNode, entered: u32, prefetch_leaf: &P) {
+        let mut lanes = if self.prefetches { entered } else { 0 };
+        while lanes != 0 {
+            let lane = lanes.trailing_zeros() as usize;
+            lanes &= lanes - 1;
+            let child = node.child[lane];
+            match node.count[lane] {
+                0 => {
+                    if let Some(child) = self.nodes.get(child as usize) {
+                        prefetch_index::prefetch_index(std::slice::from_ref(&child.min_x), 0);
+                        prefetch_index::prefetch_index(std::slice::from_ref(&child.max_y), 0);
+                    }
+                }
+                count => prefetch_leaf(child, u32::from(count)),
+            }
+        }
     }
 }
 

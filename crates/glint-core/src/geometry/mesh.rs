@@ -234,20 +234,28 @@ impl TriangleMesh {
         F: FnMut(Candidate, &mut f32) -> ControlFlow<()>,
     {
         let mut limit = t_max;
-        self.bvh.traverse_leaves(ray, &mut limit, near_first, stats, &mut |first, count, limit: &mut f32| {
-            for (block, lanes) in TriangleBlocks::blocks_of(first, count) {
-                let mut candidates = prepared.candidates::<KX, KY, KZ>(self.corners.block(block), *limit) & lanes;
-                while candidates != 0 {
-                    let slot = block * LANES + candidates.trailing_zeros();
-                    candidates &= candidates - 1;
-                    let [p0, p1, p2] = self.corners(slot);
-                    if let Some((t, u, v)) = prepared.intersect_axes::<KX, KY, KZ>(p0, p1, p2, *limit) {
-                        visit(Candidate { t, part: slot, u, v }, limit)?;
+        let prefetch_leaf = |first, count| self.corners.prefetch_leaf(first, count);
+        self.bvh.traverse_leaves(
+            ray,
+            &mut limit,
+            near_first,
+            stats,
+            &prefetch_leaf,
+            &mut |first, count, limit: &mut f32| {
+                for (block, lanes) in TriangleBlocks::blocks_of(first, count) {
+                    let mut candidates = prepared.candidates::<KX, KY, KZ>(self.corners.block(block), *limit) & lanes;
+                    while candidates != 0 {
+                        let slot = block * LANES + candidates.trailing_zeros();
+                        candidates &= candidates - 1;
+                        let [p0, p1, p2] = self.corners(slot);
+                        if let Some((t, u, v)) = prepared.intersect_axes::<KX, KY, KZ>(p0, p1, p2, *limit) {
+                            visit(Candidate { t, part: slot, u, v }, limit)?;
+                        }
                     }
                 }
-            }
-            ControlFlow::Continue(())
-        })
+                ControlFlow::Continue(())
+            },
+        )
     }
 }
 

@@ -66,6 +66,20 @@ impl TriangleBlocks {
         })
     }
 
+    /// Starts loading the blocks of a leaf's slots `first..first + count` into the cache:
+    /// a block is 144 bytes, so its first, fifth and ninth vectors lie on each cache line
+    /// it covers but for at most 8 bytes of a fourth.
+    #[inline(always)]
+    pub fn prefetch_leaf(&self, first: u32, count: u32) {
+        let first_block = (first / LANES) as usize;
+        let blocks = self.blocks.get(first_block..first_block + count.div_ceil(LANES) as usize).unwrap_or_default();
+        for block in blocks {
+            for vector in [&block.corner[0][0], &block.corner[1][1], &block.corner[2][2]] {
+                prefetch_index::prefetch_index(std::slice::from_ref(vector), 0);
+            }
+        }
+    }
+
     /// The blocks of a leaf's slots `first..first + count`, each with a bit per lane that is
     /// one of those slots. A leaf starts a block (`first` is a multiple of [`LANES`], see
     /// [`crate::bvh::BuildOptions::group`]), so only its last block may be partly used.
