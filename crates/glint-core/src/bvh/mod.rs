@@ -140,7 +140,9 @@ impl Bvh {
 
     /// [`Bvh::traverse`] a leaf at a time, for a caller that stores its items in leaf order
     /// (see [`Bvh::adopt_leaf_order`]): `visit(first, count, t_max)` gets the leaf's slots
-    /// `first..first + count`.
+    /// `first..first + count`, and `prefetch_leaf(first, count)` hears of the leaf before, when
+    /// the walk enters its box, so the caller can start loading the items (only in trees large
+    /// enough for that to pay: [`WideTree::traverse_leaves`]).
     #[inline]
     pub fn traverse_leaves<C: TraversalCounter, P, F>(
         &self,

@@ -460,9 +460,7 @@ impl WideTree {
         stats.add(nodes, items);
         flow
     }
-}
 
-impl WideTree {
     /// Starts loading the children of `node` in lanes `entered` into the cache (in a tree that
     /// [`WideTree::prefetches`]): a node's two cache lines, a leaf's items by `prefetch_leaf`.
     /// Their misses then overlap one another and the work before each is reached, instead of
