@@ -71,7 +71,7 @@ pub struct DiffArgs {
 /// means the same in both.
 #[derive(Debug, Args, Default, Clone)]
 pub struct ImageArgs {
-    /// Image width in pixels (overrides the scene's [render] width).
+    /// Image width in pixels (overrides the scene's `[render]` width).
     #[arg(short = 'W', long, value_name = "PIXELS")]
     pub width: Option<u32>,
 

@@ -1,6 +1,6 @@
 //! Heat maps of a per-pixel scalar (rays traced, ray-tree depth...) with a legend strip
 //! under the picture: the colour ramp, and tick labels saying what the colours mean, drawn
-//! with the built-in [`crate::bitmap_font`].
+//! with the built-in bitmap font (`bitmap_font.rs`).
 //!
 //! The ramp is matplotlib's viridis (Smith and van der Walt, "A Better Default Colormap for
 //! Matplotlib", SciPy 2015; the data is CC0): perceptually uniform, readable in grey and by

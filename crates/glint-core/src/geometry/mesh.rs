@@ -36,11 +36,11 @@ pub struct MeshBuildTimes {
 /// A mesh ready to render: triangles stored in the order of its hierarchy's leaves.
 ///
 /// Each triangle's three corners are stored with it, four triangles to a block
-/// ([`TriangleBlocks`]), so a leaf's triangles are one contiguous run of memory: an incoherent
+/// (`TriangleBlocks`), so a leaf's triangles are one contiguous run of memory: an incoherent
 /// ray pays one or two cache misses per leaf, not three scattered vertex fetches per
 /// triangle, and a block's four triangles are tested at once. The index triangles remain for
 /// looking up per-vertex normals and texture coordinates at the one hit that gets shaded, 21
-/// bits an index where the vertices allow ([`VertexIndices`]).
+/// bits an index where the vertices allow (`VertexIndices`).
 #[derive(Debug)]
 pub struct TriangleMesh {
     corners: TriangleBlocks,
