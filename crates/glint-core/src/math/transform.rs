@@ -17,7 +17,28 @@ pub enum TransformError {
 pub struct Transform {
     forward: Affine3A,
     inverse: Affine3A,
-    is_identity: bool,
+    kind: Kind,
+}
+
+/// Which maps a transform can skip. A product by the identity matrix gives back its vector
+/// (up to the sign of a zero), so a pure translation is mapped by adding and subtracting
+/// alone: a CSG's or a cylinder's placement is most often one.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Identity,
+    /// The linear part is the identity matrix, the translation is not zero.
+    Translation,
+    General,
+}
+
+impl Kind {
+    fn of(forward: &Affine3A) -> Self {
+        match (forward.matrix3 == Mat3A::IDENTITY, forward.translation == Vec3A::ZERO) {
+            (true, true) => Kind::Identity,
+            (true, false) => Kind::Translation,
+            (false, _) => Kind::General,
+        }
+    }
 }
 
 impl Default for Transform {
@@ -31,7 +52,7 @@ impl Default for Transform {
 const MIN_DETERMINANT: f32 = 1e-18;
 
 impl Transform {
-    pub const IDENTITY: Self = Self { forward: Affine3A::IDENTITY, inverse: Affine3A::IDENTITY, is_identity: true };
+    pub const IDENTITY: Self = Self { forward: Affine3A::IDENTITY, inverse: Affine3A::IDENTITY, kind: Kind::Identity };
 
     /// The map `forward`, rejecting matrices without a finite inverse.
     pub fn from_affine(forward: Affine3A) -> Result<Self, TransformError> {
@@ -46,15 +67,12 @@ impl Transform {
         if !inverse.is_finite() {
             return Err(TransformError::NotFinite);
         }
-        Ok(Self { forward, inverse, is_identity: forward == Affine3A::IDENTITY })
+        Ok(Self { forward, inverse, kind: Kind::of(&forward) })
     }
 
     pub fn translation(offset: Vec3A) -> Self {
-        Self {
-            forward: Affine3A::from_translation(offset.into()),
-            inverse: Affine3A::from_translation((-offset).into()),
-            is_identity: offset == Vec3A::ZERO,
-        }
+        let forward = Affine3A::from_translation(offset.into());
+        Self { forward, inverse: Affine3A::from_translation((-offset).into()), kind: Kind::of(&forward) }
     }
 
     /// A scale by `factors` per axis; zero factors are an error.
@@ -82,31 +100,29 @@ impl Transform {
 
     fn rotation(matrix: Mat3A) -> Self {
         // The inverse of a rotation is its transpose: exact, no division.
-        Self {
-            forward: Affine3A::from_mat3(matrix.into()),
-            inverse: Affine3A::from_mat3(matrix.transpose().into()),
-            is_identity: matrix == Mat3A::IDENTITY,
-        }
+        let forward = Affine3A::from_mat3(matrix.into());
+        Self { forward, inverse: Affine3A::from_mat3(matrix.transpose().into()), kind: Kind::of(&forward) }
     }
 
     /// The map that applies `self` first and `next` after it.
     pub fn then(&self, next: &Transform) -> Transform {
-        if self.is_identity {
+        if self.is_identity() {
             return *next;
         }
-        if next.is_identity {
+        if next.is_identity() {
             return *self;
         }
-        Self { forward: next.forward * self.forward, inverse: self.inverse * next.inverse, is_identity: false }
+        let forward = next.forward * self.forward;
+        Self { forward, inverse: self.inverse * next.inverse, kind: Kind::of(&forward) }
     }
 
     /// The map back.
     pub fn inverse(&self) -> Transform {
-        Self { forward: self.inverse, inverse: self.forward, is_identity: self.is_identity }
+        Self { forward: self.inverse, inverse: self.forward, kind: Kind::of(&self.inverse) }
     }
 
     pub fn is_identity(&self) -> bool {
-        self.is_identity
+        self.kind == Kind::Identity
     }
 
     pub fn matrix(&self) -> Affine3A {
@@ -115,26 +131,36 @@ impl Transform {
 
     #[inline]
     pub fn point(&self, point: Vec3A) -> Vec3A {
-        if self.is_identity { point } else { self.forward.transform_point3a(point) }
+        match self.kind {
+            Kind::Identity => point,
+            Kind::Translation => point + self.forward.translation,
+            Kind::General => self.forward.transform_point3a(point),
+        }
     }
 
     #[inline]
     pub fn vector(&self, vector: Vec3A) -> Vec3A {
-        if self.is_identity { vector } else { self.forward.transform_vector3a(vector) }
+        match self.kind {
+            Kind::Identity | Kind::Translation => vector,
+            Kind::General => self.forward.transform_vector3a(vector),
+        }
     }
 
     /// Maps a surface normal by the inverse transpose, so it stays perpendicular to the
     /// mapped surface under non-uniform scale. The result is not normalised.
     #[inline]
     pub fn normal(&self, normal: Vec3A) -> Vec3A {
-        if self.is_identity { normal } else { self.inverse.matrix3.transpose() * normal }
+        match self.kind {
+            Kind::Identity | Kind::Translation => normal,
+            Kind::General => self.inverse.matrix3.transpose() * normal,
+        }
     }
 
     /// Maps origin and direction. The direction is not renormalised, so a ray parameter `t`
     /// names the same point before and after.
     #[inline]
     pub fn ray(&self, ray: &Ray) -> Ray {
-        if self.is_identity { *ray } else { Ray::new(self.point(ray.origin), self.vector(ray.direction)) }
+        if self.is_identity() { *ray } else { Ray::new(self.point(ray.origin), self.vector(ray.direction)) }
     }
 
     /// Maps a point by the inverse as `M^-1 (p - t)`: subtracting the translation first is
@@ -142,7 +168,11 @@ impl Transform {
     /// two large terms that cancel, for objects far from the origin.
     #[inline]
     pub fn inverse_point(&self, point: Vec3A) -> Vec3A {
-        if self.is_identity { point } else { self.inverse.matrix3 * (point - self.forward.translation) }
+        match self.kind {
+            Kind::Identity => point,
+            Kind::Translation => point - self.forward.translation,
+            Kind::General => self.inverse.matrix3 * (point - self.forward.translation),
+        }
     }
 
     /// Maps a ray by the inverse (as [`Transform::inverse_point`] maps points), then moves
@@ -152,16 +182,18 @@ impl Transform {
     /// `t + shift` of the original.
     #[inline]
     pub fn inverse_ray_past_error(&self, ray: &Ray) -> (Ray, f32) {
-        if self.is_identity {
-            return (*ray, 0.0);
-        }
-        let m = self.inverse.matrix3;
-        let abs_m = Mat3A::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
         let relative = ray.origin - self.forward.translation;
-        let origin = m * relative;
         // One rounding in the subtraction, carried through the product, plus the product's.
-        let error = (gamma(3) + (gamma(3) + 1.0) * gamma(1)) * (abs_m * relative.abs());
-        let direction = m * ray.direction;
+        let error_factor = gamma(3) + (gamma(3) + 1.0) * gamma(1);
+        let (origin, error, direction) = match self.kind {
+            Kind::Identity => return (*ray, 0.0),
+            Kind::Translation => (relative, error_factor * relative.abs(), ray.direction),
+            Kind::General => {
+                let m = self.inverse.matrix3;
+                let abs_m = Mat3A::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
+                (m * relative, error_factor * (abs_m * relative.abs()), m * ray.direction)
+            }
+        };
         let length_squared = direction.length_squared();
         if length_squared == 0.0 {
             return (Ray::new(origin, direction), 0.0);
@@ -173,14 +205,19 @@ impl Transform {
     /// Maps a point known to within `error` per axis, returning the mapped point and a
     /// conservative bound on its error (pbrt-v4, section 6.8.5, equation 6.32).
     pub fn point_with_error(&self, point: Vec3A, error: Vec3A) -> (Vec3A, Vec3A) {
-        if self.is_identity {
-            return (point, error);
-        }
-        let m = self.forward.matrix3;
-        let abs_m = Mat3A::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
-        let mapped = self.forward.transform_point3a(point);
-        let rounding = gamma(3) * (abs_m * point.abs() + self.forward.translation.abs());
-        let carried = (gamma(3) + 1.0) * (abs_m * error);
+        let translation = self.forward.translation;
+        let (mapped, rounding, carried) = match self.kind {
+            Kind::Identity => return (point, error),
+            Kind::Translation => {
+                (point + translation, gamma(3) * (point.abs() + translation.abs()), (gamma(3) + 1.0) * error)
+            }
+            Kind::General => {
+                let m = self.forward.matrix3;
+                let abs_m = Mat3A::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
+                let rounding = gamma(3) * (abs_m * point.abs() + translation.abs());
+                (self.forward.transform_point3a(point), rounding, (gamma(3) + 1.0) * (abs_m * error))
+            }
+        };
         (mapped, rounding + carried)
     }
 }
@@ -202,6 +239,32 @@ mod tests {
         let both = scale.then(&shift);
         assert!(close(both.point(Vec3A::X), Vec3A::new(3.0, 0.0, 0.0)));
         assert!(close(both.inverse().point(Vec3A::new(3.0, 0.0, 0.0)), Vec3A::X));
+    }
+
+    #[test]
+    fn a_translation_maps_as_the_general_matrix_path_does() {
+        let moves = [Vec3A::new(-1.55, 0.002, 0.7), Vec3A::new(0.0, 0.16, 0.0), Vec3A::new(3.0e4, -2.5, 1.0e-3)];
+        for offset in moves {
+            let translation = Transform::translation(offset).then(&Transform::translation(Vec3A::new(0.0, 0.5, 0.0)));
+            assert_eq!(translation.kind, Kind::Translation);
+            let general = Transform { kind: Kind::General, ..translation };
+            for step in 0..200 {
+                let k = step as f32;
+                let point =
+                    Vec3A::new((k * 0.731).sin() * 3.0, (k * 1.37).cos() * 0.01 + k, -(k * 0.291).sin() * 1.0e3);
+                let direction = Vec3A::new((k * 0.9).cos(), (k * 0.4).sin() - 0.2, (k * 2.1).sin()).normalize();
+                let error = point.abs() * 1.0e-6;
+                assert_eq!(translation.point(point), general.point(point));
+                assert_eq!(translation.vector(direction), general.vector(direction));
+                assert_eq!(translation.normal(direction), general.normal(direction));
+                assert_eq!(translation.inverse_point(point), general.inverse_point(point));
+                assert_eq!(translation.point_with_error(point, error), general.point_with_error(point, error));
+                let ray = Ray::new(point, direction);
+                assert_eq!(translation.inverse_ray_past_error(&ray), general.inverse_ray_past_error(&ray));
+            }
+        }
+        assert_eq!(Transform::translation(Vec3A::ZERO).kind, Kind::Identity);
+        assert_eq!(Transform::scale(Vec3A::splat(2.0)).unwrap().kind, Kind::General);
     }
 
     #[test]
