@@ -177,6 +177,16 @@ if [ "$embree" = 1 ]; then
     fi
     env "${embree_env[@]}" bash bench/embree/compare.sh >"$out/embree.log" 2>&1 \
       || log "compare.sh failed (see $out/embree.log)"
+    # Embree picks AVX2 at run time; glint's eight-wide AVX hierarchy needs a build for the
+    # CPU (docs/performance.md), measured here on the same rays where the CPU has AVX2 (not
+    # with --quick: the second build takes minutes).
+    if [ "$quick" = 0 ] && grep -qw avx2 /proc/cpuinfo; then
+      log "building glint for x86-64-v3 (target/x86-64-v3) and comparing it with Embree"
+      RUSTFLAGS="-C target-cpu=x86-64-v3" cargo build --release --quiet --target-dir target/x86-64-v3
+      embree_env=("${embree_env[@]/#OUT=*/OUT=$out/embree-x86-64-v3}")
+      env "${embree_env[@]}" GLINT=target/x86-64-v3/release/glint bash bench/embree/compare.sh \
+        >"$out/embree-x86-64-v3.log" 2>&1 || log "compare.sh failed (see $out/embree-x86-64-v3.log)"
+    fi
   fi
 fi
 

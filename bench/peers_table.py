@@ -144,8 +144,8 @@ def startup(folder):
     print(f"| runs | {len(glint)} | {len(pov)} |")
 
 
-def embree(folder):
-    out = folder / "embree"
+def embree(folder, records="embree"):
+    out = folder / records
     if not (out / "glint.out").exists():
         return
     table = Path(__file__).resolve().parent / "embree" / "compare_table.py"
@@ -179,7 +179,9 @@ def main():
     sections = [("POV-Ray 3.7 and glint, the same scenes", comparison),
                 ("glint's thread scaling (1 sample per pixel)", thread_scaling),
                 ("Start-up", startup),
-                ("glint and Embree 4 (bench/embree/compare.sh)", embree)]
+                ("glint and Embree 4 (bench/embree/compare.sh)", embree),
+                ("glint built for x86-64-v3 (eight-wide AVX hierarchy) and Embree 4",
+                 lambda folder: embree(folder, "embree-x86-64-v3"))]
     for title, section in sections:
         print(f"\n### {title}\n")
         section(folder)

@@ -1,5 +1,5 @@
-//! The hierarchy as traversal reads it: four children per node ([`WIDTH`]), their boxes
-//! tested at once.
+//! The hierarchy as traversal reads it: four children per node, or eight in a build for
+//! AVX ([`WIDTH`]), their boxes tested at once.
 //!
 //! The binned SAH builder makes a binary tree (32-byte [`BvhNode`]s); it is then collapsed
 //! into a 4-wide tree, each node pulling up its children's children by surface area until
@@ -12,29 +12,36 @@ use super::TraversalCounter;
 use super::node::BvhNode;
 use crate::math::{Bounds3, Ray, Vec3A};
 use arrayvec::ArrayVec;
-use glam::{BVec4A, Vec4};
 use std::ops::ControlFlow;
 
-/// Children per node: 4 or 8. Eight, tested as two vectors of four (this crate's SIMD is
-/// SSE2 and NEON, four lanes), measured worse overall (docs/performance.md, "What issue 6
-/// changed"): on the dragon it fills nodes with 4.1 children, not 3.0, and cuts nodes by a
-/// third, random rays gain 4 % and camera rays lose 5 %, while the three POV-Ray scenes
-/// render no faster.
+/// Children per node: four in the portable build (SSE2 on x86-64, NEON on aarch64), eight
+/// where the build targets a CPU with AVX (`RUSTFLAGS="-C target-cpu=x86-64-v3"`, see
+/// docs/performance.md), whose 256-bit registers test all eight in one slab test. Eight as
+/// two vectors of four measured worse overall (docs/performance.md, "What issue 6
+/// changed"): random rays gained 4 % and camera rays lost 5 %. With AVX, on the dragon:
+/// camera rays +10 %, random closest hits +9 to +14 %, occlusion +15 to +23 %.
+#[cfg(not(target_feature = "avx"))]
 pub const WIDTH: usize = 4;
+#[cfg(target_feature = "avx")]
+pub const WIDTH: usize = 8;
 
-/// The four-lane vectors that hold a node's coordinates along one axis.
-const QUARTETS: usize = WIDTH / 4;
+/// A node's coordinates along one axis, one lane a child: a vector of the `wide` crate,
+/// whose operations are SSE's or AVX's instructions as the build's target allows.
+#[cfg(not(target_feature = "avx"))]
+type Lanes = ::wide::f32x4;
+#[cfg(target_feature = "avx")]
+type Lanes = ::wide::f32x8;
 
 /// A node of the wide tree: two cache lines (128 bytes) for every four children.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C, align(64))]
 pub struct WideNode {
-    min_x: [Vec4; QUARTETS],
-    min_y: [Vec4; QUARTETS],
-    min_z: [Vec4; QUARTETS],
-    max_x: [Vec4; QUARTETS],
-    max_y: [Vec4; QUARTETS],
-    max_z: [Vec4; QUARTETS],
+    min_x: Lanes,
+    min_y: Lanes,
+    min_z: Lanes,
+    max_x: Lanes,
+    max_y: Lanes,
+    max_z: Lanes,
     /// Interior child: its node index. Leaf child: its first item slot.
     child: [u32; WIDTH],
     /// Leaf child: how many items; interior child: 0.
@@ -65,12 +72,12 @@ const ROUNDING_WIDENING: f32 = 1.0 + 2.0 * (3.0 * f32::EPSILON * 0.5) / (1.0 - 3
 impl WideNode {
     fn empty() -> Self {
         Self {
-            min_x: [Vec4::ZERO; QUARTETS],
-            min_y: [Vec4::ZERO; QUARTETS],
-            min_z: [Vec4::ZERO; QUARTETS],
-            max_x: [Vec4::ZERO; QUARTETS],
-            max_y: [Vec4::ZERO; QUARTETS],
-            max_z: [Vec4::ZERO; QUARTETS],
+            min_x: Lanes::ZERO,
+            min_y: Lanes::ZERO,
+            min_z: Lanes::ZERO,
+            max_x: Lanes::ZERO,
+            max_y: Lanes::ZERO,
+            max_z: Lanes::ZERO,
             child: [0; WIDTH],
             count: [0; WIDTH],
             occupied: 0,
@@ -79,18 +86,32 @@ impl WideNode {
     }
 
     fn set(&mut self, lane: usize, bounds: Bounds3, child: u32, count: u16) {
-        let (quartet, at) = (lane / 4, lane % 4);
-        self.min_x[quartet][at] = bounds.min.x;
-        self.min_y[quartet][at] = bounds.min.y;
-        self.min_z[quartet][at] = bounds.min.z;
-        self.max_x[quartet][at] = bounds.max.x;
-        self.max_y[quartet][at] = bounds.max.y;
-        self.max_z[quartet][at] = bounds.max.z;
+        self.min_x.as_mut_array()[lane] = bounds.min.x;
+        self.min_y.as_mut_array()[lane] = bounds.min.y;
+        self.min_z.as_mut_array()[lane] = bounds.min.z;
+        self.max_x.as_mut_array()[lane] = bounds.max.x;
+        self.max_y.as_mut_array()[lane] = bounds.max.y;
+        self.max_z.as_mut_array()[lane] = bounds.max.z;
         self.child[lane] = child;
         self.count[lane] = count;
         self.occupied |= 1 << lane;
         if count > 0 {
             self.leaves |= 1 << lane;
+        }
+    }
+
+    /// Starts loading the node into the cache: the fields that begin each of its 64-byte
+    /// lines (two for four children, four for eight).
+    #[inline(always)]
+    fn prefetch(&self) {
+        fn line<T>(field: &T) {
+            prefetch_index::prefetch_index(std::slice::from_ref(field), 0);
+        }
+        line(&self.min_x);
+        line(&self.max_y);
+        if WIDTH == 8 {
+            line(&self.min_z);
+            line(&self.child);
         }
     }
 
@@ -102,10 +123,10 @@ impl WideNode {
 
     fn bounds(&self) -> Bounds3 {
         (0..WIDTH).filter(|lane| self.occupied & (1 << lane) != 0).fold(Bounds3::EMPTY, |bounds, lane| {
-            let (q, at) = (lane / 4, lane % 4);
+            let lane_of = |lanes: &Lanes| lanes.as_array()[lane];
             bounds.union(Bounds3 {
-                min: Vec3A::new(self.min_x[q][at], self.min_y[q][at], self.min_z[q][at]),
-                max: Vec3A::new(self.max_x[q][at], self.max_y[q][at], self.max_z[q][at]),
+                min: Vec3A::new(lane_of(&self.min_x), lane_of(&self.min_y), lane_of(&self.min_z)),
+                max: Vec3A::new(lane_of(&self.max_x), lane_of(&self.max_y), lane_of(&self.max_z)),
             })
         })
     }
@@ -119,45 +140,40 @@ impl WideNode {
     /// touches along a face or an edge is still entered. Without, no NaN can arise.
     #[inline]
     fn hit_by<const PARALLEL: bool>(&self, ray: &WideRay, t_max: f32) -> (u32, [f32; WIDTH]) {
-        let slab = |min: Vec4, max: Vec4, origin: Vec4, inverse: Vec4| {
+        let slab = |min: Lanes, max: Lanes, origin: Lanes, inverse: Lanes| {
             let (t0, t1) = ((min - origin) * inverse, (max - origin) * inverse);
             if PARALLEL {
                 (
-                    Vec4::select(t0.is_nan_mask(), Vec4::NEG_INFINITY, t0),
-                    Vec4::select(t1.is_nan_mask(), Vec4::INFINITY, t1),
+                    t0.is_nan().select(Lanes::splat(f32::NEG_INFINITY), t0),
+                    t1.is_nan().select(Lanes::splat(f32::INFINITY), t1),
                 )
             } else {
                 (t0, t1)
             }
         };
-        let t_max = Vec4::splat(t_max);
-        let mut hits = 0;
-        // An array, not vectors: the walk indexes it by a run-time lane, which on a `Vec4`
+        // `fast_min` and `fast_max` are SSE's `minps` and `maxps` (AVX's with 8 lanes).
+        let (tx0, tx1) = slab(self.min_x, self.max_x, ray.origin_x, ray.inverse_x);
+        let (ty0, ty1) = slab(self.min_y, self.max_y, ray.origin_y, ray.inverse_y);
+        let (tz0, tz1) = slab(self.min_z, self.max_z, ray.origin_z, ray.inverse_z);
+        let near = tx0.fast_min(tx1).fast_max(ty0.fast_min(ty1)).fast_max(tz0.fast_min(tz1)).fast_max(Lanes::ZERO);
+        let far =
+            tx0.fast_max(tx1).fast_min(ty0.fast_max(ty1)).fast_min(tz0.fast_max(tz1)) * Lanes::splat(ROUNDING_WIDENING);
+        let hits = near.simd_le(far.fast_min(Lanes::splat(t_max))).to_bitmask();
+        // An array, not a vector: the walk indexes it by a run-time lane, which on a vector
         // is a jump table, an indirect branch the predictor misses about once a node.
-        let mut entries = [0.0; WIDTH];
-        for q in 0..QUARTETS {
-            let (tx0, tx1) = slab(self.min_x[q], self.max_x[q], ray.origin_x, ray.inverse_x);
-            let (ty0, ty1) = slab(self.min_y[q], self.max_y[q], ray.origin_y, ray.inverse_y);
-            let (tz0, tz1) = slab(self.min_z[q], self.max_z[q], ray.origin_z, ray.inverse_z);
-            let near = tx0.min(tx1).max(ty0.min(ty1)).max(tz0.min(tz1)).max(Vec4::ZERO);
-            let far = tx0.max(tx1).min(ty0.max(ty1)).min(tz0.max(tz1)) * ROUNDING_WIDENING;
-            let hit: BVec4A = near.cmple(far.min(t_max));
-            hits |= hit.bitmask() << (4 * q);
-            entries[4 * q..4 * q + 4].copy_from_slice(&near.to_array());
-        }
-        (hits & u32::from(self.occupied), entries)
+        (hits & u32::from(self.occupied), near.to_array())
     }
 }
 
 /// A ray prepared for the slab test of a node's children, four lanes at a time.
 #[derive(Clone, Copy, Debug)]
 struct WideRay {
-    origin_x: Vec4,
-    origin_y: Vec4,
-    origin_z: Vec4,
-    inverse_x: Vec4,
-    inverse_y: Vec4,
-    inverse_z: Vec4,
+    origin_x: Lanes,
+    origin_y: Lanes,
+    origin_z: Lanes,
+    inverse_x: Lanes,
+    inverse_y: Lanes,
+    inverse_z: Lanes,
     /// Some direction component is exactly zero (its reciprocal is infinite).
     parallel: bool,
 }
@@ -167,12 +183,12 @@ impl WideRay {
     fn new(ray: &Ray) -> Self {
         let d = ray.direction;
         Self {
-            origin_x: Vec4::splat(ray.origin.x),
-            origin_y: Vec4::splat(ray.origin.y),
-            origin_z: Vec4::splat(ray.origin.z),
-            inverse_x: Vec4::splat(1.0 / d.x),
-            inverse_y: Vec4::splat(1.0 / d.y),
-            inverse_z: Vec4::splat(1.0 / d.z),
+            origin_x: Lanes::splat(ray.origin.x),
+            origin_y: Lanes::splat(ray.origin.y),
+            origin_z: Lanes::splat(ray.origin.z),
+            inverse_x: Lanes::splat(1.0 / d.x),
+            inverse_y: Lanes::splat(1.0 / d.y),
+            inverse_z: Lanes::splat(1.0 / d.z),
             parallel: d.x == 0.0 || d.y == 0.0 || d.z == 0.0,
         }
     }
@@ -475,8 +491,7 @@ impl WideTree {
             match node.count[lane] {
                 0 => {
                     if let Some(child) = self.nodes.get(child as usize) {
-                        prefetch_index::prefetch_index(std::slice::from_ref(&child.min_x), 0);
-                        prefetch_index::prefetch_index(std::slice::from_ref(&child.max_y), 0);
+                        child.prefetch();
                     }
                 }
                 count => prefetch_leaf(child, u32::from(count)),
