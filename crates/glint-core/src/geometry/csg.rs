@@ -116,6 +116,9 @@ impl Csg {
     /// asks later children only for hits before it. The result is the same as keeping every
     /// hit and taking the nearest: of equal distances the first found wins either way.
     ///
+    /// A difference and an intersection lie inside their first child, so where the ray
+    /// neither starts inside it nor meets it before `t_max`, the other children are not asked.
+    ///
     /// The visitor is a trait object, not a generic: a CSG's children may be CSGs, and a
     /// generic visitor wrapping itself at each level would have no finite type.
     fn visit_kept<C: TraversalCounter>(
@@ -127,8 +130,17 @@ impl Csg {
         visit: &mut dyn FnMut(Candidate) -> ControlFlow<()>,
     ) -> ControlFlow<()> {
         let mut limit = t_max;
+        let mut first_met = false;
         for (index, child) in self.children.iter().enumerate() {
+            if index == 1
+                && !first_met
+                && self.operation != CsgOperation::Union
+                && !self.children[0].contains(ray.origin)
+            {
+                break;
+            }
             child.for_each_hit_counted(ray, limit, stats, &mut |candidate| {
+                first_met = true;
                 if candidate.t >= limit {
                     return ControlFlow::Continue(());
                 }
@@ -401,6 +413,22 @@ mod tests {
             }
         }
         assert!(carried > 300 && found_again > 50, "{carried} carried, {found_again} found again");
+    }
+
+    #[test]
+    fn a_ray_from_inside_the_first_child_finds_the_hole_before_leaving_it() {
+        // Inside the cube, 0.3 from the hole's ball; the cube's own exit lies beyond t_max,
+        // so the first child meets nothing and the hit comes from the second alone.
+        let carved = carved_cube(0.0, 0.5);
+        let ray = Ray::new(Vec3A::new(0.8, 0.0, 0.0), -Vec3A::X);
+        let nearest =
+            |ray: &Ray, t_max: f32| carved.intersect(ray, t_max).map(|hit| hit.t).into_iter().collect::<Vec<_>>();
+        assert_close(&nearest(&ray, 0.5), &[0.3]);
+        assert!(carved.occluded(&ray, 0.5));
+        // From outside, with the cube beyond t_max, nothing is in reach.
+        let outside = Ray::new(Vec3A::new(1.5, 0.0, 0.0), -Vec3A::X);
+        assert_close(&nearest(&outside, 0.4), &[]);
+        assert_close(&nearest(&outside, 1.0), &[0.5]);
     }
 
     #[test]
