@@ -182,15 +182,17 @@ impl Transform {
     /// `t + shift` of the original.
     #[inline]
     pub fn inverse_ray_past_error(&self, ray: &Ray) -> (Ray, f32) {
+        if self.is_identity() {
+            return (*ray, 0.0);
+        }
         let relative = ray.origin - self.forward.translation;
         // One rounding in the subtraction, carried through the product, plus the product's.
         let error_factor = gamma(3) + (gamma(3) + 1.0) * gamma(1);
         let (origin, error, direction) = match self.kind {
-            Kind::Identity => return (*ray, 0.0),
-            Kind::Translation => (relative, error_factor * relative.abs(), ray.direction),
+            Kind::Identity | Kind::Translation => (relative, error_factor * relative.abs(), ray.direction),
             Kind::General => {
                 let m = self.inverse.matrix3;
-                let abs_m = Mat3A::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
+                let abs_m = absolute(&m);
                 (m * relative, error_factor * (abs_m * relative.abs()), m * ray.direction)
             }
         };
@@ -213,13 +215,19 @@ impl Transform {
             }
             Kind::General => {
                 let m = self.forward.matrix3;
-                let abs_m = Mat3A::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs());
+                let abs_m = absolute(&m);
                 let rounding = gamma(3) * (abs_m * point.abs() + translation.abs());
                 (self.forward.transform_point3a(point), rounding, (gamma(3) + 1.0) * (abs_m * error))
             }
         };
         (mapped, rounding + carried)
     }
+}
+
+/// The matrix of the entries' absolute values, which bounds how a map carries errors.
+#[inline]
+fn absolute(m: &Mat3A) -> Mat3A {
+    Mat3A::from_cols(m.x_axis.abs(), m.y_axis.abs(), m.z_axis.abs())
 }
 
 #[cfg(test)]
