@@ -115,6 +115,49 @@ proptest! {
     }
 }
 
+/// Up to 64 rays from `origin`, fanned around the way to `target` like a tile of camera rays.
+fn fan() -> impl Strategy<Value = Vec<Ray>> {
+    (point(40.0), point(10.0), proptest::collection::vec(point(0.05), 1..=64)).prop_map(|(origin, target, offsets)| {
+        let axis = (target - origin).normalize_or(Vec3A::Z);
+        offsets.into_iter().filter_map(|offset| (axis + offset).try_normalize()).map(|d| Ray::new(origin, d)).collect()
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// A packet of rays from one point finds, for each ray, the distance its own query finds:
+    /// through a mesh in world space (the packet walk), a moved instance of it and a sphere
+    /// (ray by ray) and a plane (outside the hierarchy).
+    #[test]
+    fn a_packet_finds_what_each_of_its_rays_finds_alone(data in soup(), offset in point(20.0), rays in fan()) {
+        let mut cleaned = data.clone();
+        cleaned.drop_degenerate();
+        prop_assume!(!cleaned.triangles.is_empty() && !rays.is_empty());
+        let mesh = Arc::new(TriangleMesh::new(cleaned, false).unwrap());
+        let camera = glint_core::camera::Camera::look_at(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, 45.0).unwrap();
+        let mut builder = SceneBuilder::new(camera);
+        let material = builder.add_material(glint_core::material::Material::default());
+        let moved = Transform::rotation_y(offset.y).then(&Transform::translation(offset));
+        let ball = Shape::Sphere(glint_core::geometry::Sphere { center: -offset, radius: 3.0 });
+        for (shape, world_from_object) in [
+            (Shape::Mesh(mesh.clone()), Transform::IDENTITY),
+            (Shape::Mesh(mesh), moved),
+            (ball, Transform::IDENTITY),
+            (Shape::Plane(glint_core::geometry::Plane), Transform::translation(Vec3A::new(0.0, -15.0, 0.0))),
+        ] {
+            builder.add_object("object", shape, world_from_object, material, true).unwrap();
+        }
+        let scene = builder.build();
+        let mut found = vec![Some((glint_core::scene::ObjectId(99), -1.0)); rays.len()];
+        scene.nearest_in_packet(&rays, f32::INFINITY, &mut found);
+        for (ray, found) in rays.iter().zip(&found) {
+            let alone = scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default());
+            prop_assert_eq!(found.map(|(_, t)| t), alone.map(|(_, t)| t), "ray {:?}", ray);
+        }
+    }
+}
+
 /// A closed box of `cells x cells` squares per face, each split into two triangles, its
 /// vertices shared: a mesh full of shared edges and vertices.
 fn tessellated_cube(cells: u32) -> MeshData {

@@ -14,6 +14,10 @@ use crate::math::{Bounds3, Ray, Vec3A};
 use arrayvec::ArrayVec;
 use std::ops::ControlFlow;
 
+mod packet;
+
+pub use packet::{PACKET_RAYS, PacketLimits, PacketMask, RayPacket, for_each_ray};
+
 /// Children per node: four in the portable build (SSE2 on x86-64, NEON on aarch64), eight
 /// where the build targets a CPU with AVX (`RUSTFLAGS="-C target-cpu=x86-64-v3"`, see
 /// docs/performance.md), whose 256-bit registers test all eight in one slab test. Eight as
@@ -500,13 +504,26 @@ impl WideTree {
     }
 }
 
+/// A pending child, as [`sort_farthest_first`] orders it: by the distance at which a ray
+/// enters its box.
+trait Entry {
+    fn entry(&self) -> f32;
+}
+
+impl Entry for Pending {
+    #[inline]
+    fn entry(&self) -> f32 {
+        self.entry
+    }
+}
+
 /// Sorts a node's children by entry distance, farthest first: an insertion sort, which
 /// for so few is a handful of compares and no call, unlike the general `sort_unstable_by`.
 #[inline]
-fn sort_farthest_first(pending: &mut [Pending]) {
+fn sort_farthest_first<T: Entry>(pending: &mut [T]) {
     for sorted in 1..pending.len() {
         let mut at = sorted;
-        while at > 0 && pending[at - 1].entry < pending[at].entry {
+        while at > 0 && pending[at - 1].entry() < pending[at].entry() {
             pending.swap(at - 1, at);
             at -= 1;
         }

@@ -8,7 +8,10 @@ use super::triangle_blocks::{LANES, TriangleBlocks};
 use super::vertex_indices::VertexIndices;
 use super::watertight::WatertightRay;
 use super::{Candidate, Intersect, LocalHit};
-use crate::bvh::{BuildItem, BuildOptions, Bvh, PADDING, TraversalCounter, Uncounted};
+use crate::bvh::{
+    BuildItem, BuildOptions, Bvh, PACKET_RAYS, PADDING, PacketLimits, PacketMask, RayPacket, TraversalCounter,
+    Uncounted, for_each_ray,
+};
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::ops::ControlFlow;
 use std::time::{Duration, Instant};
@@ -241,21 +244,72 @@ impl TriangleMesh {
             near_first,
             stats,
             &prefetch_leaf,
-            &mut |first, count, limit: &mut f32| {
-                for (block, lanes) in TriangleBlocks::blocks_of(first, count) {
-                    let mut candidates = prepared.candidates::<KX, KY, KZ>(self.corners.block(block), *limit) & lanes;
-                    while candidates != 0 {
-                        let slot = block * LANES + candidates.trailing_zeros();
-                        candidates &= candidates - 1;
-                        let [p0, p1, p2] = self.corners(slot);
-                        if let Some((t, u, v)) = prepared.intersect_axes::<KX, KY, KZ>(p0, p1, p2, *limit) {
-                            visit(Candidate { t, part: slot, u, v }, limit)?;
-                        }
-                    }
-                }
-                ControlFlow::Continue(())
-            },
+            &mut |first, count, limit: &mut f32| self.leaf_hits::<KX, KY, KZ, F>(prepared, first, count, limit, visit),
         )
+    }
+
+    /// Calls `visit(hit, t_max)` for the hits with `0 < t < t_max` among the triangles in slots
+    /// `first..first + count` (a leaf), in slot order; `visit` may lower `t_max`.
+    #[inline]
+    fn leaf_hits<const KX: usize, const KY: usize, const KZ: usize, F>(
+        &self,
+        prepared: &WatertightRay,
+        first: u32,
+        count: u32,
+        limit: &mut f32,
+        visit: &mut F,
+    ) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate, &mut f32) -> ControlFlow<()>,
+    {
+        for (block, lanes) in TriangleBlocks::blocks_of(first, count) {
+            let mut candidates = prepared.candidates::<KX, KY, KZ>(self.corners.block(block), *limit) & lanes;
+            while candidates != 0 {
+                let slot = block * LANES + candidates.trailing_zeros();
+                candidates &= candidates - 1;
+                let [p0, p1, p2] = self.corners(slot);
+                if let Some((t, u, v)) = prepared.intersect_axes::<KX, KY, KZ>(p0, p1, p2, *limit) {
+                    visit(Candidate { t, part: slot, u, v }, limit)?;
+                }
+            }
+        }
+        ControlFlow::Continue(())
+    }
+
+    /// The nearest hit of each ray of `packet` with `0 < t < limits[ray]`: `found(ray, hit)`
+    /// for each ray that meets a triangle nearer than its limit, which is lowered to the hit.
+    /// A ray with a negative limit takes no part. Each ray finds the distance its single-ray
+    /// query [`TriangleMesh::intersect_counted`] finds.
+    pub fn nearest_in_packet<F>(&self, packet: &RayPacket, limits: &mut PacketLimits, found: &mut F)
+    where
+        F: FnMut(usize, Candidate),
+    {
+        let rays = packet.rays();
+        // Each ray's triangle test is prepared when it first enters a leaf: most rays of a
+        // packet at the model's edge never do.
+        let mut prepared = [WatertightRay::new(&rays[0]); PACKET_RAYS];
+        let mut ready: PacketMask = 0;
+        self.bvh.traverse_packet_leaves(packet, limits, &mut |first, count, entering, limits| {
+            for_each_ray(entering & !ready, |ray| prepared[ray] = WatertightRay::new(&rays[ray]));
+            ready |= entering;
+            for_each_ray(entering, |ray| {
+                let (prepared, limit) = (&prepared[ray], &mut limits[ray]);
+                let mut nearest = None;
+                let mut keep = |candidate: Candidate, limit: &mut f32| {
+                    *limit = candidate.t;
+                    nearest = Some(candidate);
+                    ControlFlow::Continue(())
+                };
+                let _ = match prepared.z_axis() {
+                    0 => self.leaf_hits::<1, 2, 0, _>(prepared, first, count, limit, &mut keep),
+                    1 => self.leaf_hits::<2, 0, 1, _>(prepared, first, count, limit, &mut keep),
+                    _ => self.leaf_hits::<0, 1, 2, _>(prepared, first, count, limit, &mut keep),
+                };
+                if let Some(candidate) = nearest {
+                    found(ray, candidate);
+                }
+            });
+        });
     }
 }
 

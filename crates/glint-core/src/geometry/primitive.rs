@@ -1,5 +1,5 @@
 use super::{Candidate, Intersect, Shape};
-use crate::bvh::{TraversalCounter, Uncounted};
+use crate::bvh::{PacketLimits, RayPacket, TraversalCounter, Uncounted, for_each_ray};
 use crate::math::{Bounds3, Ray, Transform, Vec2, Vec3A};
 use std::ops::ControlFlow;
 
@@ -107,6 +107,28 @@ impl Primitive {
             shape => shape.intersect(&shape_ray, t_max - shift),
         }?;
         Some(Candidate { t: candidate.t + shift, ..candidate })
+    }
+
+    /// The nearest hit of each ray of `packet` with `0 < t < limits[ray]` (a ray with a
+    /// negative limit takes no part): `found(ray, hit)` for each that meets the shape nearer
+    /// than its limit, which is lowered to the hit. A mesh in world coordinates takes the
+    /// packet walk; any other shape, and a transformed mesh (whose rays' origins move apart
+    /// as they are mapped past their error bounds), tests the rays that enter its bounds one
+    /// at a time.
+    pub fn nearest_in_packet<F>(&self, packet: &RayPacket, limits: &mut PacketLimits, found: &mut F)
+    where
+        F: FnMut(usize, Candidate),
+    {
+        if let (Shape::Mesh(mesh), true) = (&self.shape, self.shape_in_world) {
+            mesh.nearest_in_packet(packet, limits, found);
+            return;
+        }
+        for_each_ray(packet.entering(&self.world_bounds, limits), |ray| {
+            if let Some(candidate) = self.intersect_counted(&packet.rays()[ray], limits[ray], &mut Uncounted) {
+                limits[ray] = candidate.t;
+                found(ray, candidate);
+            }
+        });
     }
 
     /// Whether anything is hit with `0 < t < t_max`, counting traversal work.

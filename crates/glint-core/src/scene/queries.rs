@@ -2,7 +2,7 @@
 
 use super::{Interior, ObjectId, Scene, ShadowRole};
 use crate::accel::FeelerCells;
-use crate::bvh::TraversalCounter;
+use crate::bvh::{PACKET_RAYS, PacketLimits, RayPacket, TraversalCounter, Uncounted};
 use crate::geometry::{Candidate, Primitive, Reentry, SurfaceHit};
 use crate::math::{Color, Ray, Vec3A};
 use std::ops::ControlFlow;
@@ -44,6 +44,29 @@ impl Scene {
     #[inline]
     pub fn nearest<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<(ObjectId, f32)> {
         self.aggregate.nearest(ray, t_max, None, stats).map(|(index, candidate)| (ObjectId(index), candidate.t))
+    }
+
+    /// [`Scene::nearest`] for each of up to [`PACKET_RAYS`] rays at once, into `nearest`
+    /// (as long as `rays`): rays from one point, such as the camera rays of a tile of pixels,
+    /// walk the hierarchies as a packet ([`RayPacket`]); others, or more than [`PACKET_RAYS`],
+    /// are traced one at a time. Each ray finds the distance its own query finds; where two
+    /// surfaces lie at exactly that distance, the object may be the other one. The traversal
+    /// is not counted.
+    pub fn nearest_in_packet(&self, rays: &[Ray], t_max: f32, nearest: &mut [Option<(ObjectId, f32)>]) {
+        let Some(packet) = RayPacket::new(rays) else {
+            for (ray, found) in rays.iter().zip(nearest.iter_mut()) {
+                *found = self.nearest(ray, t_max, &mut Uncounted);
+            }
+            return;
+        };
+        let mut limits: PacketLimits = [-1.0; PACKET_RAYS];
+        limits[..rays.len()].fill(t_max);
+        nearest.iter_mut().for_each(|slot| *slot = None);
+        self.aggregate.nearest_in_packet(&packet, &mut limits, &mut |ray, index, candidate| {
+            if let Some(slot) = nearest.get_mut(ray) {
+                *slot = Some((ObjectId(index), candidate.t));
+            }
+        });
     }
 
     /// What fraction of light gets through along a shadow feeler, `0 < t < t_max`.
