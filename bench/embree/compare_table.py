@@ -47,6 +47,10 @@ def main():
         ("primary rays (Mrays/s)",
          lambda t: glint_runs[t]["primary_mrays_per_second"],
          lambda t: embree[t]["primary_mrays_per_second"], "{:.2f}"),
+        # embreex traces one ray at a time (rtcIntersect1): it has no packet query to set beside
+        # glint's packets, whose target is the Embree figure for packets of 16.
+        ("primary rays, glint in 8x8 packets (Mrays/s)",
+         lambda t: glint_runs[t].get("primary_packets_mrays_per_second"), lambda t: None, "{:.2f}"),
         ("incoherent closest hit (Mrays/s)",
          lambda t: glint_runs[t]["incoherent_closest_mrays_per_second"],
          lambda t: embree[t]["incoherent_closest_mrays_per_second"], "{:.2f}"),

@@ -18,11 +18,17 @@ use std::time::{Duration, Instant};
 /// Rays per unit of parallel work.
 const CHUNK: usize = 1024;
 
+/// Camera rays in packets: tiles of this many pixels square, each one packet
+/// ([`Scene::nearest_in_packet`]; 8 x 8 is [`glint_core::bvh::PACKET_RAYS`]).
+const PACKET_EDGE: u32 = 8;
+
 struct Figures {
     threads: usize,
     prepare: Duration,
     hierarchy: Duration,
     primary: f64,
+    /// The same camera rays in packets of a tile each.
+    primary_packets: f64,
     incoherent: f64,
     occlusion: f64,
 }
@@ -67,11 +73,13 @@ pub fn run(args: &BenchArgs) -> Result<(), Failure> {
                 Some(ready) => ready,
                 None => prepare(mesh, args)?,
             };
+            let packets = in_tiles(&primary, args.width, args.height);
             let figures = Figures {
                 threads,
                 prepare: times.prepare,
                 hierarchy: times.hierarchy,
                 primary: measure(&scene, &primary, Query::Closest, args.repeat),
+                primary_packets: measure_packets(&scene, &packets, args.repeat),
                 incoherent: measure(&scene, &random, Query::Closest, args.repeat),
                 occlusion: measure(&scene, &random, Query::Occluded, args.repeat),
             };
@@ -90,7 +98,13 @@ pub fn run(args: &BenchArgs) -> Result<(), Failure> {
     if let Some(directory) = &args.export_rays {
         export(directory, &mesh_path, &scene, &primary, &random, args)?;
     }
-    let checks = Checks::of(&scene, &primary, &random);
+    let checks = Checks::of(&scene, &primary, &random, args);
+    if checks.packet_hits != checks.primary_hits {
+        return Err(Failure::Runtime(format!(
+            "glint: error: camera rays in packets hit {} times, one at a time {}",
+            checks.packet_hits, checks.primary_hits
+        )));
+    }
     if args.json {
         println!("{}", json(&mesh_path, &mesh, load_time, &results, &checks));
     } else {
@@ -181,20 +195,68 @@ fn measure(scene: &Scene, rays: &[Ray], query: Query, repeat: usize) -> f64 {
     rays.len() as f64 / best.as_secs_f64() / 1e6
 }
 
+/// The camera rays (row by row) regrouped into tiles of [`PACKET_EDGE`] pixels square, each
+/// tile's rays row by row: the packets of [`measure_packets`].
+fn in_tiles(primary: &[Ray], width: u32, height: u32) -> Vec<Vec<Ray>> {
+    let (width, height) = (width as usize, height as usize);
+    let edge = PACKET_EDGE as usize;
+    let mut tiles = Vec::with_capacity(width.div_ceil(edge) * height.div_ceil(edge));
+    for y0 in (0..height).step_by(edge) {
+        for x0 in (0..width).step_by(edge) {
+            let rows = y0..(y0 + edge).min(height);
+            let columns = x0..(x0 + edge).min(width);
+            tiles.push(
+                rows.flat_map(|y| primary[y * width + columns.start..y * width + columns.end].to_vec()).collect(),
+            );
+        }
+    }
+    tiles
+}
+
+/// Millions of rays per second through [`Scene::nearest_in_packet`], a packet at a time, best
+/// of `repeat` runs, on the current thread pool.
+fn measure_packets(scene: &Scene, packets: &[Vec<Ray>], repeat: usize) -> f64 {
+    let rays: usize = packets.iter().map(Vec::len).sum();
+    let mut best = Duration::MAX;
+    for _ in 0..repeat.max(1) {
+        let started = Instant::now();
+        let hits: usize = packets
+            .par_chunks(CHUNK / glint_core::bvh::PACKET_RAYS)
+            .map(|chunk| chunk.iter().map(|packet| packet_hits(scene, packet)).sum::<usize>())
+            .sum();
+        std::hint::black_box(hits);
+        best = best.min(started.elapsed());
+    }
+    rays as f64 / best.as_secs_f64() / 1e6
+}
+
+/// How many rays of one packet hit.
+fn packet_hits(scene: &Scene, packet: &[Ray]) -> usize {
+    let mut nearest = [None; glint_core::bvh::PACKET_RAYS];
+    scene.nearest_in_packet(packet, f32::INFINITY, &mut nearest);
+    nearest.iter().flatten().count()
+}
+
 /// What the rays hit, so another renderer's results can be checked against them.
 struct Checks {
     primary_hits: usize,
+    /// The camera rays' hits in packets: the same as one at a time.
+    packet_hits: usize,
     random_hits: usize,
     occluded: usize,
 }
 
 impl Checks {
-    fn of(scene: &Scene, primary: &[Ray], random: &[Ray]) -> Self {
+    fn of(scene: &Scene, primary: &[Ray], random: &[Ray], args: &BenchArgs) -> Self {
         let count = |rays: &[Ray], hit: &(dyn Fn(&Ray) -> bool + Sync)| rays.par_iter().filter(|ray| hit(ray)).count();
         Self {
             primary_hits: count(primary, &|ray| {
                 scene.closest_hit(ray, f32::INFINITY, &mut TraversalStats::default()).is_some()
             }),
+            packet_hits: in_tiles(primary, args.width, args.height)
+                .par_iter()
+                .map(|packet| packet_hits(scene, packet))
+                .sum(),
             random_hits: count(random, &|ray| {
                 scene.closest_hit(ray, f32::INFINITY, &mut TraversalStats::default()).is_some()
             }),
@@ -225,7 +287,7 @@ fn export(
         }
         glint_io::atomic::write_atomically(&directory.join(name), &bytes).map_err(io)?;
     }
-    let checks = Checks::of(scene, primary, random);
+    let checks = Checks::of(scene, primary, random, args);
     let description = serde_json::json!({
         "mesh": mesh.display().to_string(),
         "primary": { "file": "primary.bin", "width": args.width, "height": args.height, "hits": checks.primary_hits },
@@ -249,10 +311,12 @@ fn table(path: &Path, mesh: &TriangleMesh, load: Duration, results: &[Figures], 
     }
     out += "\n";
     type Row<'a> = (&'a str, Box<dyn Fn(&Figures) -> String>);
-    let rows: [Row; 5] = [
+    let packets = format!("primary rays, {PACKET_EDGE}x{PACKET_EDGE} packets");
+    let rows: [Row; 6] = [
         ("BVH build (s)", Box::new(|f: &Figures| format!("{:.3}", f.hierarchy.as_secs_f64()))),
         ("mesh preparation (s)", Box::new(|f: &Figures| format!("{:.3}", f.prepare.as_secs_f64()))),
         ("primary rays (Mrays/s)", Box::new(|f: &Figures| format!("{:.2}", f.primary))),
+        (&packets, Box::new(|f: &Figures| format!("{:.2}", f.primary_packets))),
         ("incoherent closest hit (Mrays/s)", Box::new(|f: &Figures| format!("{:.2}", f.incoherent))),
         ("incoherent occlusion (Mrays/s)", Box::new(|f: &Figures| format!("{:.2}", f.occlusion))),
     ];
@@ -315,6 +379,7 @@ fn json(path: &Path, mesh: &TriangleMesh, load: Duration, results: &[Figures], c
                 "bvh_build_seconds": f.hierarchy.as_secs_f64(),
                 "mesh_preparation_seconds": f.prepare.as_secs_f64(),
                 "primary_mrays_per_second": f.primary,
+                "primary_packets_mrays_per_second": f.primary_packets,
                 "incoherent_closest_mrays_per_second": f.incoherent,
                 "incoherent_occlusion_mrays_per_second": f.occlusion,
             })
@@ -333,7 +398,8 @@ fn json(path: &Path, mesh: &TriangleMesh, load: Duration, results: &[Figures], c
             "triangles_per_leaf": HierarchyShape::of(mesh).triangles_per_leaf,
         },
         "runs": runs,
-        "hits": { "primary": checks.primary_hits, "incoherent": checks.random_hits, "occluded": checks.occluded },
+        "packet_edge": PACKET_EDGE,
+        "hits": { "primary": checks.primary_hits, "primary_in_packets": checks.packet_hits, "incoherent": checks.random_hits, "occluded": checks.occluded },
     })
     .to_string()
 }
