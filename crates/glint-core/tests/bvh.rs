@@ -128,7 +128,8 @@ proptest! {
 
     /// A packet of rays from one point finds, for each ray, the distance its own query finds:
     /// through a mesh in world space (the packet walk), a moved instance of it and a sphere
-    /// (ray by ray) and a plane (outside the hierarchy).
+    /// (ray by ray), and outside the hierarchy a plane and a tilted endless cylinder (whose
+    /// bounds are infinite along its axis only, and in its own space).
     #[test]
     fn a_packet_finds_what_each_of_its_rays_finds_alone(data in soup(), offset in point(20.0), rays in fan()) {
         let mut cleaned = data.clone();
@@ -140,11 +141,18 @@ proptest! {
         let material = builder.add_material(glint_core::material::Material::default());
         let moved = Transform::rotation_y(offset.y).then(&Transform::translation(offset));
         let ball = Shape::Sphere(glint_core::geometry::Sphere { center: -offset, radius: 3.0 });
+        let endless = Shape::Cylinder(glint_core::geometry::Cylinder {
+            radius: 2.0,
+            bottom: f32::NEG_INFINITY,
+            top: f32::INFINITY,
+            capped: false,
+        });
         for (shape, world_from_object) in [
             (Shape::Mesh(mesh.clone()), Transform::IDENTITY),
             (Shape::Mesh(mesh), moved),
             (ball, Transform::IDENTITY),
             (Shape::Plane(glint_core::geometry::Plane), Transform::translation(Vec3A::new(0.0, -15.0, 0.0))),
+            (endless, Transform::rotation_z(1.2).then(&Transform::translation(offset * 0.5))),
         ] {
             builder.add_object("object", shape, world_from_object, material, true).unwrap();
         }

@@ -114,7 +114,8 @@ impl Primitive {
     /// than its limit, which is lowered to the hit. A mesh in world coordinates takes the
     /// packet walk; any other shape, and a transformed mesh (whose rays' origins move apart
     /// as they are mapped past their error bounds), tests the rays that enter its bounds one
-    /// at a time.
+    /// at a time, and an unbounded one (a plane, an endless cylinder, whose bounds are kept
+    /// in its own space) all of them.
     pub fn nearest_in_packet<F>(&self, packet: &RayPacket, limits: &mut PacketLimits, found: &mut F)
     where
         F: FnMut(usize, Candidate),
@@ -123,7 +124,9 @@ impl Primitive {
             mesh.nearest_in_packet(packet, limits, found);
             return;
         }
-        for_each_ray(packet.entering(&self.world_bounds, limits), |ray| {
+        let entering =
+            if self.world_bounds.is_finite() { packet.entering(&self.world_bounds, limits) } else { packet.all() };
+        for_each_ray(entering, |ray| {
             if let Some(candidate) = self.intersect_counted(&packet.rays()[ray], limits[ray], &mut Uncounted) {
                 limits[ray] = candidate.t;
                 found(ray, candidate);
