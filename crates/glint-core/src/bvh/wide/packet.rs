@@ -138,7 +138,7 @@ impl<'rays> RayPacket<'rays> {
     }
 
     /// The rays that enter `bounds` before their limits: each ray's own slab test, as
-    /// [`WideNode::hit_by`] computes it for a single ray, [`WIDTH`] rays at a time.
+    /// a single ray's walk computes it, [`WIDTH`] rays at a time.
     #[inline]
     pub fn entering(&self, bounds: &Bounds3, limits: &PacketLimits) -> PacketMask {
         self.entering_box(bounds.min.to_array(), bounds.max.to_array(), limits)
