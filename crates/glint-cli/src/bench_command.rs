@@ -69,11 +69,10 @@ pub fn run(args: &BenchArgs) -> Result<(), Failure> {
                 });
             }
             let (times, mesh) = best.ok_or_else(|| Failure::Runtime("no build ran".into()))?;
-            let (scene, primary, random) = match scene_and_rays.take() {
+            let (scene, primary, packets, random) = match scene_and_rays.take() {
                 Some(ready) => ready,
                 None => prepare(mesh, args)?,
             };
-            let packets = in_tiles(&primary, args.width, args.height);
             let figures = Figures {
                 threads,
                 prepare: times.prepare,
@@ -83,22 +82,22 @@ pub fn run(args: &BenchArgs) -> Result<(), Failure> {
                 incoherent: measure(&scene, &random, Query::Closest, args.repeat),
                 occlusion: measure(&scene, &random, Query::Occluded, args.repeat),
             };
-            scene_and_rays = Some((scene, primary, random));
+            scene_and_rays = Some((scene, primary, packets, random));
             Ok(figures)
         })?;
         results.push(figures);
     }
-    let Some((scene, primary, random)) = scene_and_rays else {
+    let Some((scene, primary, packets, random)) = scene_and_rays else {
         return Err(Failure::Runtime("nothing measured".into()));
     };
     let mesh = match &scene.primitives()[0].shape {
         Shape::Mesh(mesh) => mesh.clone(),
         _ => return Err(Failure::Runtime("the bench scene has no mesh".into())),
     };
+    let checks = Checks::of(&scene, &primary, &packets, &random);
     if let Some(directory) = &args.export_rays {
-        export(directory, &mesh_path, &scene, &primary, &random, args)?;
+        export(directory, &mesh_path, &primary, &random, &checks, args)?;
     }
-    let checks = Checks::of(&scene, &primary, &random, args);
     if checks.packet_hits != checks.primary_hits {
         return Err(Failure::Runtime(format!(
             "glint: error: camera rays in packets hit {} times, one at a time {}",
@@ -113,8 +112,12 @@ pub fn run(args: &BenchArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// The one-mesh scene and both ray sets.
-fn prepare(mesh: TriangleMesh, args: &BenchArgs) -> Result<(Scene, Vec<Ray>, Vec<Ray>), Failure> {
+/// The one-mesh scene and its rays: the camera rays row by row, the same in tiles (the
+/// packets), and the random rays.
+type Prepared = (Scene, Vec<Ray>, Vec<Vec<Ray>>, Vec<Ray>);
+
+/// [`Prepared`] for `mesh`.
+fn prepare(mesh: TriangleMesh, args: &BenchArgs) -> Result<Prepared, Failure> {
     let bounds = glint_core::geometry::Intersect::bounds(&mesh);
     let center = (bounds.min + bounds.max) * 0.5;
     let half_diagonal = (bounds.max - bounds.min).length() * 0.5;
@@ -147,7 +150,8 @@ fn prepare(mesh: TriangleMesh, args: &BenchArgs) -> Result<(Scene, Vec<Ray>, Vec
             Ray::new(origin, Vec3A::new(ring * angle.cos(), ring * angle.sin(), z))
         })
         .collect();
-    Ok((scene, primary, incoherent))
+    let packets = in_tiles(&primary, args.width, args.height);
+    Ok((scene, primary, packets, incoherent))
 }
 
 /// PCG-XSH-RR (O'Neill 2014), for reproducible random rays.
@@ -247,16 +251,13 @@ struct Checks {
 }
 
 impl Checks {
-    fn of(scene: &Scene, primary: &[Ray], random: &[Ray], args: &BenchArgs) -> Self {
+    fn of(scene: &Scene, primary: &[Ray], packets: &[Vec<Ray>], random: &[Ray]) -> Self {
         let count = |rays: &[Ray], hit: &(dyn Fn(&Ray) -> bool + Sync)| rays.par_iter().filter(|ray| hit(ray)).count();
         Self {
             primary_hits: count(primary, &|ray| {
                 scene.closest_hit(ray, f32::INFINITY, &mut TraversalStats::default()).is_some()
             }),
-            packet_hits: in_tiles(primary, args.width, args.height)
-                .par_iter()
-                .map(|packet| packet_hits(scene, packet))
-                .sum(),
+            packet_hits: packets.par_iter().map(|packet| packet_hits(scene, packet)).sum(),
             random_hits: count(random, &|ray| {
                 scene.closest_hit(ray, f32::INFINITY, &mut TraversalStats::default()).is_some()
             }),
@@ -270,9 +271,9 @@ impl Checks {
 fn export(
     directory: &Path,
     mesh: &Path,
-    scene: &Scene,
     primary: &[Ray],
     random: &[Ray],
+    checks: &Checks,
     args: &BenchArgs,
 ) -> Result<(), Failure> {
     let io =
@@ -287,7 +288,6 @@ fn export(
         }
         glint_io::atomic::write_atomically(&directory.join(name), &bytes).map_err(io)?;
     }
-    let checks = Checks::of(scene, primary, random, args);
     let description = serde_json::json!({
         "mesh": mesh.display().to_string(),
         "primary": { "file": "primary.bin", "width": args.width, "height": args.height, "hits": checks.primary_hits },

@@ -61,7 +61,7 @@ impl Scene {
         };
         let mut limits: PacketLimits = [-1.0; PACKET_RAYS];
         limits[..rays.len()].fill(t_max);
-        nearest.iter_mut().for_each(|slot| *slot = None);
+        nearest.fill(None);
         self.aggregate.nearest_in_packet(&packet, &mut limits, &mut |ray, index, candidate| {
             if let Some(slot) = nearest.get_mut(ray) {
                 *slot = Some((ObjectId(index), candidate.t));
