@@ -2,6 +2,7 @@
 //! for each cell, the objects seen through it, sorted by a key, and the objects seen
 //! through so many cells that every ray tests them; and the box test a ray makes of them.
 
+use crate::math::float::SLAB_FAR_WIDENING;
 use crate::math::{Bounds3, Vec3A};
 
 /// An object that covers more than this share of the cells is listed once, among those
@@ -11,9 +12,6 @@ pub(super) const WIDE_SHARE: f32 = 0.25;
 /// The most entries a buffer holds over all its cells (48 MB): past it, the rays it would
 /// serve take the hierarchy.
 pub(super) const MAX_ENTRIES: usize = 1 << 20;
-
-/// `1 + 2 gamma(3)`, as the hierarchy widens its far distances (pbrt-v4, section 6.8.2).
-const ROUNDING_WIDENING: f32 = 1.0 + 2.0 * (3.0 * f32::EPSILON * 0.5) / (1.0 - 3.0 * f32::EPSILON * 0.5);
 
 /// One object of a cell: which primitive, its world bounds, and the key its cell is sorted
 /// by: for a buffer around a point, how near the point the bounds come.
@@ -120,7 +118,7 @@ impl RaySlabs {
         let t0 = Vec3A::select(t0.is_nan_mask(), Vec3A::NEG_INFINITY, t0);
         let t1 = Vec3A::select(t1.is_nan_mask(), Vec3A::INFINITY, t1);
         let near = t0.min(t1).max_element().max(0.0);
-        let far = t0.max(t1).min_element() * ROUNDING_WIDENING;
+        let far = t0.max(t1).min_element() * SLAB_FAR_WIDENING;
         near <= far.min(t_max)
     }
 }

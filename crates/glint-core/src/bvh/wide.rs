@@ -10,6 +10,7 @@
 
 use super::TraversalCounter;
 use super::node::BvhNode;
+use crate::math::float::SLAB_FAR_WIDENING;
 use crate::math::{Bounds3, Ray, Vec3A};
 use arrayvec::ArrayVec;
 use std::ops::ControlFlow;
@@ -68,10 +69,6 @@ const STACK_DEPTH: usize = (WIDTH - 1) * (super::build::MEDIAN_DEPTH + 32) + 1;
 /// nodes stay in the caches, and the prefetches only add instructions (many-spheres' top
 /// level, 1,024 balls in 43 KB: 0.5 % more).
 const PREFETCH_MIN_BYTES: usize = 64 * 1024;
-
-/// `1 + 2 gamma(3)`: far distances are widened by this so rounding never culls a box the ray
-/// touches (pbrt-v4, section 6.8.2).
-const ROUNDING_WIDENING: f32 = 1.0 + 2.0 * (3.0 * f32::EPSILON * 0.5) / (1.0 - 3.0 * f32::EPSILON * 0.5);
 
 impl WideNode {
     fn empty() -> Self {
@@ -161,7 +158,7 @@ impl WideNode {
         let (tz0, tz1) = slab(self.min_z, self.max_z, ray.origin_z, ray.inverse_z);
         let near = tx0.fast_min(tx1).fast_max(ty0.fast_min(ty1)).fast_max(tz0.fast_min(tz1)).fast_max(Lanes::ZERO);
         let far =
-            tx0.fast_max(tx1).fast_min(ty0.fast_max(ty1)).fast_min(tz0.fast_max(tz1)) * Lanes::splat(ROUNDING_WIDENING);
+            tx0.fast_max(tx1).fast_min(ty0.fast_max(ty1)).fast_min(tz0.fast_max(tz1)) * Lanes::splat(SLAB_FAR_WIDENING);
         let hits = near.simd_le(far.fast_min(Lanes::splat(t_max))).to_bitmask();
         // An array, not a vector: the walk indexes it by a run-time lane, which on a vector
         // is a jump table, an indirect branch the predictor misses about once a node.

@@ -12,6 +12,10 @@ pub fn gamma(n: u32) -> f32 {
     n_eps / (1.0 - n_eps)
 }
 
+/// `1 + 2 gamma(3)`: a slab test's far distance is widened by this so that its rounding
+/// never culls a box the exact line touches (pbrt-v4, section 6.8.2).
+pub const SLAB_FAR_WIDENING: f32 = 1.0 + 2.0 * (3.0 * MACHINE_EPSILON) / (1.0 - 3.0 * MACHINE_EPSILON);
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -22,5 +26,10 @@ mod tests {
         assert!(gamma(1) < 1.0001 * MACHINE_EPSILON);
         assert!(gamma(5) > 5.0 * MACHINE_EPSILON);
         assert!(gamma(5) < 5.0001 * MACHINE_EPSILON);
+    }
+
+    #[test]
+    fn the_slab_widening_is_one_plus_two_gamma_3() {
+        assert_eq!(SLAB_FAR_WIDENING, 1.0 + 2.0 * gamma(3));
     }
 }

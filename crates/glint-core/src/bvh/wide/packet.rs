@@ -17,7 +17,8 @@
 //! where a camera ray spends its walk; the many rays that miss the model altogether (the
 //! background) are culled a packet at a time near the root.
 
-use super::{Entry, Lanes, ROUNDING_WIDENING, STACK_DEPTH, WIDTH, WideNode, WideTree, sort_farthest_first};
+use super::{Entry, Lanes, STACK_DEPTH, WIDTH, WideNode, WideTree, sort_farthest_first};
+use crate::math::float::SLAB_FAR_WIDENING;
 use crate::math::{Bounds3, Ray, Vec3A};
 use arrayvec::ArrayVec;
 use std::cell::OnceCell;
@@ -160,7 +161,7 @@ impl<'rays> RayPacket<'rays> {
             };
             let ((x0, x1), (y0, y1), (z0, z1)) = (slab(0, inverse_x), slab(1, inverse_y), slab(2, inverse_z));
             let near = x0.fast_max(y0).fast_max(z0).fast_max(Lanes::ZERO);
-            let far = x1.fast_min(y1).fast_min(z1) * Lanes::splat(ROUNDING_WIDENING);
+            let far = x1.fast_min(y1).fast_min(z1) * Lanes::splat(SLAB_FAR_WIDENING);
             let hits = near.simd_le(far.fast_min(limit)).to_bitmask();
             mask |= PacketMask::from(hits) << (group * WIDTH);
         }
@@ -184,7 +185,7 @@ impl WideNode {
         let (y0, y1) = bounds(1, self.min_y, self.max_y);
         let (z0, z1) = bounds(2, self.min_z, self.max_z);
         let near = x0.fast_max(y0).fast_max(z0).fast_max(Lanes::ZERO);
-        let far = x1.fast_min(y1).fast_min(z1) * Lanes::splat(ROUNDING_WIDENING);
+        let far = x1.fast_min(y1).fast_min(z1) * Lanes::splat(SLAB_FAR_WIDENING);
         let hits = near.simd_le(far.fast_min(Lanes::splat(t_max))).to_bitmask();
         (hits & u32::from(self.occupied), near.to_array())
     }
