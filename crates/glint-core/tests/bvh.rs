@@ -126,10 +126,10 @@ fn fan() -> impl Strategy<Value = Vec<Ray>> {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 
-    /// A packet of rays from one point finds, for each ray, the distance its own query finds:
-    /// through a mesh in world space (the packet walk), a moved instance of it and a sphere
-    /// (ray by ray), and outside the hierarchy a plane and a tilted endless cylinder (whose
-    /// bounds are infinite along its axis only, and in its own space).
+    /// A packet of rays from one point finds, for each ray, the object and distance its own
+    /// query finds: through a mesh in world space (the packet walk), a moved instance of it
+    /// and a sphere (ray by ray), and outside the hierarchy a plane and a tilted endless
+    /// cylinder (whose bounds are infinite along its axis only, and in its own space).
     #[test]
     fn a_packet_finds_what_each_of_its_rays_finds_alone(data in soup(), offset in point(20.0), rays in fan()) {
         let mut cleaned = data.clone();
@@ -161,7 +161,7 @@ proptest! {
         scene.nearest_in_packet(&rays, f32::INFINITY, &mut found);
         for (ray, found) in rays.iter().zip(&found) {
             let alone = scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default());
-            prop_assert_eq!(found.map(|(_, t)| t), alone.map(|(_, t)| t), "ray {:?}", ray);
+            prop_assert_eq!(*found, alone, "ray {:?}", ray);
         }
     }
 }
@@ -245,5 +245,92 @@ fn rays_through_shared_edges_and_vertices_never_leak_out_of_a_closed_mesh() {
             let along_z = Ray::new(Vec3A::new(u, v, 0.0), Vec3A::Z);
             assert!(crossings(&mesh, &along_z) >= 1, "leaked at ({u}, {v})");
         }
+    }
+}
+
+/// Every hit of the ray on the mesh, as `(t, part)`.
+fn every_hit(mesh: &TriangleMesh, ray: &Ray) -> Vec<(f32, u32)> {
+    let mut hits = Vec::new();
+    let _ = mesh.for_each_hit(ray, f32::INFINITY, &mut |candidate| {
+        hits.push((candidate.t, candidate.part));
+        ControlFlow::Continue(())
+    });
+    hits
+}
+
+#[test]
+fn of_hits_at_one_distance_the_nearest_is_the_lowest_part_alone_and_in_a_packet() {
+    // Rays from one point outside the cube exactly through the grid vertices and edge
+    // midpoints of the three faces it sees: where two or more triangles are hit at one
+    // distance, the walk may reach any of them first; the nearest must be the lowest part
+    // (`Candidate::precedes`), alone and in packets of up to 64 rays alike.
+    let mesh = TriangleMesh::new(tessellated_cube(8), false).unwrap();
+    let origin = Vec3A::new(3.1, 2.7, -2.2);
+    let mut rays = Vec::new();
+    for face in 0..3 {
+        for i in 0..=16 {
+            for j in 0..=16 {
+                let (u, v) = (i as f32 / 8.0 - 1.0, j as f32 / 8.0 - 1.0);
+                let target = match face {
+                    0 => Vec3A::new(u, v, -1.0),
+                    1 => Vec3A::new(1.0, u, v),
+                    _ => Vec3A::new(u, 1.0, v),
+                };
+                rays.push(Ray::new(origin, (target - origin).normalize()));
+            }
+        }
+    }
+    let mut ties = 0;
+    let mut expected = Vec::new();
+    for ray in &rays {
+        let hits = every_hit(&mesh, ray);
+        let first = hits.iter().copied().min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        ties += usize::from(first.is_some_and(|(t, _)| hits.iter().filter(|hit| hit.0 == t).count() > 1));
+        let alone = mesh.intersect(ray, f32::INFINITY).map(|candidate| (candidate.t, candidate.part));
+        assert_eq!(alone, first, "{ray:?}: {hits:?}");
+        expected.push(first);
+    }
+    assert!(ties > 100, "only {ties} rays of {} meet a tie", rays.len());
+    for (chunk, expected) in
+        rays.chunks(glint_core::bvh::PACKET_RAYS).zip(expected.chunks(glint_core::bvh::PACKET_RAYS))
+    {
+        let packet = glint_core::bvh::RayPacket::new(chunk).unwrap();
+        let mut limits = [-1.0; glint_core::bvh::PACKET_RAYS];
+        limits[..chunk.len()].fill(f32::INFINITY);
+        let mut found = vec![None; chunk.len()];
+        mesh.nearest_in_packet(&packet, &mut limits, &mut |ray, candidate| {
+            found[ray] = Some((candidate.t, candidate.part));
+        });
+        assert_eq!(found, expected);
+    }
+}
+
+#[test]
+fn of_coincident_objects_the_nearest_is_the_lowest_alone_and_in_a_packet() {
+    // Twelve balls in a row, each given twice (objects i and 23 - i are the same ball), so
+    // the hierarchy holds pairs of equal boxes: whichever of a pair the walk tests first,
+    // a ray into a ball must name the lower object of the pair.
+    let camera = glint_core::camera::Camera::look_at(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, 45.0).unwrap();
+    let mut builder = SceneBuilder::new(camera);
+    let material = builder.add_material(glint_core::material::Material::default());
+    let center = |i: usize| Vec3A::new(i as f32 * 2.5 - 14.0, 0.0, 10.0);
+    for object in 0..24 {
+        let ball = glint_core::geometry::Sphere { center: center(object.min(23 - object)), radius: 1.0 };
+        builder.add_object("ball", Shape::Sphere(ball), Transform::IDENTITY, material, true).unwrap();
+    }
+    let scene = builder.build();
+    let rays: Vec<Ray> = (0..48)
+        .map(|k| {
+            let target = center(k / 4) + Vec3A::new((k % 4) as f32 * 0.3 - 0.45, 0.2, -0.5);
+            Ray::new(Vec3A::new(0.0, 0.5, -3.0), (target - Vec3A::new(0.0, 0.5, -3.0)).normalize())
+        })
+        .collect();
+    let mut found = vec![None; rays.len()];
+    scene.nearest_in_packet(&rays, f32::INFINITY, &mut found);
+    for (k, (ray, found)) in rays.iter().zip(&found).enumerate() {
+        let alone = scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default());
+        let object = alone.map(|(object, _)| object.0 as usize);
+        assert_eq!(object, Some(k / 4), "ray {k}");
+        assert_eq!(*found, alone, "ray {k}");
     }
 }

@@ -41,6 +41,17 @@ const PARALLEL_BUFFER_CELLS_PER_ROOT: f32 = 8.0;
 /// starts.
 const PARALLEL_BUFFER_MAX_RESOLUTION: usize = 256;
 
+/// Whether hit `candidate` on primitive `index` comes before `nearest`, the nearest hit found
+/// so far: nearer, or at exactly the same distance and on a lower primitive, or a lower part
+/// of the same one ([`Candidate::precedes`]). Of coincident surfaces, the nearest hit is then
+/// the same whichever order a traversal tests them in.
+#[inline]
+pub fn precedes(index: u32, candidate: &Candidate, nearest: Option<(u32, Candidate)>) -> bool {
+    nearest.is_none_or(|(nearest_index, best)| {
+        candidate.t < best.t || (candidate.t == best.t && (index, candidate.part) < (nearest_index, best.part))
+    })
+}
+
 /// The cells a light's shadow feelers read instead of walking the hierarchy.
 #[derive(Clone, Debug)]
 pub enum FeelerCells {
@@ -100,8 +111,9 @@ impl Aggregate {
     }
 
     /// Which primitive is hit nearest with `0 < t < t_max`, and where on it, without the
-    /// surface record: what a ray tracing library's intersection query returns. Primitive
-    /// `left_behind`, which the ray starts on and cannot meet again, is not tested.
+    /// surface record: what a ray tracing library's intersection query returns. Of hits at
+    /// one distance, the one that [`precedes`] the others. Primitive `left_behind`, which the
+    /// ray starts on and cannot meet again, is not tested.
     pub fn nearest<C: TraversalCounter>(
         &self,
         ray: &Ray,
@@ -116,8 +128,10 @@ impl Aggregate {
             if Some(index) == left_behind {
                 return ControlFlow::Continue(());
             }
-            if let Some(candidate) = self.primitives[index as usize].intersect_counted(ray, *t_limit, &mut inner) {
-                *t_limit = candidate.t;
+            if let Some(candidate) = self.primitives[index as usize].intersect_counted(ray, *t_limit, &mut inner)
+                && precedes(index, &candidate, nearest)
+            {
+                *t_limit = candidate.reach();
                 nearest = Some((index, candidate));
             }
             ControlFlow::Continue(())
@@ -132,9 +146,10 @@ impl Aggregate {
     }
 
     /// [`Aggregate::nearest`] for each ray of `packet`, with `0 < t < limits[ray]`:
-    /// `found(ray, primitive, hit)` for each nearer hit found, the ray's limit lowered to it
-    /// (the last call for a ray is its nearest). The hierarchy is walked once for the packet;
-    /// the unbounded primitives are tested first. The traversal is not counted.
+    /// `found(ray, primitive, hit)` for hits within the ray's limit, which each lowers to
+    /// its [`Candidate::reach`]; the caller keeps, of those found for a ray, the one that
+    /// [`precedes`] the others. The hierarchy is walked once for the packet; the unbounded
+    /// primitives are tested first. The traversal is not counted.
     pub fn nearest_in_packet<F>(&self, packet: &RayPacket, limits: &mut PacketLimits, found: &mut F)
     where
         F: FnMut(usize, u32, Candidate),
@@ -169,8 +184,10 @@ impl Aggregate {
         let mut t_nearest = t_max;
         let mut inner = C::default();
         let mut test = |index: u32, t_limit: &mut f32| {
-            if let Some(candidate) = self.primitives[index as usize].intersect_counted(ray, *t_limit, &mut inner) {
-                *t_limit = candidate.t;
+            if let Some(candidate) = self.primitives[index as usize].intersect_counted(ray, *t_limit, &mut inner)
+                && precedes(index, &candidate, nearest)
+            {
+                *t_limit = candidate.reach();
                 nearest = Some((index, candidate));
             }
         };

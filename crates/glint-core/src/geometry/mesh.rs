@@ -166,12 +166,15 @@ impl PartialEq for TriangleMesh {
 }
 
 impl TriangleMesh {
-    /// The nearest hit, counting the traversal's work into `stats`.
+    /// The nearest hit, counting the traversal's work into `stats`; of hits at one distance,
+    /// the lowest slot ([`Candidate::precedes`]).
     pub fn intersect_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<Candidate> {
-        let mut nearest = None;
+        let mut nearest: Option<Candidate> = None;
         let _ = self.hits_along(ray, t_max, true, stats, &mut |candidate: Candidate, limit: &mut f32| {
-            *limit = candidate.t;
-            nearest = Some(candidate);
+            if nearest.is_none_or(|best| candidate.precedes(&best)) {
+                *limit = limit.min(candidate.reach());
+                nearest = Some(candidate);
+            }
             ControlFlow::Continue(())
         });
         nearest
@@ -277,9 +280,10 @@ impl TriangleMesh {
     }
 
     /// The nearest hit of each ray of `packet` with `0 < t < limits[ray]`: `found(ray, hit)`
-    /// for each ray that meets a triangle nearer than its limit, which is lowered to the hit.
-    /// A ray with a negative limit takes no part. Each ray finds the distance its single-ray
-    /// query [`TriangleMesh::intersect_counted`] finds.
+    /// for each ray that meets a triangle before its limit, which is lowered to the hit's
+    /// [`Candidate::reach`]; the last call for a ray is its nearest. A ray with a negative
+    /// limit takes no part. Each ray finds the hit its single-ray query
+    /// [`TriangleMesh::intersect_counted`] finds.
     pub fn nearest_in_packet<F>(&self, packet: &RayPacket, limits: &mut PacketLimits, found: &mut F)
     where
         F: FnMut(usize, Candidate),
@@ -289,15 +293,20 @@ impl TriangleMesh {
         // packet at the model's edge never do.
         let mut prepared = [WatertightRay::new(&rays[0]); PACKET_RAYS];
         let mut ready: PacketMask = 0;
+        // Each ray's nearest hit so far, which a hit must precede to be kept.
+        let mut nearest: [Option<Candidate>; PACKET_RAYS] = [None; PACKET_RAYS];
         self.bvh.traverse_packet_leaves(packet, limits, &mut |first, count, entering, limits| {
             for_each_ray(entering & !ready, |ray| prepared[ray] = WatertightRay::new(&rays[ray]));
             ready |= entering;
             for_each_ray(entering, |ray| {
-                let (prepared, limit) = (&prepared[ray], &mut limits[ray]);
-                let mut nearest = None;
+                let (prepared, limit, nearest) = (&prepared[ray], &mut limits[ray], &mut nearest[ray]);
+                let mut improved = false;
                 let mut keep = |candidate: Candidate, limit: &mut f32| {
-                    *limit = candidate.t;
-                    nearest = Some(candidate);
+                    if nearest.is_none_or(|best| candidate.precedes(&best)) {
+                        *limit = limit.min(candidate.reach());
+                        *nearest = Some(candidate);
+                        improved = true;
+                    }
                     ControlFlow::Continue(())
                 };
                 let _ = match prepared.z_axis() {
@@ -305,7 +314,7 @@ impl TriangleMesh {
                     1 => self.leaf_hits::<2, 0, 1, _>(prepared, first, count, limit, &mut keep),
                     _ => self.leaf_hits::<0, 1, 2, _>(prepared, first, count, limit, &mut keep),
                 };
-                if let Some(candidate) = nearest {
+                if let (true, Some(candidate)) = (improved, *nearest) {
                     found(ray, candidate);
                 }
             });

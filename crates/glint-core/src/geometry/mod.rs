@@ -62,6 +62,28 @@ impl Candidate {
     pub fn at(t: f32) -> Self {
         Self { t, part: 0, u: 0.0, v: 0.0 }
     }
+
+    /// Whether this hit comes before `other` along the ray: nearer, or at exactly the same
+    /// distance and of a lower part. Where a ray passes through an edge two triangles share,
+    /// both are hit at one distance; this order names the same one whichever a traversal
+    /// reaches first, so a nearest hit does not depend on the hierarchy's width, its visit
+    /// order or a ray packet.
+    #[inline]
+    pub fn precedes(&self, other: &Candidate) -> bool {
+        self.t < other.t || (self.t == other.t && self.part < other.part)
+    }
+
+    /// The `t_max` for the hits that may still come before this one ([`Candidate::precedes`]):
+    /// a little beyond its distance, `t (1 + 2^-21)`, at least two steps of `f32` up (for
+    /// any `t` of at least `f32::MIN_POSITIVE`), so that a hit at exactly its distance is
+    /// still reported. Two steps, not one: a triangle test's early rejection compares a
+    /// scaled distance whose rounding differs from the distance it returns
+    /// (`WatertightRay::intersect_axes`) by less than a step. Hits found in the margin are
+    /// then dropped by [`Candidate::precedes`]; one product costs less than `next_up`.
+    #[inline]
+    pub fn reach(&self) -> f32 {
+        self.t * (1.0 + 4.0 * f32::EPSILON)
+    }
 }
 
 /// The surface at a hit, in object space.

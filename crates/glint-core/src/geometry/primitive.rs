@@ -110,8 +110,8 @@ impl Primitive {
     }
 
     /// The nearest hit of each ray of `packet` with `0 < t < limits[ray]` (a ray with a
-    /// negative limit takes no part): `found(ray, hit)` for each that meets the shape nearer
-    /// than its limit, which is lowered to the hit. A mesh in world coordinates takes the
+    /// negative limit takes no part): `found(ray, hit)` for each that meets the shape before
+    /// its limit, which is lowered to the hit's [`Candidate::reach`]. A mesh in world coordinates takes the
     /// packet walk; any other shape, and a transformed mesh (whose rays' origins move apart
     /// as they are mapped past their error bounds), tests the rays that enter its bounds one
     /// at a time, and an unbounded one (a plane, an endless cylinder, whose bounds are kept
@@ -128,7 +128,7 @@ impl Primitive {
             if self.world_bounds.is_finite() { packet.entering(&self.world_bounds, limits) } else { packet.all() };
         for_each_ray(entering, |ray| {
             if let Some(candidate) = self.intersect_counted(&packet.rays()[ray], limits[ray], &mut Uncounted) {
-                limits[ray] = candidate.t;
+                limits[ray] = limits[ray].min(candidate.reach());
                 found(ray, candidate);
             }
         });
