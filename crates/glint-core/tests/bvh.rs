@@ -319,18 +319,53 @@ fn of_coincident_objects_the_nearest_is_the_lowest_alone_and_in_a_packet() {
         builder.add_object("ball", Shape::Sphere(ball), Transform::IDENTITY, material, true).unwrap();
     }
     let scene = builder.build();
+    // From far off to one side, so that the rays' directions agree in sign and make one
+    // packet, and each meets only the ball it is aimed at.
+    let origin = Vec3A::new(-30.0, 0.5, -40.0);
     let rays: Vec<Ray> = (0..48)
         .map(|k| {
             let target = center(k / 4) + Vec3A::new((k % 4) as f32 * 0.3 - 0.45, 0.2, -0.5);
-            Ray::new(Vec3A::new(0.0, 0.5, -3.0), (target - Vec3A::new(0.0, 0.5, -3.0)).normalize())
+            Ray::new(origin, (target - origin).normalize())
         })
         .collect();
+    assert!(glint_core::bvh::RayPacket::new(&rays).is_some());
     let mut found = vec![None; rays.len()];
     scene.nearest_in_packet(&rays, f32::INFINITY, &mut found);
     for (k, (ray, found)) in rays.iter().zip(&found).enumerate() {
         let alone = scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default());
         let object = alone.map(|(object, _)| object.0 as usize);
         assert_eq!(object, Some(k / 4), "ray {k}");
+        assert_eq!(*found, alone, "ray {k}");
+    }
+}
+
+#[test]
+fn a_disk_in_the_floor_plane_is_the_nearest_though_the_plane_is_tested_first() {
+    // Object 0 a disk, object 1 the plane it lies in: every ray tests the unbounded plane
+    // before the hierarchy's disk, and meets both at the same distance (both compute
+    // `-o.y / d.y`); the lower object must win alone and in a packet.
+    let camera = glint_core::camera::Camera::look_at(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, 45.0).unwrap();
+    let mut builder = SceneBuilder::new(camera);
+    let material = builder.add_material(glint_core::material::Material::default());
+    let disk = Shape::Disk(glint_core::geometry::Disk { radius: 50.0, inner_radius: 0.0 });
+    builder.add_object("disk", disk, Transform::IDENTITY, material, true).unwrap();
+    builder
+        .add_object("floor", Shape::Plane(glint_core::geometry::Plane), Transform::IDENTITY, material, true)
+        .unwrap();
+    let scene = builder.build();
+    let origin = Vec3A::new(-4.0, 3.0, -3.0);
+    let rays: Vec<Ray> = (0..64)
+        .map(|k| {
+            let target = Vec3A::new((k % 8) as f32 - 3.5, 0.0, (k / 8) as f32 + 0.5);
+            Ray::new(origin, (target - origin).normalize())
+        })
+        .collect();
+    assert!(glint_core::bvh::RayPacket::new(&rays).is_some());
+    let mut found = vec![None; rays.len()];
+    scene.nearest_in_packet(&rays, f32::INFINITY, &mut found);
+    for (k, (ray, found)) in rays.iter().zip(&found).enumerate() {
+        let alone = scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default());
+        assert_eq!(alone.map(|(object, _)| object.0), Some(0), "ray {k}");
         assert_eq!(*found, alone, "ray {k}");
     }
 }

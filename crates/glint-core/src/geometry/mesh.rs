@@ -293,19 +293,20 @@ impl TriangleMesh {
         // packet at the model's edge never do.
         let mut prepared = [WatertightRay::new(&rays[0]); PACKET_RAYS];
         let mut ready: PacketMask = 0;
-        // Each ray's nearest hit so far, which a hit must precede to be kept.
-        let mut nearest: [Option<Candidate>; PACKET_RAYS] = [None; PACKET_RAYS];
+        // Each ray's nearest hit so far, which a hit must precede to be kept; none yet is one
+        // at infinity, which every hit precedes.
+        let mut best = [Candidate::at(f32::INFINITY); PACKET_RAYS];
         self.bvh.traverse_packet_leaves(packet, limits, &mut |first, count, entering, limits| {
             for_each_ray(entering & !ready, |ray| prepared[ray] = WatertightRay::new(&rays[ray]));
             ready |= entering;
             for_each_ray(entering, |ray| {
-                let (prepared, limit, nearest) = (&prepared[ray], &mut limits[ray], &mut nearest[ray]);
-                let mut improved = false;
+                let (prepared, limit, best) = (&prepared[ray], &mut limits[ray], &mut best[ray]);
+                let mut nearest = None;
                 let mut keep = |candidate: Candidate, limit: &mut f32| {
-                    if nearest.is_none_or(|best| candidate.precedes(&best)) {
+                    if candidate.precedes(best) {
                         *limit = limit.min(candidate.reach());
-                        *nearest = Some(candidate);
-                        improved = true;
+                        *best = candidate;
+                        nearest = Some(candidate);
                     }
                     ControlFlow::Continue(())
                 };
@@ -314,7 +315,7 @@ impl TriangleMesh {
                     1 => self.leaf_hits::<2, 0, 1, _>(prepared, first, count, limit, &mut keep),
                     _ => self.leaf_hits::<0, 1, 2, _>(prepared, first, count, limit, &mut keep),
                 };
-                if let (true, Some(candidate)) = (improved, *nearest) {
+                if let Some(candidate) = nearest {
                     found(ray, candidate);
                 }
             });
