@@ -305,38 +305,55 @@ fn of_hits_at_one_distance_the_nearest_is_the_lowest_part_alone_and_in_a_packet(
     }
 }
 
+/// A scene of `shapes`, untransformed, objects numbered in order.
+fn scene_of(shapes: Vec<Shape>) -> glint_core::scene::Scene {
+    let camera = glint_core::camera::Camera::look_at(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, 45.0).unwrap();
+    let mut builder = SceneBuilder::new(camera);
+    let material = builder.add_material(glint_core::material::Material::default());
+    for shape in shapes {
+        builder.add_object("object", shape, Transform::IDENTITY, material, true).unwrap();
+    }
+    builder.build()
+}
+
+/// Which object each ray from `origin` towards `targets` hits nearest, checked to be what
+/// the rays find in one packet too.
+fn nearest_objects_alone_and_in_a_packet(
+    scene: &glint_core::scene::Scene,
+    origin: Vec3A,
+    targets: &[Vec3A],
+) -> Vec<Option<u32>> {
+    let rays: Vec<Ray> = targets.iter().map(|target| Ray::new(origin, (*target - origin).normalize())).collect();
+    assert!(glint_core::bvh::RayPacket::new(&rays).is_some(), "the rays make no packet");
+    let mut found = vec![None; rays.len()];
+    scene.nearest_in_packet(&rays, f32::INFINITY, &mut found);
+    rays.iter()
+        .zip(&found)
+        .map(|(ray, found)| {
+            let alone = scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default());
+            assert_eq!(*found, alone, "{ray:?}");
+            alone.map(|(object, _)| object.0)
+        })
+        .collect()
+}
+
 #[test]
 fn of_coincident_objects_the_nearest_is_the_lowest_alone_and_in_a_packet() {
     // Twelve balls in a row, each given twice (objects i and 23 - i are the same ball), so
     // the hierarchy holds pairs of equal boxes: whichever of a pair the walk tests first,
-    // a ray into a ball must name the lower object of the pair.
-    let camera = glint_core::camera::Camera::look_at(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, 45.0).unwrap();
-    let mut builder = SceneBuilder::new(camera);
-    let material = builder.add_material(glint_core::material::Material::default());
+    // a ray into a ball must name the lower object of the pair. The rays come from far off
+    // to one side, so that their directions agree in sign and make one packet, and each
+    // meets only the ball it is aimed at.
     let center = |i: usize| Vec3A::new(i as f32 * 2.5 - 14.0, 0.0, 10.0);
-    for object in 0..24 {
-        let ball = glint_core::geometry::Sphere { center: center(object.min(23 - object)), radius: 1.0 };
-        builder.add_object("ball", Shape::Sphere(ball), Transform::IDENTITY, material, true).unwrap();
-    }
-    let scene = builder.build();
-    // From far off to one side, so that the rays' directions agree in sign and make one
-    // packet, and each meets only the ball it is aimed at.
-    let origin = Vec3A::new(-30.0, 0.5, -40.0);
-    let rays: Vec<Ray> = (0..48)
-        .map(|k| {
-            let target = center(k / 4) + Vec3A::new((k % 4) as f32 * 0.3 - 0.45, 0.2, -0.5);
-            Ray::new(origin, (target - origin).normalize())
-        })
-        .collect();
-    assert!(glint_core::bvh::RayPacket::new(&rays).is_some());
-    let mut found = vec![None; rays.len()];
-    scene.nearest_in_packet(&rays, f32::INFINITY, &mut found);
-    for (k, (ray, found)) in rays.iter().zip(&found).enumerate() {
-        let alone = scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default());
-        let object = alone.map(|(object, _)| object.0 as usize);
-        assert_eq!(object, Some(k / 4), "ray {k}");
-        assert_eq!(*found, alone, "ray {k}");
-    }
+    let balls = (0..24).map(|object| {
+        Shape::Sphere(glint_core::geometry::Sphere { center: center(object.min(23 - object)), radius: 1.0 })
+    });
+    let scene = scene_of(balls.collect());
+    let targets: Vec<Vec3A> =
+        (0..48).map(|k| center(k / 4) + Vec3A::new((k % 4) as f32 * 0.3 - 0.45, 0.2, -0.5)).collect();
+    let objects = nearest_objects_alone_and_in_a_packet(&scene, Vec3A::new(-30.0, 0.5, -40.0), &targets);
+    let expected: Vec<Option<u32>> = (0..48).map(|k| Some(k / 4)).collect();
+    assert_eq!(objects, expected);
 }
 
 #[test]
@@ -344,28 +361,9 @@ fn a_disk_in_the_floor_plane_is_the_nearest_though_the_plane_is_tested_first() {
     // Object 0 a disk, object 1 the plane it lies in: every ray tests the unbounded plane
     // before the hierarchy's disk, and meets both at the same distance (both compute
     // `-o.y / d.y`); the lower object must win alone and in a packet.
-    let camera = glint_core::camera::Camera::look_at(Vec3A::ZERO, Vec3A::Z, Vec3A::Y, 45.0).unwrap();
-    let mut builder = SceneBuilder::new(camera);
-    let material = builder.add_material(glint_core::material::Material::default());
     let disk = Shape::Disk(glint_core::geometry::Disk { radius: 50.0, inner_radius: 0.0 });
-    builder.add_object("disk", disk, Transform::IDENTITY, material, true).unwrap();
-    builder
-        .add_object("floor", Shape::Plane(glint_core::geometry::Plane), Transform::IDENTITY, material, true)
-        .unwrap();
-    let scene = builder.build();
-    let origin = Vec3A::new(-4.0, 3.0, -3.0);
-    let rays: Vec<Ray> = (0..64)
-        .map(|k| {
-            let target = Vec3A::new((k % 8) as f32 - 3.5, 0.0, (k / 8) as f32 + 0.5);
-            Ray::new(origin, (target - origin).normalize())
-        })
-        .collect();
-    assert!(glint_core::bvh::RayPacket::new(&rays).is_some());
-    let mut found = vec![None; rays.len()];
-    scene.nearest_in_packet(&rays, f32::INFINITY, &mut found);
-    for (k, (ray, found)) in rays.iter().zip(&found).enumerate() {
-        let alone = scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default());
-        assert_eq!(alone.map(|(object, _)| object.0), Some(0), "ray {k}");
-        assert_eq!(*found, alone, "ray {k}");
-    }
+    let scene = scene_of(vec![disk, Shape::Plane(glint_core::geometry::Plane)]);
+    let targets: Vec<Vec3A> = (0..64).map(|k| Vec3A::new((k % 8) as f32 - 3.5, 0.0, (k / 8) as f32 + 0.5)).collect();
+    let objects = nearest_objects_alone_and_in_a_packet(&scene, Vec3A::new(-4.0, 3.0, -3.0), &targets);
+    assert_eq!(objects, vec![Some(0); 64]);
 }
