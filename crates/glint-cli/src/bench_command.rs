@@ -98,10 +98,11 @@ pub fn run(args: &BenchArgs) -> Result<(), Failure> {
     if let Some(directory) = &args.export_rays {
         export(directory, &mesh_path, &primary, &random, &checks, args)?;
     }
-    if checks.packet_hits != checks.primary_hits {
+    if checks.packet_differences > 0 || checks.packet_hits != checks.primary_hits {
         return Err(Failure::Runtime(format!(
-            "glint: error: camera rays in packets hit {} times, one at a time {}",
-            checks.packet_hits, checks.primary_hits
+            "{} camera rays found another object or distance in packets than one at a time \
+             (packets hit {} times, one at a time {})",
+            checks.packet_differences, checks.packet_hits, checks.primary_hits
         )));
     }
     if args.json {
@@ -241,11 +242,21 @@ fn packet_hits(scene: &Scene, packet: &[Ray]) -> usize {
     nearest.iter().flatten().count()
 }
 
+/// How many rays of one packet find another object or distance than their own query.
+fn packet_differences(scene: &Scene, packet: &[Ray]) -> usize {
+    let mut nearest = [None; glint_core::bvh::PACKET_RAYS];
+    scene.nearest_in_packet(packet, f32::INFINITY, &mut nearest[..packet.len()]);
+    let alone = |ray: &Ray| scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default());
+    packet.iter().zip(&nearest).filter(|(ray, found)| **found != alone(ray)).count()
+}
+
 /// What the rays hit, so another renderer's results can be checked against them.
 struct Checks {
     primary_hits: usize,
     /// The camera rays' hits in packets: the same as one at a time.
     packet_hits: usize,
+    /// Camera rays whose packet found another object or distance than the ray alone: none.
+    packet_differences: usize,
     random_hits: usize,
     occluded: usize,
 }
@@ -258,6 +269,7 @@ impl Checks {
                 scene.closest_hit(ray, f32::INFINITY, &mut TraversalStats::default()).is_some()
             }),
             packet_hits: packets.par_iter().map(|packet| packet_hits(scene, packet)).sum(),
+            packet_differences: packets.par_iter().map(|packet| packet_differences(scene, packet)).sum(),
             random_hits: count(random, &|ray| {
                 scene.closest_hit(ray, f32::INFINITY, &mut TraversalStats::default()).is_some()
             }),

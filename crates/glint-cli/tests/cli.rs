@@ -259,3 +259,21 @@ fn presets_lists_the_seeds_table() {
     assert!(text.contains("dense_glass    1.66"), "{text}");
     assert!(text.contains("glass      clear glass"), "{text}");
 }
+
+#[test]
+fn bench_on_a_small_mesh_finds_in_packets_what_each_ray_finds_alone() {
+    // `glint bench` fails when a camera ray finds another object or distance in its packet
+    // than alone; on the teapot it succeeds, and its JSON carries the mesh's figures.
+    let dir = tempfile::tempdir().unwrap();
+    let teapot = example("meshes/teapot.ply");
+    let arguments = ["bench", "--mesh", &teapot, "--rays", "2000", "--width", "64", "--height", "48", "--repeat", "1"];
+    let output = glint(dir.path(), &[&arguments[..], &["--json"]].concat());
+    assert!(output.status.success(), "{}", stderr(&output));
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(json["triangles"], 992);
+    let hits = &json["hits"];
+    assert!(hits["primary"].as_u64().unwrap() > 100, "{hits}");
+    assert_eq!(hits["primary_in_packets"], hits["primary"]);
+    assert_eq!(hits["occluded"], hits["incoherent"]);
+    assert!(json["runs"].as_array().is_some_and(|runs| !runs.is_empty()));
+}
