@@ -242,12 +242,14 @@ fn packet_hits(scene: &Scene, packet: &[Ray]) -> usize {
     nearest.iter().flatten().count()
 }
 
-/// How many rays of one packet find another object or distance than their own query.
-fn packet_differences(scene: &Scene, packet: &[Ray]) -> usize {
+/// How many rays of one packet hit, and how many find another object or distance than their
+/// own query.
+fn packet_outcome(scene: &Scene, packet: &[Ray]) -> (usize, usize) {
     let mut nearest = [None; glint_core::bvh::PACKET_RAYS];
     scene.nearest_in_packet(packet, f32::INFINITY, &mut nearest[..packet.len()]);
     let alone = |ray: &Ray| scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default());
-    packet.iter().zip(&nearest).filter(|(ray, found)| **found != alone(ray)).count()
+    let differences = packet.iter().zip(&nearest).filter(|(ray, found)| **found != alone(ray)).count();
+    (nearest.iter().flatten().count(), differences)
 }
 
 /// What the rays hit, so another renderer's results can be checked against them.
@@ -264,12 +266,16 @@ struct Checks {
 impl Checks {
     fn of(scene: &Scene, primary: &[Ray], packets: &[Vec<Ray>], random: &[Ray]) -> Self {
         let count = |rays: &[Ray], hit: &(dyn Fn(&Ray) -> bool + Sync)| rays.par_iter().filter(|ray| hit(ray)).count();
+        let (packet_hits, packet_differences) = packets
+            .par_iter()
+            .map(|packet| packet_outcome(scene, packet))
+            .reduce(|| (0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
         Self {
             primary_hits: count(primary, &|ray| {
                 scene.closest_hit(ray, f32::INFINITY, &mut TraversalStats::default()).is_some()
             }),
-            packet_hits: packets.par_iter().map(|packet| packet_hits(scene, packet)).sum(),
-            packet_differences: packets.par_iter().map(|packet| packet_differences(scene, packet)).sum(),
+            packet_hits,
+            packet_differences,
             random_hits: count(random, &|ray| {
                 scene.closest_hit(ray, f32::INFINITY, &mut TraversalStats::default()).is_some()
             }),
