@@ -3,12 +3,13 @@
 # thread scaling, start-up time, and Embree 4 on the dragon. bench/PEERS.md describes it all.
 #
 # Usage, from anywhere in the repository:
-#   bench/peers.sh [--quick] [--runs N] [--out DIR] [--no-embree]
+#   bench/peers.sh [--quick] [--runs N] [--out DIR] [--no-embree] [--pgo]
 #     --quick      320x180, 1 run, no quiet_run gating, Embree on a small mesh with few rays:
 #                  checks the whole harness end to end in about a minute. Its times mean nothing.
 #     --runs N     timed runs of each renderer per case (default 3, or $RUNS), alternating A B A B
 #     --out DIR    results folder (default /tmp/peers, or $OUT): raw records, images, tables
 #     --no-embree  skip the Embree comparison
+#     --pgo        time glint's profile-guided build (bench/pgo-build.sh, about 7 minutes more)
 # Environment: RUNS, OUT, THREADS (default: nproc; POV-Ray +WT$THREADS and glint -t $THREADS),
 # WIDTH/HEIGHT (default 1920x1080), QUIET_RUN (default /work/shared/tools/quiet_run.py),
 # QUIET_TRIES (default 8), CARGO_BUILD_JOBS (passed to cargo).
@@ -19,6 +20,7 @@ cd "$root"
 
 quick=0
 embree=1
+pgo=0
 runs=${RUNS:-3}
 out=${OUT:-/tmp/peers}
 while [ $# -gt 0 ]; do
@@ -27,7 +29,8 @@ while [ $# -gt 0 ]; do
     --runs) runs=$2; shift ;;
     --out) out=$2; shift ;;
     --no-embree) embree=0 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --pgo) pgo=1 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "peers: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -56,6 +59,12 @@ if ! command -v povray >/dev/null; then
 fi
 log "building glint (cargo build --release)"
 cargo build --release --quiet
+build="cargo build --release"
+if [ "$pgo" = 1 ]; then
+  log "building glint with profile-guided optimisation (bench/pgo-build.sh)"
+  glint=$(bash bench/pgo-build.sh --print-path)
+  build="profile-guided, bench/pgo-build.sh"
+fi
 if [ "$embree" = 1 ]; then
   bash bench/embree/setup.sh
 fi
@@ -69,7 +78,7 @@ trap 'rm -rf "$povtmp"' EXIT
 {
   echo "date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
   echo "mode: $([ "$quick" = 1 ] && echo quick || echo full), runs $runs, ${width}x${height}, threads $threads, gated by quiet_run: $([ "$gate" = 1 ] && echo yes || echo no)"
-  echo "glint: $(ls -l --time-style=full-iso "$glint" | awk '{print $6, $7}') $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- crates Cargo.toml Cargo.lock || echo ' plus uncommitted changes')"
+  echo "glint: $(ls -l --time-style=full-iso "$glint" | awk '{print $6, $7}') $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- crates Cargo.toml Cargo.lock || echo ' plus uncommitted changes') ($build)"
   echo "povray: $(povray --version 2>&1 | grep -m1 '^POV-Ray' || echo unknown)"
   echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//'), $(nproc) CPUs"
 } >"$out/meta.txt"
