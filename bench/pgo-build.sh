@@ -70,9 +70,13 @@ else
 fi
 for file in examples/*.toml; do
   scene=$(basename "$file" .toml)
-  # The glass dragon needs bench/fetch-models.sh's download; without it both fail alike.
-  "$plain" render "$file" -W 160 -H 90 -q -o "$training/$scene-plain.png" >/dev/null 2>&1 || continue
-  "$optimised" render "$file" -W 160 -H 90 -q -o "$training/$scene-pgo.png" >/dev/null 2>&1
+  # The glass dragon needs bench/fetch-models.sh's download.
+  if [ "$scene" = glass-dragon ] && [ ! -f bench/.cache/models/dragon.ply ]; then
+    log "no dragon (bench/fetch-models.sh): $file not compared"
+    continue
+  fi
+  "$plain" render "$file" -W 160 -H 90 -q -o "$training/$scene-plain.png" >/dev/null
+  "$optimised" render "$file" -W 160 -H 90 -q -o "$training/$scene-pgo.png" >/dev/null
   if ! cmp -s "$training/$scene-plain.png" "$training/$scene-pgo.png"; then
     log "the PGO build renders $file differently from the plain build: not using it"
     rm -f "$optimised"
