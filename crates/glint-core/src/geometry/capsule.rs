@@ -22,22 +22,34 @@ impl Capsule {
     }
 
     /// The surface crossings: the side where it lies along the segment, and each end's
-    /// sphere where it lies beyond its end. A convex body: at most an entry and an exit.
+    /// sphere where it lies beyond its end. A convex body: at most an entry and an exit, the
+    /// nearest and the farthest of the crossings (kept as they are found, with no list: this
+    /// runs for every ray that enters the capsule's bounds).
     fn hits(&self, ray: &Ray) -> [Option<Candidate>; 2] {
         let (o, d) = (ray.origin, ray.direction);
         let r2 = self.radius * self.radius;
-        let mut crossings: Vec<f32> = Vec::with_capacity(6);
+        let (mut entry, mut exit): (Option<f32>, Option<f32>) = (None, None);
+        let mut cross = |t: f32| {
+            entry = Some(entry.map_or(t, |entry| entry.min(t)));
+            exit = Some(exit.map_or(t, |exit| exit.max(t)));
+        };
         if let Some((t0, t1)) = quadratic(d.x * d.x + d.z * d.z, o.x * d.x + o.z * d.z, o.x * o.x + o.z * o.z - r2) {
-            crossings.extend([t0, t1].into_iter().filter(|t| (0.0..=self.length).contains(&(o.y + t * d.y))));
+            for t in [t0, t1] {
+                if (0.0..=self.length).contains(&(o.y + t * d.y)) {
+                    cross(t);
+                }
+            }
         }
         for (center_y, beyond) in [(0.0f32, -1.0f32), (self.length, 1.0)] {
             let f = o - Vec3A::new(0.0, center_y, 0.0);
             if let Some((t0, t1)) = quadratic(d.length_squared(), f.dot(d), f.length_squared() - r2) {
-                crossings.extend([t0, t1].into_iter().filter(|t| (o.y + t * d.y - center_y) * beyond > 0.0));
+                for t in [t0, t1] {
+                    if (o.y + t * d.y - center_y) * beyond > 0.0 {
+                        cross(t);
+                    }
+                }
             }
         }
-        let entry = crossings.iter().copied().reduce(f32::min);
-        let exit = crossings.iter().copied().reduce(f32::max);
         match (entry, exit) {
             (Some(entry), Some(exit)) if exit > entry => [Some(Candidate::at(entry)), Some(Candidate::at(exit))],
             _ => [None, None],
@@ -99,6 +111,15 @@ mod tests {
         let capsule = Capsule { radius: 0.5, length: 2.0 };
         let side = Ray::new(Vec3A::new(-3.0, 1.0, 0.0), Vec3A::X);
         assert!((capsule.intersect(&side, f32::INFINITY).unwrap().t - 2.5).abs() < 1e-6);
+        // Along the axis from below: in through the bottom end's sphere, out through the top's,
+        // with the side's crossings (none here) and the spheres' far roots between left out.
+        let along_axis = Ray::new(Vec3A::new(0.0, -3.0, 0.0), Vec3A::Y);
+        let mut crossings = Vec::new();
+        let _ = capsule.for_each_hit(&along_axis, f32::INFINITY, &mut |hit| {
+            crossings.push(hit.t);
+            ControlFlow::Continue(())
+        });
+        assert_eq!(crossings, [2.5, 5.5]);
         let from_above = Ray::new(Vec3A::new(0.0, 5.0, 0.0), -Vec3A::Y);
         let top = capsule.intersect(&from_above, f32::INFINITY).unwrap();
         assert!((top.t - 2.5).abs() < 1e-6, "{top:?}");
