@@ -1,5 +1,7 @@
 //! Real roots of polynomials, robustly.
 
+use arrayvec::ArrayVec;
+
 /// The real roots of `a t^2 + 2 half_b t + c = 0`, ordered, from the stable pair `q / a`,
 /// `c / q` that avoids cancellation (Press et al., Numerical Recipes, section 5.6). `None`
 /// when there are none or `a` is zero.
@@ -27,7 +29,12 @@ fn evaluate(coefficients: &[f64], x: f64) -> f64 {
     coefficients.iter().rev().fold(0.0, |sum, c| sum * x + c)
 }
 
-/// The real roots of a polynomial of degree at most 4 in `[low, high]`, ascending.
+/// The highest degree [`polynomial_roots`] solves: a torus's quartic.
+pub const MAX_DEGREE: usize = 4;
+
+/// The real roots of `c[0] + c[1] x + ... + c[4] x^4` (leading coefficients may be zero, for
+/// a lower degree) in `[low, high]`, ascending. Fixed-size arrays throughout, no heap: it runs
+/// for every ray that enters a torus's bounds.
 ///
 /// Root isolation by derivatives: the roots of the derivative split the interval into pieces
 /// on which the polynomial is monotonic, so each piece holds at most one root, found by
@@ -35,24 +42,33 @@ fn evaluate(coefficients: &[f64], x: f64) -> f64 {
 /// diverges, unlike closed-form quartic formulas, which lose roots to cancellation. A root
 /// touched only at a tangent (an extremum that just reaches zero) is not reported: a ray that
 /// grazes a surface exactly does not enter it.
-pub fn polynomial_roots(coefficients: &[f64], low: f64, high: f64) -> Vec<f64> {
+pub fn polynomial_roots(coefficients: &[f64; MAX_DEGREE + 1], low: f64, high: f64) -> ArrayVec<f64, MAX_DEGREE> {
+    let mut roots = ArrayVec::new();
     let degree = coefficients.iter().rposition(|c| *c != 0.0).unwrap_or(0);
-    let coefficients = &coefficients[..=degree];
+    let polynomial = &coefficients[..=degree];
     if degree == 0 {
-        return Vec::new();
+        return roots;
     }
     if degree == 1 {
-        let root = -coefficients[0] / coefficients[1];
-        return if root >= low && root <= high { vec![root] } else { Vec::new() };
+        let root = -polynomial[0] / polynomial[1];
+        if root >= low && root <= high {
+            roots.push(root);
+        }
+        return roots;
     }
-    let derivative: Vec<f64> = coefficients.iter().enumerate().skip(1).map(|(power, c)| power as f64 * c).collect();
-    let mut edges = vec![low];
+    let mut derivative = [0.0; MAX_DEGREE + 1];
+    for (power, c) in polynomial.iter().enumerate().skip(1) {
+        derivative[power - 1] = power as f64 * c;
+    }
+    let slope_at = &derivative[..degree];
+    // The ends and the derivative's roots between them: at most MAX_DEGREE + 1 edges.
+    let mut edges: ArrayVec<f64, { MAX_DEGREE + 1 }> = ArrayVec::new();
+    edges.push(low);
     edges.extend(polynomial_roots(&derivative, low, high));
     edges.push(high);
-    let mut roots = Vec::new();
     for pair in edges.windows(2) {
         let (mut a, mut b) = (pair[0], pair[1]);
-        let (value_a, value_b) = (evaluate(coefficients, a), evaluate(coefficients, b));
+        let (value_a, value_b) = (evaluate(polynomial, a), evaluate(polynomial, b));
         if value_a == 0.0 {
             if roots.last() != Some(&a) {
                 roots.push(a);
@@ -65,7 +81,7 @@ pub fn polynomial_roots(coefficients: &[f64], low: f64, high: f64) -> Vec<f64> {
         let rising = value_b > value_a;
         let mut x = 0.5 * (a + b);
         for _ in 0..64 {
-            let value = evaluate(coefficients, x);
+            let value = evaluate(polynomial, x);
             if value == 0.0 {
                 break;
             }
@@ -74,7 +90,7 @@ pub fn polynomial_roots(coefficients: &[f64], low: f64, high: f64) -> Vec<f64> {
             } else {
                 a = x;
             }
-            let slope = evaluate(&derivative, x);
+            let slope = evaluate(slope_at, x);
             let newton = x - value / slope;
             // Newton when it stays in the bracket, bisection otherwise.
             let next = if slope != 0.0 && newton > a && newton < b { newton } else { 0.5 * (a + b) };
