@@ -3,7 +3,7 @@
 //! computed where missing, and for closed meshes a consistent outward orientation.
 
 use crate::math::{Transform, Vec3A};
-use std::collections::HashMap;
+use rayon::prelude::*;
 
 /// Vertices and triangles as read from a file.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -124,14 +124,9 @@ impl MeshData {
     /// Whether every edge is shared by exactly two triangles that run it in opposite
     /// directions. Vertices at the same position count as one, so seams where a file
     /// repeats vertices for different normals or texture coordinates do not open the mesh.
+    /// Sorts on all cores: for the dragon's 2.6 million edges this was a fifth of its loading.
     pub fn is_closed(&self) -> bool {
-        let mut canonical: HashMap<[u32; 3], u32> = HashMap::with_capacity(self.positions.len());
-        let welded: Vec<u32> = self
-            .positions
-            .iter()
-            .enumerate()
-            .map(|(index, p)| *canonical.entry(p.map(f32::to_bits)).or_insert(index as u32))
-            .collect();
+        let welded = self.welded();
         // Each directed edge, as (from, to); a closed, consistently oriented mesh has every
         // directed edge exactly once and its reverse exactly once.
         let mut edges: Vec<u64> = Vec::with_capacity(self.triangles.len() * 3);
@@ -141,14 +136,40 @@ impl MeshData {
                 edges.push((u64::from(from) << 32) | u64::from(to));
             }
         }
-        edges.sort_unstable();
+        edges.par_sort_unstable();
         if edges.windows(2).any(|pair| pair[0] == pair[1]) {
             return false;
         }
-        edges.iter().all(|&edge| {
-            let reverse = edge.rotate_right(32);
-            edges.binary_search(&reverse).is_ok()
-        })
+        // With no edge twice, every edge's reverse is there exactly when the reversed edges,
+        // sorted, are the same list.
+        let mut reversed: Vec<u64> = edges.par_iter().map(|edge| edge.rotate_right(32)).collect();
+        reversed.par_sort_unstable();
+        edges == reversed
+    }
+
+    /// Each vertex's index replaced by the lowest index of the vertices at exactly its
+    /// position (the same bits), found by sorting the positions.
+    fn welded(&self) -> Vec<u32> {
+        let mut by_position: Vec<([u32; 3], u32)> = self
+            .positions
+            .par_iter()
+            .enumerate()
+            .map(|(index, position)| (position.map(f32::to_bits), index as u32))
+            .collect();
+        by_position.par_sort_unstable();
+        let mut welded = vec![0; self.positions.len()];
+        let mut first: Option<([u32; 3], u32)> = None;
+        for &(bits, index) in &by_position {
+            let lowest = match first {
+                Some((first_bits, first_index)) if first_bits == bits => first_index,
+                _ => {
+                    first = Some((bits, index));
+                    index
+                }
+            };
+            welded[index as usize] = lowest;
+        }
+        welded
     }
 
     /// Six times the signed volume enclosed (positive for an outward-facing closed mesh).
@@ -248,6 +269,14 @@ mod tests {
         let mut open = cube();
         open.triangles.pop();
         assert!(!open.prepare(true).unwrap().closed);
+        // One triangle turned against its neighbours: its edges run the way theirs do.
+        let mut inconsistent = cube();
+        inconsistent.triangles[5].swap(1, 2);
+        assert!(!inconsistent.is_closed());
+        // Two surfaces on the same edges (a doubled face) close nothing either.
+        let mut doubled = cube();
+        doubled.triangles.push(doubled.triangles[0]);
+        assert!(!doubled.is_closed());
     }
 
     #[test]
