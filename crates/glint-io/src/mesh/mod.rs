@@ -5,6 +5,7 @@
 mod mtl;
 mod obj;
 mod ply;
+mod ply_binary;
 
 use glint_core::geometry::MeshData;
 use glint_core::material::Material;

@@ -1,8 +1,10 @@
 //! PLY (Turk's Polygon File Format, Stanford 1994), ascii and binary, through ply-rs-bw
 //! with glint's own vertex and face structs, so a million-vertex file is read straight into
-//! place without a property map per vertex.
+//! place without a property map per vertex. ply-rs-bw reads the header; a binary
+//! little-endian payload is read in place by `ply_binary`, and ply-rs-bw reads the rest,
+//! and any file that path gives back (it finds the errors and their places).
 
-use super::{Failure, fan};
+use super::{Failure, fan, ply_binary};
 use glint_core::geometry::MeshData;
 use ply_rs_bw::parser::{Parser, Reader};
 use ply_rs_bw::ply::{
@@ -135,7 +137,21 @@ fn one_line(message: &str) -> String {
     message.split_once(" Error: ").map_or(message.clone(), |(first, _)| first.to_string())
 }
 
+/// How a binary little-endian payload is read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum LittleEndianPayload {
+    /// In place (`ply_binary`), falling back to ply-rs-bw where that path gives up.
+    InPlace,
+    /// By ply-rs-bw, as every other encoding is: for the tests that compare the two.
+    #[cfg(test)]
+    General,
+}
+
 pub(super) fn parse(bytes: &[u8]) -> Result<MeshData, Failure> {
+    parse_reading(bytes, LittleEndianPayload::InPlace)
+}
+
+fn parse_reading(bytes: &[u8], little_endian: LittleEndianPayload) -> Result<MeshData, Failure> {
     let mut reader = Reader::new(bytes);
     let vertex_parser = Parser::<PlyVertex>::new();
     let header = vertex_parser.read_header(&mut reader).map_err(|error| {
@@ -150,6 +166,12 @@ pub(super) fn parse(bytes: &[u8]) -> Result<MeshData, Failure> {
         return Err(Failure::new(Some("header".into()), "there is no `vertex` element"));
     }
     check_counts_fit(&header, bytes.len())?;
+    if header.encoding == Encoding::BinaryLittleEndian
+        && little_endian == LittleEndianPayload::InPlace
+        && let Some(mesh) = ply_binary::read(&header, reader.get_ref(), has_normals, has_uvs)
+    {
+        return Ok(mesh);
+    }
     let mut vertices = Vec::new();
     let mut faces = Vec::new();
     // Elements must be read in the order the header lists them, unknown ones included.
@@ -275,6 +297,72 @@ mod tests {
         let mesh = parse(&bytes).unwrap();
         assert_eq!(mesh.positions[2], [0.0, 2.0, 0.0]);
         assert_eq!(mesh.triangles, vec![[0, 1, 2]]);
+    }
+
+    /// A binary little-endian file of every kind of property the in-place path reads:
+    /// double coordinates, float normals, uchar texture coordinates by their `s` and `t`
+    /// names, an unused element with a list before the faces, a face flag before the index
+    /// list, a quad and a pentagon; `indices` replaces the pentagon's.
+    fn varied_binary(pentagon: [i32; 5]) -> Vec<u8> {
+        let mut bytes = b"ply\nformat binary_little_endian 1.0\nelement vertex 6\nproperty double x\n\
+            property double y\nproperty double z\nproperty float nx\nproperty float ny\nproperty float nz\n\
+            property uchar s\nproperty uchar t\nproperty short unused\n\
+            element material 1\nproperty list uchar float tints\nproperty int id\n\
+            element face 2\nproperty uchar flags\nproperty list uchar int vertex_indices\nend_header\n"
+            .to_vec();
+        for vertex in 0..6u8 {
+            for coordinate in [f64::from(vertex) * 0.1, 1.0 / 3.0, -2.5e-7 * f64::from(vertex)] {
+                bytes.extend(coordinate.to_le_bytes());
+            }
+            for normal in [0.0f32, 1.0, f32::from(vertex) * 0.25] {
+                bytes.extend(normal.to_le_bytes());
+            }
+            bytes.extend([vertex, 255 - vertex]);
+            bytes.extend((-7i16).to_le_bytes());
+        }
+        bytes.push(2);
+        bytes.extend(0.5f32.to_le_bytes());
+        bytes.extend(0.25f32.to_le_bytes());
+        bytes.extend(42i32.to_le_bytes());
+        bytes.extend([9, 4]);
+        for index in [0i32, 1, 2, 3] {
+            bytes.extend(index.to_le_bytes());
+        }
+        bytes.extend([0, 5]);
+        for index in pentagon {
+            bytes.extend(index.to_le_bytes());
+        }
+        bytes
+    }
+
+    /// The in-place path alone, without the fallback.
+    fn in_place_only(bytes: &[u8], has_normals: bool, has_uvs: bool) -> Option<MeshData> {
+        let mut reader = Reader::new(bytes);
+        let header = Parser::<PlyVertex>::new().read_header(&mut reader).unwrap();
+        ply_binary::read(&header, reader.get_ref(), has_normals, has_uvs)
+    }
+
+    #[test]
+    fn binary_little_endian_read_in_place_is_what_the_general_reader_gives() {
+        let varied = varied_binary([1, 2, 3, 4, 5]);
+        let in_place = in_place_only(&varied, true, true).unwrap();
+        assert_eq!(in_place, parse_reading(&varied, LittleEndianPayload::General).unwrap());
+        assert_eq!(in_place, parse(&varied).unwrap());
+        assert_eq!(in_place.triangles, vec![[0, 1, 2], [0, 2, 3], [1, 2, 3], [1, 3, 4], [1, 4, 5]]);
+        assert_eq!(in_place.positions[5], [0.5, 1.0 / 3.0, -1.25e-6]);
+        assert_eq!(in_place.uvs.as_ref().unwrap()[2], [2.0, 253.0]);
+        let bunny = std::fs::read(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/meshes/bunny.ply")).unwrap();
+        let in_place = in_place_only(&bunny, false, false).unwrap();
+        assert_eq!(in_place, parse_reading(&bunny, LittleEndianPayload::General).unwrap());
+        assert_eq!((in_place.positions.len(), in_place.triangles.len()), (1839, 3674));
+        // A negative index and a short file: the general reader's errors, with their places.
+        for broken in [varied_binary([1, 2, -3, 4, 5]), varied[..varied.len() - 3].to_vec()] {
+            assert!(in_place_only(&broken, true, true).is_none());
+            let error = parse_reading(&broken, LittleEndianPayload::InPlace).unwrap_err();
+            let general = parse_reading(&broken, LittleEndianPayload::General).unwrap_err();
+            assert_eq!((&error.place, &error.message), (&general.place, &general.message));
+            assert!(error.place.as_deref().unwrap_or("").contains("face"), "{error:?}");
+        }
     }
 
     #[test]

@@ -1,0 +1,215 @@
+//! A fast path for binary little-endian PLY, the form the Stanford models and most scanners
+//! write: the records are read in place from the file's bytes, with no allocation per face
+//! (ply-rs-bw hands each face's index list over as a `Vec`, and calls a setter by property
+//! name for every value). For the dragon, 871,414 faces, that general reading was a tenth of
+//! the scene's loading on one core.
+//!
+//! It gives the mesh the general reader gives, value for value: the same properties set, in
+//! the same order, converted to `f32` the same way. Anything it does not expect, and any
+//! file that turns out short or holds a negative index, it leaves to the general reader,
+//! which finds the error and says where it is.
+
+use super::fan;
+use glint_core::geometry::MeshData;
+use ply_rs_bw::ply::{ElementDef, Header, PropertyType, ScalarType};
+
+/// Reads the payload after the header of a binary little-endian file; `None` where the
+/// general reader must (a face element without an integer index list, a short file, a
+/// negative index).
+pub(super) fn read(header: &Header, payload: &[u8], has_normals: bool, has_uvs: bool) -> Option<MeshData> {
+    let mut bytes = Bytes { rest: payload };
+    let mut vertices = Vertices::default();
+    let mut triangles = Vec::new();
+    for (name, definition) in &header.elements {
+        match name.as_str() {
+            "vertex" => vertices = read_vertices(definition, &mut bytes, has_normals, has_uvs)?,
+            "face" => triangles = read_faces(definition, &mut bytes)?,
+            _ => skip(definition, &mut bytes)?,
+        }
+    }
+    Some(MeshData {
+        positions: vertices.positions,
+        normals: has_normals.then_some(vertices.normals),
+        uvs: has_uvs.then_some(vertices.uvs),
+        triangles,
+        face_slots: None,
+    })
+}
+
+/// The bytes not yet read.
+struct Bytes<'a> {
+    rest: &'a [u8],
+}
+
+impl Bytes<'_> {
+    #[inline]
+    fn take<const N: usize>(&mut self) -> Option<[u8; N]> {
+        let (first, rest) = self.rest.split_first_chunk::<N>()?;
+        self.rest = rest;
+        Some(*first)
+    }
+
+    /// One scalar, widened to `f64` (exact for every PLY type, so that narrowing it to `f32`
+    /// rounds once, as the general reader's `as f32` does).
+    #[inline]
+    fn scalar(&mut self, scalar: &ScalarType) -> Option<f64> {
+        Some(match scalar {
+            ScalarType::Char => f64::from(i8::from_le_bytes(self.take()?)),
+            ScalarType::UChar => f64::from(u8::from_le_bytes(self.take()?)),
+            ScalarType::Short => f64::from(i16::from_le_bytes(self.take()?)),
+            ScalarType::UShort => f64::from(u16::from_le_bytes(self.take()?)),
+            ScalarType::Int => f64::from(i32::from_le_bytes(self.take()?)),
+            ScalarType::UInt => f64::from(u32::from_le_bytes(self.take()?)),
+            ScalarType::Float => f64::from(f32::from_le_bytes(self.take()?)),
+            ScalarType::Double => f64::from_le_bytes(self.take()?),
+        })
+    }
+
+    /// A list's length: of an integer type, not negative.
+    #[inline]
+    fn count(&mut self, scalar: &ScalarType) -> Option<usize> {
+        let count = match scalar {
+            ScalarType::Float | ScalarType::Double => return None,
+            other => self.scalar(other)?,
+        };
+        (count >= 0.0).then_some(count as usize)
+    }
+
+    /// An index: integer types only (the general reader sets no corners from others); a
+    /// negative one is left to the general reader, which reports it.
+    #[inline]
+    fn index(&mut self, scalar: &ScalarType) -> Option<u32> {
+        let index = match scalar {
+            ScalarType::Float | ScalarType::Double => return None,
+            other => self.scalar(other)?,
+        };
+        (index >= 0.0 && index <= f64::from(u32::MAX)).then_some(index as u32)
+    }
+}
+
+#[derive(Default)]
+struct Vertices {
+    positions: Vec<[f32; 3]>,
+    normals: Vec<[f32; 3]>,
+    uvs: Vec<[f32; 2]>,
+}
+
+/// Where a vertex property goes, by the names the general reader knows.
+#[derive(Clone, Copy)]
+enum Slot {
+    Position(usize),
+    Normal(usize),
+    Uv(usize),
+    Ignored,
+}
+
+fn slot(name: &str) -> Slot {
+    match name {
+        "x" => Slot::Position(0),
+        "y" => Slot::Position(1),
+        "z" => Slot::Position(2),
+        "nx" => Slot::Normal(0),
+        "ny" => Slot::Normal(1),
+        "nz" => Slot::Normal(2),
+        "u" | "s" | "texture_u" | "texture_s" => Slot::Uv(0),
+        "v" | "t" | "texture_v" | "texture_t" => Slot::Uv(1),
+        _ => Slot::Ignored,
+    }
+}
+
+fn read_vertices(definition: &ElementDef, bytes: &mut Bytes, has_normals: bool, has_uvs: bool) -> Option<Vertices> {
+    let properties: Vec<(Slot, &PropertyType)> =
+        definition.properties.iter().map(|(name, property)| (slot(name), &property.data_type)).collect();
+    let mut vertices = Vertices { positions: Vec::with_capacity(definition.count), ..Vertices::default() };
+    if has_normals {
+        vertices.normals.reserve(definition.count);
+    }
+    if has_uvs {
+        vertices.uvs.reserve(definition.count);
+    }
+    for _ in 0..definition.count {
+        let (mut position, mut normal, mut uv) = ([0.0f32; 3], [0.0f32; 3], [0.0f32; 2]);
+        for (slot, data_type) in &properties {
+            match data_type {
+                PropertyType::Scalar(scalar) => {
+                    let value = bytes.scalar(scalar)? as f32;
+                    match *slot {
+                        Slot::Position(axis) => position[axis] = value,
+                        Slot::Normal(axis) => normal[axis] = value,
+                        Slot::Uv(axis) => uv[axis] = value,
+                        Slot::Ignored => {}
+                    }
+                }
+                // A list on a vertex sets nothing in the general reader either.
+                PropertyType::List(count, item) => skip_list(bytes, count, item)?,
+            }
+        }
+        vertices.positions.push(position);
+        if has_normals {
+            vertices.normals.push(normal);
+        }
+        if has_uvs {
+            vertices.uvs.push(uv);
+        }
+    }
+    Some(vertices)
+}
+
+fn is_index_list(name: &str) -> bool {
+    name == "vertex_indices" || name == "vertex_index"
+}
+
+fn read_faces(definition: &ElementDef, bytes: &mut Bytes) -> Option<Vec<[u32; 3]>> {
+    if !definition
+        .properties
+        .iter()
+        .any(|(name, property)| is_index_list(name) && matches!(property.data_type, PropertyType::List(_, _)))
+    {
+        return None;
+    }
+    let mut triangles = Vec::with_capacity(definition.count);
+    let mut corners: Vec<u32> = Vec::with_capacity(4);
+    for _ in 0..definition.count {
+        corners.clear();
+        for (name, property) in &definition.properties {
+            match &property.data_type {
+                PropertyType::List(count, item) if is_index_list(name) => {
+                    // The last index list of a face is its corners, as the general reader
+                    // keeps the last one it is given.
+                    corners.clear();
+                    for _ in 0..bytes.count(count)? {
+                        corners.push(bytes.index(item)?);
+                    }
+                }
+                PropertyType::List(count, item) => skip_list(bytes, count, item)?,
+                PropertyType::Scalar(scalar) => {
+                    bytes.scalar(scalar)?;
+                }
+            }
+        }
+        fan(&corners, &mut triangles);
+    }
+    Some(triangles)
+}
+
+fn skip_list(bytes: &mut Bytes, count: &ScalarType, item: &ScalarType) -> Option<()> {
+    for _ in 0..bytes.count(count)? {
+        bytes.scalar(item)?;
+    }
+    Some(())
+}
+
+/// Reads past an element glint does not use.
+fn skip(definition: &ElementDef, bytes: &mut Bytes) -> Option<()> {
+    for _ in 0..definition.count {
+        for property in definition.properties.values() {
+            match &property.data_type {
+                PropertyType::Scalar(scalar) => {
+                    bytes.scalar(scalar)?;
+                }
+                PropertyType::List(count, item) => skip_list(bytes, count, item)?,
+            }
+        }
+    }
+    Some(())
+}
