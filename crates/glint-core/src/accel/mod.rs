@@ -93,7 +93,7 @@ impl Aggregate {
         for (index, primitive) in primitives.iter().enumerate() {
             let bounds = primitive.world_bounds();
             if bounds.is_finite() {
-                items.push(BuildItem { bounds, index: index as u32 });
+                items.push(BuildItem::new(bounds, index as u32));
             } else {
                 unbounded.push(index as u32);
             }

@@ -16,6 +16,7 @@
 
 use super::node::BvhNode;
 use crate::math::{Bounds3, Vec3A};
+use glam::Vec4;
 
 /// Bins per axis for large nodes; small nodes use fewer (one per item, at least 4), since
 /// 16 bins for 6 items cost more to clear and sweep than they can gain.
@@ -53,17 +54,36 @@ impl BuildOptions {
     }
 }
 
-/// What the builder needs of each item: its bounds (the centroid is their centre).
+/// What the builder needs of each item: its bounds (the centroid is their centre) and its
+/// index. The index rides in the fourth lane of the minimum, as Embree's `PrimRef` keeps its
+/// ids: 32 bytes an item, not 48, and the build's passes over a large mesh's items are bound
+/// by memory.
 #[derive(Clone, Copy, Debug)]
 pub struct BuildItem {
-    pub bounds: Bounds3,
-    pub index: u32,
+    min_and_index: Vec4,
+    max: Vec3A,
 }
 
 impl BuildItem {
     #[inline]
+    pub fn new(bounds: Bounds3, index: u32) -> Self {
+        Self { min_and_index: bounds.min.extend(f32::from_bits(index)), max: bounds.max }
+    }
+
+    #[inline]
+    pub fn bounds(&self) -> Bounds3 {
+        // The index lane is a `Vec3A`'s unused fourth lane: no operation reads it.
+        Bounds3 { min: Vec3A::from_vec4(self.min_and_index), max: self.max }
+    }
+
+    #[inline]
+    pub fn index(&self) -> u32 {
+        self.min_and_index.w.to_bits()
+    }
+
+    #[inline]
     fn centroid(&self) -> Vec3A {
-        (self.bounds.min + self.bounds.max) * 0.5
+        (Vec3A::from_vec4(self.min_and_index) + self.max) * 0.5
     }
 }
 
@@ -87,7 +107,7 @@ impl Extent {
 
     #[inline]
     fn include(&mut self, item: &BuildItem) {
-        self.bounds = self.bounds.union(item.bounds);
+        self.bounds = self.bounds.union(item.bounds());
         self.centroids = self.centroids.include(item.centroid());
     }
 
@@ -116,7 +136,7 @@ pub fn build(mut items: Vec<BuildItem>, options: BuildOptions) -> (Vec<BvhNode>,
     let mut nodes = Vec::with_capacity(2 * items.len() / options.max_leaf_size.max(1) + 1);
     flatten(tree, &mut nodes);
     let order = if options.group == 1 {
-        items.iter().map(|item| item.index).collect()
+        items.iter().map(BuildItem::index).collect()
     } else {
         grouped_order(&mut nodes, &items, options.group)
     };
@@ -132,7 +152,7 @@ fn grouped_order(nodes: &mut [BvhNode], items: &[BuildItem], group: usize) -> Ve
         let first = order.len().next_multiple_of(group);
         order.resize(first, PADDING);
         let items = &items[node.offset() as usize..(node.offset() + node.count()) as usize];
-        order.extend(items.iter().map(|item| item.index));
+        order.extend(items.iter().map(BuildItem::index));
         node.set_first_item(first as u32);
     }
     order
@@ -288,7 +308,7 @@ fn best_split(items: &[BuildItem], bounds: &Bounds3, binning: &Binning, options:
     for item in items {
         let bin = binning.bins(item.centroid());
         for axis in 0..3 {
-            bin_bounds[axis][bin[axis]] = bin_bounds[axis][bin[axis]].union(item.bounds);
+            bin_bounds[axis][bin[axis]] = bin_bounds[axis][bin[axis]].union(item.bounds());
             bin_counts[axis][bin[axis]] += 1;
         }
     }
@@ -355,6 +375,19 @@ mod tests {
     }
 
     #[test]
+    fn an_item_keeps_its_bounds_and_any_index_bit_for_bit() {
+        let bounds = Bounds3::new(Vec3A::new(-1.5, 0.0, 2.0), Vec3A::new(3.0, 0.25, 2.5));
+        // Indices whose bits are NaNs (quiet and signalling), infinities and negative zero.
+        for index in [0, 1, 871_413, 0x7f80_0000, 0x7f80_0001, 0x7fc0_0000, 0x8000_0000, 0xffbf_ffff, u32::MAX] {
+            let item = BuildItem::new(bounds, index);
+            assert_eq!(item.index(), index);
+            assert_eq!(item.bounds(), bounds);
+            assert_eq!(item.centroid(), Vec3A::new(0.75, 0.125, 2.25));
+            assert_eq!(std::mem::size_of_val(&item), 32);
+        }
+    }
+
+    #[test]
     fn exponentially_spaced_primitives_still_give_a_shallow_tree() {
         // Centroids at 2^-k: every SAH split cuts off one primitive, so without the median
         // fallback the tree would be 120 deep.
@@ -362,7 +395,7 @@ mod tests {
             .map(|k| {
                 let x = 0.5f32.powi(k);
                 let bounds = Bounds3::new(Vec3A::splat(x), Vec3A::splat(x * 1.0001));
-                BuildItem { bounds, index: k as u32 }
+                BuildItem::new(bounds, k as u32)
             })
             .collect();
         let (nodes, order) = build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 8, group: 1 });
@@ -378,7 +411,7 @@ mod tests {
         (0..count)
             .map(|i| {
                 let corner = Vec3A::new((i * 37 % 101) as f32, (i * 53 % 89) as f32 * 0.5, (i % 7) as f32 * 3.0);
-                BuildItem { bounds: Bounds3::new(corner, corner + Vec3A::splat(0.7)), index: i }
+                BuildItem::new(Bounds3::new(corner, corner + Vec3A::splat(0.7)), i)
             })
             .collect()
     }

@@ -216,7 +216,7 @@ mod tests {
     #[test]
     fn axis_parallel_rays_on_shared_faces_reach_every_box_they_touch() {
         let boxes = grid();
-        let items = boxes.iter().enumerate().map(|(i, &bounds)| BuildItem { bounds, index: i as u32 }).collect();
+        let items = boxes.iter().enumerate().map(|(i, &bounds)| BuildItem::new(bounds, i as u32)).collect();
         let bvh = Bvh::build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 2, group: 1 });
         // Along x at y = 2 and z = 3 exactly: on the faces and edges shared by four rows of
         // boxes (direction components exactly zero, origins exactly on slab planes).
@@ -245,7 +245,7 @@ mod tests {
         let items = (0..8)
             .map(|i| {
                 let corner = Vec3A::new(3.0 * i as f32, 0.0, 0.0);
-                BuildItem { bounds: Bounds3::new(corner, corner + Vec3A::ONE), index: i }
+                BuildItem::new(Bounds3::new(corner, corner + Vec3A::ONE), i)
             })
             .collect();
         let bvh = Bvh::build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 1, group: 1 });
@@ -275,7 +275,7 @@ mod tests {
         let items = (0..side * side * side)
             .map(|i| {
                 let corner = Vec3A::new((i % side) as f32, ((i / side) % side) as f32, (i / side / side) as f32);
-                BuildItem { bounds: Bounds3::new(corner, corner + Vec3A::ONE), index: i as u32 }
+                BuildItem::new(Bounds3::new(corner, corner + Vec3A::ONE), i as u32)
             })
             .collect();
         let mut bvh = Bvh::build(items, BuildOptions { traversal_cost: 1.0, max_leaf_size: 2, group: 1 });

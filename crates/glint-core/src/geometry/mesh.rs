@@ -71,7 +71,7 @@ impl TriangleMesh {
             .map(|(index, &[a, b, c])| {
                 let vertex = |i: u32| Vec3A::from_array(data.positions[i as usize]);
                 let bounds = Bounds3::new(vertex(a), vertex(b)).include(vertex(c));
-                BuildItem { bounds, index: index as u32 }
+                BuildItem::new(bounds, index as u32)
             })
             .collect();
         let mut bvh = Bvh::build(items, MESH_BUILD);
