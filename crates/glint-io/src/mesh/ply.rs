@@ -1,8 +1,8 @@
 //! PLY (Turk's Polygon File Format, Stanford 1994), ascii and binary, through ply-rs-bw
 //! with glint's own vertex and face structs, so a million-vertex file is read straight into
-//! place without a property map per vertex. ply-rs-bw reads the header; a binary
-//! little-endian payload is read in place by `ply_binary`, and ply-rs-bw reads the rest,
-//! and any file that path gives back (it finds the errors and their places).
+//! place without a property map per vertex. ply-rs-bw reads the header and every payload
+//! but a binary little-endian one, which `ply_binary` reads in place; a file that path gives
+//! back goes to ply-rs-bw too, which finds its errors and their places.
 
 use super::{Failure, fan, ply_binary};
 use glint_core::geometry::MeshData;
@@ -302,7 +302,7 @@ mod tests {
     /// A binary little-endian file of every kind of property the in-place path reads:
     /// double coordinates, float normals, uchar texture coordinates by their `s` and `t`
     /// names, an unused element with a list before the faces, a face flag before the index
-    /// list, a quad and a pentagon; `indices` replaces the pentagon's.
+    /// list, a quad, and a pentagon of the corners `pentagon`.
     fn varied_binary(pentagon: [i32; 5]) -> Vec<u8> {
         let mut bytes = b"ply\nformat binary_little_endian 1.0\nelement vertex 6\nproperty double x\n\
             property double y\nproperty double z\nproperty float nx\nproperty float ny\nproperty float nz\n\
