@@ -366,6 +366,44 @@ mod tests {
     }
 
     #[test]
+    fn payloads_with_bytes_changed_or_cut_read_alike_both_ways() {
+        // Differential: a payload byte set to a pseudo-random value, or the file cut short, in
+        // 3,000 variants; the in-place path must give the general reader's mesh or its error.
+        let varied = varied_binary([1, 2, 3, 4, 5]);
+        let payload_start = varied.windows(11).position(|w| w == b"end_header\n").unwrap() + 11;
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let (mut read, mut refused) = (0, 0);
+        for _ in 0..3000 {
+            let mut bytes = varied.clone();
+            let at = payload_start + (next() as usize) % (varied.len() - payload_start);
+            if next() % 4 == 0 {
+                bytes.truncate(at);
+            } else {
+                bytes[at] = next() as u8;
+            }
+            let general = parse_reading(&bytes, LittleEndianPayload::General);
+            match (parse(&bytes), general) {
+                (Ok(fast), Ok(general)) => {
+                    assert_eq!(fast, general);
+                    read += 1;
+                }
+                (Err(fast), Err(general)) => {
+                    assert_eq!((fast.place, fast.message), (general.place, general.message));
+                    refused += 1;
+                }
+                (fast, general) => panic!("in place {fast:?}, general {general:?}"),
+            }
+        }
+        assert!(read > 1000 && refused > 300, "{read} read, {refused} refused");
+    }
+
+    #[test]
     fn a_truncated_file_and_a_bad_line_are_errors_with_a_place() {
         let truncated = &SQUARE.as_bytes()[..SQUARE.len() - 12];
         let error = parse(truncated).unwrap_err();
