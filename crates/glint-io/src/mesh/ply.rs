@@ -12,27 +12,62 @@ use ply_rs_bw::ply::{
 };
 
 #[derive(Debug, Default)]
-struct PlyVertex {
+pub(super) struct PlyVertex {
     position: [f32; 3],
     normal: [f32; 3],
     uv: [f32; 2],
 }
 
+/// Where a vertex property goes, by the names files use for it.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum VertexSlot {
+    Position(usize),
+    Normal(usize),
+    Uv(usize),
+    Ignored,
+}
+
+pub(super) fn vertex_slot(name: &str) -> VertexSlot {
+    match name {
+        "x" => VertexSlot::Position(0),
+        "y" => VertexSlot::Position(1),
+        "z" => VertexSlot::Position(2),
+        "nx" => VertexSlot::Normal(0),
+        "ny" => VertexSlot::Normal(1),
+        "nz" => VertexSlot::Normal(2),
+        "u" | "s" | "texture_u" | "texture_s" => VertexSlot::Uv(0),
+        "v" | "t" | "texture_v" | "texture_t" => VertexSlot::Uv(1),
+        _ => VertexSlot::Ignored,
+    }
+}
+
 impl PlyVertex {
-    fn set(&mut self, name: &str, value: f32) -> PropertyAccessResult {
-        let slot = match name {
-            "x" => &mut self.position[0],
-            "y" => &mut self.position[1],
-            "z" => &mut self.position[2],
-            "nx" => &mut self.normal[0],
-            "ny" => &mut self.normal[1],
-            "nz" => &mut self.normal[2],
-            "u" | "s" | "texture_u" | "texture_s" => &mut self.uv[0],
-            "v" | "t" | "texture_v" | "texture_t" => &mut self.uv[1],
-            _ => return PropertyAccessResult::Ignored,
+    /// Sets one value; false where the slot is ignored.
+    #[inline]
+    pub(super) fn set_slot(&mut self, slot: VertexSlot, value: f32) -> bool {
+        let place = match slot {
+            VertexSlot::Position(axis) => &mut self.position[axis],
+            VertexSlot::Normal(axis) => &mut self.normal[axis],
+            VertexSlot::Uv(axis) => &mut self.uv[axis],
+            VertexSlot::Ignored => return false,
         };
-        *slot = value;
-        PropertyAccessResult::Set
+        *place = value;
+        true
+    }
+
+    fn set(&mut self, name: &str, value: f32) -> PropertyAccessResult {
+        if self.set_slot(vertex_slot(name), value) { PropertyAccessResult::Set } else { PropertyAccessResult::Ignored }
+    }
+}
+
+/// The mesh of the vertices and triangles a reader found.
+pub(super) fn assemble(vertices: &[PlyVertex], triangles: Vec<[u32; 3]>, has_normals: bool, has_uvs: bool) -> MeshData {
+    MeshData {
+        positions: vertices.iter().map(|vertex| vertex.position).collect(),
+        normals: has_normals.then(|| vertices.iter().map(|vertex| vertex.normal).collect()),
+        uvs: has_uvs.then(|| vertices.iter().map(|vertex| vertex.uv).collect()),
+        triangles,
+        face_slots: None,
     }
 }
 
@@ -75,7 +110,7 @@ struct PlyFace {
     signed: Vec<i64>,
 }
 
-fn is_index_list(name: &str) -> bool {
+pub(super) fn is_index_list(name: &str) -> bool {
     name == "vertex_indices" || name == "vertex_index"
 }
 
@@ -205,13 +240,7 @@ fn parse_reading(bytes: &[u8], little_endian: LittleEndianPayload) -> Result<Mes
     for face in &faces {
         fan(&face.corners, &mut triangles);
     }
-    Ok(MeshData {
-        positions: vertices.iter().map(|vertex| vertex.position).collect(),
-        normals: has_normals.then(|| vertices.iter().map(|vertex| vertex.normal).collect()),
-        uvs: has_uvs.then(|| vertices.iter().map(|vertex| vertex.uv).collect()),
-        triangles,
-        face_slots: None,
-    })
+    Ok(assemble(&vertices, triangles, has_normals, has_uvs))
 }
 
 fn scalar_bytes(scalar: &ScalarType) -> usize {

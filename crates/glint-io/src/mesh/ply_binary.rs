@@ -4,12 +4,14 @@
 //! name for every value). For the dragon, 871,414 faces, that general reading was a tenth of
 //! the scene's loading on one core.
 //!
-//! It gives the mesh the general reader gives, value for value: the same properties set, in
-//! the same order, converted to `f32` the same way. Anything it does not expect, and any
+//! It gives the mesh the general reader gives, value for value: the same properties set
+//! (`ply::vertex_slot`, `ply::is_index_list`), in the same order, converted to `f32` the same
+//! way, and assembled by the same `ply::assemble`. Anything it does not expect, and any
 //! file that turns out short or holds a negative index, it leaves to the general reader,
 //! which finds the error and says where it is.
 
 use super::fan;
+use super::ply::{PlyVertex, VertexSlot, assemble, is_index_list, vertex_slot};
 use glint_core::geometry::MeshData;
 use ply_rs_bw::ply::{ElementDef, Header, PropertyType, ScalarType};
 
@@ -18,22 +20,16 @@ use ply_rs_bw::ply::{ElementDef, Header, PropertyType, ScalarType};
 /// negative index).
 pub(super) fn read(header: &Header, payload: &[u8], has_normals: bool, has_uvs: bool) -> Option<MeshData> {
     let mut bytes = Bytes { rest: payload };
-    let mut vertices = Vertices::default();
+    let mut vertices = Vec::new();
     let mut triangles = Vec::new();
     for (name, definition) in &header.elements {
         match name.as_str() {
-            "vertex" => vertices = read_vertices(definition, &mut bytes, has_normals, has_uvs)?,
+            "vertex" => vertices = read_vertices(definition, &mut bytes)?,
             "face" => triangles = read_faces(definition, &mut bytes)?,
             _ => skip(definition, &mut bytes)?,
         }
     }
-    Some(MeshData {
-        positions: vertices.positions,
-        normals: has_normals.then_some(vertices.normals),
-        uvs: has_uvs.then_some(vertices.uvs),
-        triangles,
-        face_slots: None,
-    })
+    Some(assemble(&vertices, triangles, has_normals, has_uvs))
 }
 
 /// The bytes not yet read.
@@ -87,76 +83,24 @@ impl Bytes<'_> {
     }
 }
 
-#[derive(Default)]
-struct Vertices {
-    positions: Vec<[f32; 3]>,
-    normals: Vec<[f32; 3]>,
-    uvs: Vec<[f32; 2]>,
-}
-
-/// Where a vertex property goes, by the names the general reader knows.
-#[derive(Clone, Copy)]
-enum Slot {
-    Position(usize),
-    Normal(usize),
-    Uv(usize),
-    Ignored,
-}
-
-fn slot(name: &str) -> Slot {
-    match name {
-        "x" => Slot::Position(0),
-        "y" => Slot::Position(1),
-        "z" => Slot::Position(2),
-        "nx" => Slot::Normal(0),
-        "ny" => Slot::Normal(1),
-        "nz" => Slot::Normal(2),
-        "u" | "s" | "texture_u" | "texture_s" => Slot::Uv(0),
-        "v" | "t" | "texture_v" | "texture_t" => Slot::Uv(1),
-        _ => Slot::Ignored,
-    }
-}
-
-fn read_vertices(definition: &ElementDef, bytes: &mut Bytes, has_normals: bool, has_uvs: bool) -> Option<Vertices> {
-    let properties: Vec<(Slot, &PropertyType)> =
-        definition.properties.iter().map(|(name, property)| (slot(name), &property.data_type)).collect();
-    let mut vertices = Vertices { positions: Vec::with_capacity(definition.count), ..Vertices::default() };
-    if has_normals {
-        vertices.normals.reserve(definition.count);
-    }
-    if has_uvs {
-        vertices.uvs.reserve(definition.count);
-    }
+fn read_vertices(definition: &ElementDef, bytes: &mut Bytes) -> Option<Vec<PlyVertex>> {
+    let properties: Vec<(VertexSlot, &PropertyType)> =
+        definition.properties.iter().map(|(name, property)| (vertex_slot(name), &property.data_type)).collect();
+    let mut vertices = Vec::with_capacity(definition.count);
     for _ in 0..definition.count {
-        let (mut position, mut normal, mut uv) = ([0.0f32; 3], [0.0f32; 3], [0.0f32; 2]);
+        let mut vertex = PlyVertex::default();
         for (slot, data_type) in &properties {
             match data_type {
                 PropertyType::Scalar(scalar) => {
-                    let value = bytes.scalar(scalar)? as f32;
-                    match *slot {
-                        Slot::Position(axis) => position[axis] = value,
-                        Slot::Normal(axis) => normal[axis] = value,
-                        Slot::Uv(axis) => uv[axis] = value,
-                        Slot::Ignored => {}
-                    }
+                    vertex.set_slot(*slot, bytes.scalar(scalar)? as f32);
                 }
                 // A list on a vertex sets nothing in the general reader either.
                 PropertyType::List(count, item) => skip_list(bytes, count, item)?,
             }
         }
-        vertices.positions.push(position);
-        if has_normals {
-            vertices.normals.push(normal);
-        }
-        if has_uvs {
-            vertices.uvs.push(uv);
-        }
+        vertices.push(vertex);
     }
     Some(vertices)
-}
-
-fn is_index_list(name: &str) -> bool {
-    name == "vertex_indices" || name == "vertex_index"
 }
 
 fn read_faces(definition: &ElementDef, bytes: &mut Bytes) -> Option<Vec<[u32; 3]>> {
