@@ -243,7 +243,7 @@ fn parse_reading(bytes: &[u8], little_endian: LittleEndianPayload) -> Result<Mes
     Ok(assemble(&vertices, triangles, has_normals, has_uvs))
 }
 
-fn scalar_bytes(scalar: &ScalarType) -> usize {
+pub(super) fn scalar_bytes(scalar: &ScalarType) -> usize {
     match scalar {
         ScalarType::Char | ScalarType::UChar => 1,
         ScalarType::Short | ScalarType::UShort => 2,

@@ -11,7 +11,7 @@
 //! which finds the error and says where it is.
 
 use super::fan;
-use super::ply::{PlyVertex, VertexSlot, assemble, is_index_list, vertex_slot};
+use super::ply::{PlyVertex, VertexSlot, assemble, is_index_list, scalar_bytes, vertex_slot};
 use glint_core::geometry::MeshData;
 use ply_rs_bw::ply::{ElementDef, Header, PropertyType, ScalarType};
 
@@ -61,25 +61,34 @@ impl Bytes<'_> {
         })
     }
 
-    /// A list's length: of an integer type, not negative.
+    /// Passes `count` values of `scalar`'s size.
     #[inline]
-    fn count(&mut self, scalar: &ScalarType) -> Option<usize> {
-        let count = match scalar {
-            ScalarType::Float | ScalarType::Double => return None,
-            other => self.scalar(other)?,
-        };
-        (count >= 0.0).then_some(count as usize)
+    fn skip(&mut self, scalar: &ScalarType, count: usize) -> Option<()> {
+        self.rest = self.rest.get(scalar_bytes(scalar).checked_mul(count)?..)?;
+        Some(())
     }
 
-    /// An index: integer types only (the general reader sets no corners from others); a
-    /// negative one is left to the general reader, which reports it.
+    /// A list's length or an index: of an integer type, neither negative nor beyond `u32`
+    /// (the general reader sets no corners from other types, and reports a negative index).
     #[inline]
-    fn index(&mut self, scalar: &ScalarType) -> Option<u32> {
-        let index = match scalar {
+    fn whole(&mut self, scalar: &ScalarType) -> Option<u32> {
+        let value = match scalar {
             ScalarType::Float | ScalarType::Double => return None,
             other => self.scalar(other)?,
         };
-        (index >= 0.0 && index <= f64::from(u32::MAX)).then_some(index as u32)
+        (value >= 0.0 && value <= f64::from(u32::MAX)).then_some(value as u32)
+    }
+
+    /// Passes one property glint does not read.
+    #[inline]
+    fn skip_property(&mut self, data_type: &PropertyType) -> Option<()> {
+        match data_type {
+            PropertyType::Scalar(scalar) => self.skip(scalar, 1),
+            PropertyType::List(count, item) => {
+                let count = self.whole(count)?;
+                self.skip(item, count as usize)
+            }
+        }
     }
 }
 
@@ -95,7 +104,7 @@ fn read_vertices(definition: &ElementDef, bytes: &mut Bytes) -> Option<Vec<PlyVe
                     vertex.set_slot(*slot, bytes.scalar(scalar)? as f32);
                 }
                 // A list on a vertex sets nothing in the general reader either.
-                PropertyType::List(count, item) => skip_list(bytes, count, item)?,
+                list => bytes.skip_property(list)?,
             }
         }
         vertices.push(vertex);
@@ -114,21 +123,17 @@ fn read_faces(definition: &ElementDef, bytes: &mut Bytes) -> Option<Vec<[u32; 3]
     let mut triangles = Vec::with_capacity(definition.count);
     let mut corners: Vec<u32> = Vec::with_capacity(4);
     for _ in 0..definition.count {
-        corners.clear();
         for (name, property) in &definition.properties {
             match &property.data_type {
                 PropertyType::List(count, item) if is_index_list(name) => {
                     // The last index list of a face is its corners, as the general reader
                     // keeps the last one it is given.
                     corners.clear();
-                    for _ in 0..bytes.count(count)? {
-                        corners.push(bytes.index(item)?);
+                    for _ in 0..bytes.whole(count)? {
+                        corners.push(bytes.whole(item)?);
                     }
                 }
-                PropertyType::List(count, item) => skip_list(bytes, count, item)?,
-                PropertyType::Scalar(scalar) => {
-                    bytes.scalar(scalar)?;
-                }
+                other => bytes.skip_property(other)?,
             }
         }
         fan(&corners, &mut triangles);
@@ -136,23 +141,11 @@ fn read_faces(definition: &ElementDef, bytes: &mut Bytes) -> Option<Vec<[u32; 3]
     Some(triangles)
 }
 
-fn skip_list(bytes: &mut Bytes, count: &ScalarType, item: &ScalarType) -> Option<()> {
-    for _ in 0..bytes.count(count)? {
-        bytes.scalar(item)?;
-    }
-    Some(())
-}
-
 /// Reads past an element glint does not use.
 fn skip(definition: &ElementDef, bytes: &mut Bytes) -> Option<()> {
     for _ in 0..definition.count {
         for property in definition.properties.values() {
-            match &property.data_type {
-                PropertyType::Scalar(scalar) => {
-                    bytes.scalar(scalar)?;
-                }
-                PropertyType::List(count, item) => skip_list(bytes, count, item)?,
-            }
+            bytes.skip_property(&property.data_type)?;
         }
     }
     Some(())
