@@ -98,11 +98,12 @@ impl LayeredFilm {
 
     /// Copies a tile's pixels (row by row within the tile) into place.
     pub fn write_tile(&mut self, tile: &super::Tile, pixels: &[LayerPixel]) {
-        let width = tile.width() as usize;
-        for (row, y) in (tile.y0..tile.y1).enumerate() {
-            let start = y as usize * self.width as usize + tile.x0 as usize;
-            self.pixels[start..start + width].copy_from_slice(&pixels[row * width..(row + 1) * width]);
-        }
+        super::tile::copy_into(&mut self.pixels, self.width, tile, pixels);
+    }
+
+    /// The pixels to fill, row by row from the top-left corner.
+    pub(crate) fn pixels_mut(&mut self) -> &mut [LayerPixel] {
+        &mut self.pixels
     }
 
     /// One colour layer as a film of its own.

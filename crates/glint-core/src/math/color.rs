@@ -2,8 +2,9 @@ use glam::Vec3A;
 use std::ops::{Add, AddAssign, Div, Mul, MulAssign};
 
 /// Linear RGB radiance or reflectance. A separate type from [`Vec3A`] so a colour is never
-/// mistaken for a direction; the arithmetic is per channel.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// mistaken for a direction; the arithmetic is per channel. `Zeroable` (all bits zero is
+/// black, which bytemuck's derive checks field by field) lets a film come from zeroed pages.
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Zeroable)]
 pub struct Color(Vec3A);
 
 impl Color {

@@ -2,7 +2,7 @@
 //! a plain render, and a recorder that splits each sample's colour at the camera ray's hit.
 
 use super::{PixelRenderer, RenderError, RenderObserver, RenderSettings, RenderStats, TileOutcome, trace_tiles};
-use crate::film::{LayerPixel, LayeredFilm};
+use crate::film::{LayerPixel, LayeredFilm, Tile, TileBands};
 use crate::integrator::{HitRecord, LightContribution, RayCounters, RayKind, TraceRecorder};
 use crate::math::{Color, Ray, Vec3A};
 use crate::scene::{ObjectId, Scene};
@@ -31,19 +31,16 @@ pub fn render_layers(
 fn layers_in_current_pool(scene: &Scene, settings: &RenderSettings, observer: &dyn RenderObserver) -> LayeredOutput {
     let start = Instant::now();
     let renderer = PixelRenderer::new(scene, settings);
+    let mut layers = LayeredFilm::new(settings.width, settings.height);
+    let bands = TileBands::new(layers.pixels_mut(), settings.width, settings.tile_size);
     let traced = trace_tiles(
         settings,
         observer,
         &|_| false,
-        |_, _, _| {},
+        |_, tile: &Tile, pixels: &[LayerPixel]| bands.place(tile, pixels),
         |x, y, counters| layer_pixel(&renderer, x, y, counters),
     );
-    let mut layers = LayeredFilm::new(settings.width, settings.height);
-    for (tile, pixels) in traced.tiles.iter().zip(&traced.pixels) {
-        if let Some(pixels) = pixels {
-            layers.write_tile(tile, pixels);
-        }
-    }
+    drop(bands);
     let stats = traced.stats(settings, start.elapsed());
     LayeredOutput { layers, stats, stopped: traced.stopped, tile_outcomes: traced.outcomes }
 }

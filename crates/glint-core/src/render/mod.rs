@@ -19,7 +19,7 @@ pub use sampler::sample_offset;
 pub use stats::RenderStats;
 
 use crate::camera::FilmRays;
-use crate::film::{Film, Tile, tiles};
+use crate::film::{Film, Tile, TileBands, tiles};
 use crate::integrator::{
     CountTraversal, MAX_DEPTH_LIMIT, MediaStack, NoRecorder, RayCounters, RayState, TraceRecorder, Tracer,
     TracerOptions,
@@ -307,7 +307,12 @@ fn render_in_current_pool(
 ) -> RenderOutput {
     let start = Instant::now();
     let renderer = PixelRenderer::new(scene, settings);
-    let rendered = |index: usize, tile: &Tile, pixels: &[Color]| observer.tile_rendered(index, tile, pixels);
+    let mut film = Film::new(settings.width, settings.height);
+    let bands = TileBands::new(film.pixels_mut(), settings.width, settings.tile_size);
+    let rendered = |index: usize, tile: &Tile, pixels: &[Color]| {
+        observer.tile_rendered(index, tile, pixels);
+        bands.place(tile, pixels);
+    };
     let traced = if settings.count_traversal {
         trace_tiles(settings, observer, skip, rendered, |x, y, counters| {
             renderer.pixel_recorded(x, y, counters, &mut CountTraversal)
@@ -315,21 +320,20 @@ fn render_in_current_pool(
     } else {
         trace_tiles(settings, observer, skip, rendered, |x, y, counters| renderer.pixel(x, y, counters))
     };
-    let film = Film::from_tiles(settings.width, settings.height, &traced.tiles, &traced.pixels);
+    drop(bands);
     let stats = traced.stats(settings, start.elapsed());
     RenderOutput { film, stats, stopped: traced.stopped, tile_outcomes: traced.outcomes }
 }
 
-/// Every tile's pixels (`None` for tiles skipped or stopped), and the summed counters.
-pub(crate) struct TracedTiles<P> {
+/// What became of a render's tiles, and the summed counters.
+pub(crate) struct TracedTiles {
     pub tiles: Vec<Tile>,
-    pub pixels: Vec<Option<Vec<P>>>,
     pub outcomes: Vec<TileOutcome>,
     pub rays: RayCounters,
     pub stopped: bool,
 }
 
-impl<P> TracedTiles<P> {
+impl TracedTiles {
     pub fn stats(&self, settings: &RenderSettings, elapsed: Duration) -> RenderStats {
         RenderStats {
             rays: self.rays.clone(),
@@ -344,23 +348,23 @@ impl<P> TracedTiles<P> {
 }
 
 /// Runs `shade` on every pixel of every tile `skip` leaves, tile by tile on the current rayon
-/// pool, handing each finished tile to `rendered`. Counters are summed in tile order, so they
-/// are as reproducible as the pixels.
+/// pool, handing each finished tile's pixels to `rendered` on the thread that made them (which
+/// copies them into place: no tile's pixels outlive it). Counters are summed in tile order, so
+/// they are as reproducible as the pixels.
 pub(crate) fn trace_tiles<P, F, R>(
     settings: &RenderSettings,
     observer: &dyn RenderObserver,
     skip: &(dyn Fn(usize) -> bool + Sync),
     rendered: R,
     shade: F,
-) -> TracedTiles<P>
+) -> TracedTiles
 where
-    P: Send,
     F: Fn(u32, u32, &mut RayCounters) -> P + Sync,
     R: Fn(usize, &Tile, &[P]) + Sync,
 {
     let tiles = tiles(settings.width, settings.height, settings.tile_size);
     let finished = AtomicUsize::new(0);
-    let results: Vec<Result<(Vec<P>, RayCounters), TileOutcome>> = tiles
+    let results: Vec<Result<RayCounters, TileOutcome>> = tiles
         .par_iter()
         .enumerate()
         // One tile per rayon job: with rayon's adaptive splitting, a thread that ends up with
@@ -384,25 +388,20 @@ where
             rendered(index, tile, &pixels);
             let done = finished.fetch_add(1, Ordering::Relaxed) + 1;
             observer.tile_finished(done, tiles.len());
-            Ok((pixels, counters))
+            Ok(counters)
         })
         .collect();
     let mut rays = RayCounters::default();
-    let mut outcomes = Vec::with_capacity(results.len());
-    let pixels = results
+    let outcomes: Vec<TileOutcome> = results
         .into_iter()
         .map(|result| match result {
-            Ok((pixels, counters)) => {
+            Ok(counters) => {
                 rays.merge(&counters);
-                outcomes.push(TileOutcome::Rendered);
-                Some(pixels)
+                TileOutcome::Rendered
             }
-            Err(outcome) => {
-                outcomes.push(outcome);
-                None
-            }
+            Err(outcome) => outcome,
         })
         .collect();
     let stopped = outcomes.contains(&TileOutcome::Stopped);
-    TracedTiles { tiles, pixels, outcomes, rays, stopped }
+    TracedTiles { tiles, outcomes, rays, stopped }
 }

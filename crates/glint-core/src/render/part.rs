@@ -8,6 +8,7 @@ use super::{PixelRenderer, RenderError, RenderObserver, RenderOutput, RenderSett
 use crate::film::{Film, Tile, tiles};
 use crate::integrator::{CountTraversal, NoRecorder};
 use crate::math::Color;
+use std::sync::{Mutex, PoisonError};
 use std::time::Instant;
 
 /// Which pixels, and which of each pixel's samples, a part renders.
@@ -97,45 +98,37 @@ fn part_in_current_pool(
     let outside = |index: usize| grid.get(index).is_none_or(|tile| overlap(tile, &region).is_none());
     let inside = |x: u32, y: u32| x >= region.x0 && x < region.x1 && y >= region.y0 && y < region.y1;
     let (first, count) = (part.first_sample, part.sample_count);
-    let traced = if settings.count_traversal {
-        trace_tiles(
-            settings,
-            observer,
-            &outside,
-            |_, _, _| {},
-            |x, y, counters| {
-                if inside(x, y) {
-                    renderer.pixel_samples_recorded(x, y, first, count, counters, &mut CountTraversal)
-                } else {
-                    Color::BLACK
-                }
-            },
-        )
-    } else {
-        trace_tiles(
-            settings,
-            observer,
-            &outside,
-            |_, _, _| {},
-            |x, y, counters| {
-                if inside(x, y) {
-                    renderer.pixel_samples_recorded(x, y, first, count, counters, &mut NoRecorder)
-                } else {
-                    Color::BLACK
-                }
-            },
-        )
-    };
     let mut film = Film::new(region.width(), region.height());
-    for (tile, pixels) in traced.tiles.iter().zip(&traced.pixels) {
-        let (Some(pixels), Some(shared)) = (pixels, overlap(tile, &region)) else { continue };
+    let region_pixels = Mutex::new(&mut film);
+    // The part's tiles each copy what they share with the region; a part is a small share of
+    // an image, so one lock for its film is enough.
+    let rendered = |_: usize, tile: &Tile, pixels: &[Color]| {
+        let Some(shared) = overlap(tile, &region) else { return };
+        let mut film = region_pixels.lock().unwrap_or_else(PoisonError::into_inner);
         for y in shared.y0..shared.y1 {
             for x in shared.x0..shared.x1 {
                 let index = (y - tile.y0) as usize * tile.width() as usize + (x - tile.x0) as usize;
                 film.set_pixel(x - region.x0, y - region.y0, pixels[index]);
             }
         }
-    }
+    };
+    let traced = if settings.count_traversal {
+        trace_tiles(settings, observer, &outside, rendered, |x, y, counters| {
+            if inside(x, y) {
+                renderer.pixel_samples_recorded(x, y, first, count, counters, &mut CountTraversal)
+            } else {
+                Color::BLACK
+            }
+        })
+    } else {
+        trace_tiles(settings, observer, &outside, rendered, |x, y, counters| {
+            if inside(x, y) {
+                renderer.pixel_samples_recorded(x, y, first, count, counters, &mut NoRecorder)
+            } else {
+                Color::BLACK
+            }
+        })
+    };
     let stats = RenderStats {
         rays: traced.rays,
         width: region.width(),
