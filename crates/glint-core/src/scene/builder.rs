@@ -5,6 +5,7 @@ use crate::geometry::{Primitive, Shape, UvNeed};
 use crate::light::{Light, PointLight, SpotLight};
 use crate::material::Material;
 use crate::math::Transform;
+use rayon::prelude::*;
 
 /// A mistake in building a scene through the library API. Scene files are validated before
 /// they get here, so a user sees these only from code.
@@ -147,17 +148,25 @@ impl SceneBuilder {
             .collect();
         let reentries = self.primitives.iter().map(|primitive| primitive.shape.reentry()).collect();
         let aggregate = Aggregate::new(self.primitives);
-        let light_buffers = self
-            .lights
-            .iter()
-            .map(|light| match light {
-                Light::Point(PointLight { position, .. }) | Light::Spot(SpotLight { position, .. }) => {
-                    aggregate.light_buffer(*position).map(FeelerCells::Point)
-                }
-                Light::Directional(light) => aggregate.parallel_buffer(-light.direction).map(FeelerCells::Direction),
-            })
-            .collect();
-        let vista_buffer = aggregate.light_buffer(self.camera.position());
+        // Each buffer is built on its own: on all cores, they are as they would be on one.
+        // many-spheres' four (three lights and the camera) are 17.5 M of its 66 M
+        // instructions of loading, before any ray.
+        let (light_buffers, vista_buffer) = rayon::join(
+            || {
+                self.lights
+                    .par_iter()
+                    .map(|light| match light {
+                        Light::Point(PointLight { position, .. }) | Light::Spot(SpotLight { position, .. }) => {
+                            aggregate.light_buffer(*position).map(FeelerCells::Point)
+                        }
+                        Light::Directional(light) => {
+                            aggregate.parallel_buffer(-light.direction).map(FeelerCells::Direction)
+                        }
+                    })
+                    .collect()
+            },
+            || aggregate.light_buffer(self.camera.position()),
+        );
         Scene {
             aggregate,
             objects: self.objects,
