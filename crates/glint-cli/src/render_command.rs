@@ -70,18 +70,18 @@ pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
     settings.count_traversal = args.stats.is_some();
     memory_check::check(&settings, args.layers.is_some())?;
     let watchers = Watchers { stop: &stop, startup };
-    let ended = match args.layers {
-        None => render_image(&loaded, &settings, args, &output, format, watchers)?,
-        Some(layers) => {
-            if args.checkpoint.is_some() || args.resume.is_some() {
-                return Err(Failure::Input(
-                    "glint: error: --checkpoint and --resume save the image's tiles only; they cannot be used with --layers"
-                        .to_string(),
-                ));
-            }
-            render_with_layers(&loaded, &settings, args.quiet, &output, format, layers, watchers)?
-        }
-    };
+    if args.layers.is_some() && (args.checkpoint.is_some() || args.resume.is_some()) {
+        return Err(Failure::Input(
+            "glint: error: --checkpoint and --resume save the image's tiles only; they cannot be used with --layers"
+                .to_string(),
+        ));
+    }
+    // The render and the writing on one pool of `--threads` threads (`on_threads`).
+    let ended = on_threads(settings.threads, || match args.layers {
+        None => render_image(&loaded, &settings, args, &output, format, watchers),
+        Some(layers) => render_with_layers(&loaded, &settings, args.quiet, &output, format, layers, watchers),
+    })
+    .map_err(|error| Failure::Runtime(error.to_string()))??;
     if let Some(signal) = ended.stopped_by {
         return Err(Failure::Interrupted {
             message: stopped_message(&ended, signal, &output, format, args),

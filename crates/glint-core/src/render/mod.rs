@@ -285,10 +285,16 @@ pub fn render_tiles(
 
 /// Runs `work` on a rayon pool of `threads` worker threads, or on rayon's global pool (one
 /// per core) for `None`: how a render keeps to `--threads`, and how the work after it (such
-/// as encoding the image) can keep to the same number.
+/// as encoding the image) can keep to the same number. Called from a pool of `threads`
+/// threads, it runs `work` there: a caller that renders and then writes the image on one
+/// pool starts its threads once (the threads of a pool started for the writing alone were
+/// sometimes late to join it: whitted's sRGB codes at 1920x1080 took 7 ms or 14 ms).
 pub fn on_threads<T: Send>(threads: Option<usize>, work: impl FnOnce() -> T + Send) -> Result<T, RenderError> {
     match threads {
         None => Ok(work()),
+        Some(threads) if rayon::current_thread_index().is_some() && rayon::current_num_threads() == threads => {
+            Ok(work())
+        }
         Some(threads) => {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
