@@ -11,8 +11,9 @@ use crate::startup::Startup;
 use crate::stop_signals::StopRequest;
 use crate::{Failure, memory_check, scene_input};
 use glint_core::film::tiles;
-use glint_core::render::render;
+use glint_core::render::{on_threads, render};
 use glint_io::ImageFormat;
+use glint_scene::LoadedScene;
 use std::path::{Path, PathBuf};
 
 pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
@@ -38,57 +39,80 @@ pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
         return Err(input(format!("--frames {first}-{last}: the scene has frames 1 to {frames}")));
     }
     let pattern = output_pattern(scene, args.output.as_deref())?;
-    let mut frame_one = Some(loaded);
-    let mut written = 0;
-    let mut skipped = 0;
-    for frame in first..=last {
-        let path = frame_path(&pattern, frame);
-        if path.exists() {
-            skipped += 1;
-            continue;
-        }
-        let loaded = match frame_one.take().filter(|_| frame == 1) {
-            Some(loaded) => loaded,
-            None => scene_input::load_frame(scene, frame)?,
-        };
-        let mut settings = scene_input::settings(&loaded, &args.image)?;
-        if let Some(threads) = args.threads {
-            if threads == 0 {
-                return Err(input("--threads must be at least 1"));
-            }
-            settings.threads = Some(threads);
-        }
-        memory_check::check(&settings, false)?;
-        let progress = TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), args.quiet);
-        let watch = RenderWatch { progress: &progress, stop: &stop, checkpoint: None, startup };
-        let rendered =
-            render(&loaded.built.scene, &settings, &watch).map_err(|error| Failure::Runtime(error.to_string()))?;
-        progress.finish();
-        if rendered.stopped
-            && let Some(signal) = stop.received()
-        {
-            return Err(Failure::Interrupted {
-                message: format!(
-                    "glint: {}: stopped in frame {frame}, which was not written; {written} frames written. Run the same command again to render the rest: frames on disk are skipped",
-                    signal.name()
-                ),
-                status: signal.exit_status(),
-            });
-        }
-        write_on_render_threads(&path, &rendered.film, loaded.format, &settings)?;
-        written += 1;
-        if !args.quiet {
-            eprintln!(
-                "glint: wrote {} (frame {frame} of {first}-{last}, {:.2} s)",
-                path.display(),
-                rendered.stats.elapsed.as_secs_f64()
-            );
-        }
+    if args.threads == Some(0) {
+        return Err(input("--threads must be at least 1"));
     }
+    // Every frame is rendered and written on one pool of `--threads` threads (`on_threads`).
+    let frames = Frames { args, scene, pattern: &pattern, startup, stop: &stop, first, last };
+    let skipped = on_threads(args.threads, || frames.render_each(loaded))
+        .map_err(|error| Failure::Runtime(error.to_string()))??;
     if !args.quiet && skipped > 0 {
         eprintln!("glint: {skipped} frames were on disk already and were skipped");
     }
     Ok(())
+}
+
+/// What every frame of a `--frames` render shares.
+struct Frames<'a> {
+    args: &'a RenderArgs,
+    scene: &'a Path,
+    pattern: &'a str,
+    startup: &'a Startup,
+    stop: &'a StopRequest,
+    first: u32,
+    last: u32,
+}
+
+impl Frames<'_> {
+    /// Renders and writes the frames not on disk yet (`frame_one`, already loaded, is frame
+    /// 1); how many were on disk and skipped.
+    fn render_each(&self, frame_one: LoadedScene) -> Result<usize, Failure> {
+        let Self { args, scene, pattern, startup, stop, first, last } = *self;
+        let mut frame_one = Some(frame_one);
+        let mut written = 0;
+        let mut skipped = 0;
+        for frame in first..=last {
+            let path = frame_path(pattern, frame);
+            if path.exists() {
+                skipped += 1;
+                continue;
+            }
+            let loaded = match frame_one.take().filter(|_| frame == 1) {
+                Some(loaded) => loaded,
+                None => scene_input::load_frame(scene, frame)?,
+            };
+            let mut settings = scene_input::settings(&loaded, &args.image)?;
+            settings.threads = args.threads;
+            memory_check::check(&settings, false)?;
+            let progress =
+                TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), args.quiet);
+            let watch = RenderWatch { progress: &progress, stop, checkpoint: None, startup };
+            let rendered =
+                render(&loaded.built.scene, &settings, &watch).map_err(|error| Failure::Runtime(error.to_string()))?;
+            progress.finish();
+            if rendered.stopped
+                && let Some(signal) = stop.received()
+            {
+                return Err(Failure::Interrupted {
+                    message: format!(
+                        "glint: {}: stopped in frame {frame}, which was not written; {written} frames written. Run the same command again to render the rest: frames on disk are skipped",
+                        signal.name()
+                    ),
+                    status: signal.exit_status(),
+                });
+            }
+            write_on_render_threads(&path, &rendered.film, loaded.format, &settings)?;
+            written += 1;
+            if !args.quiet {
+                eprintln!(
+                    "glint: wrote {} (frame {frame} of {first}-{last}, {:.2} s)",
+                    path.display(),
+                    rendered.stats.elapsed.as_secs_f64()
+                );
+            }
+        }
+        Ok(skipped)
+    }
 }
 
 fn input(message: impl std::fmt::Display) -> Failure {

@@ -81,6 +81,10 @@ fn a_frame_is_the_scene_at_that_frame() {
     let still = glint(dir.path(), &["render", "anim.toml", "-o", "still.exr", "-q"]);
     assert!(still.status.success(), "{}", stderr(&still));
     assert_eq!(std::fs::read(dir.path().join("f1.exr")).unwrap(), std::fs::read(dir.path().join("still.exr")).unwrap());
+    // On a pool of its own (`-t`), which renders and writes every frame, the same bytes.
+    let pooled = glint(dir.path(), &["render", "anim.toml", "--frames", "1", "-t", "3", "-o", "t#.exr", "-q"]);
+    assert!(pooled.status.success(), "{}", stderr(&pooled));
+    assert_eq!(std::fs::read(dir.path().join("t1.exr")).unwrap(), std::fs::read(dir.path().join("f1.exr")).unwrap());
 }
 
 #[test]
@@ -88,13 +92,14 @@ fn mistakes_are_refused_before_any_frame_is_rendered() {
     let dir = tempfile::tempdir().unwrap();
     scene_in(dir.path());
     std::fs::write(dir.path().join("still.toml"), "[camera]\nposition = [0, 1, -5]\nlook_at = [0, 1, 0]\n").unwrap();
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 7] = [
         (&["render", "anim.toml", "--frames", "1-3", "-o", "out.png"], "put #### where the frame number goes"),
         (&["render", "anim.toml", "--frames", "3-9", "-o", "f-#.png"], "--frames 3-9: the scene has frames 1 to 4"),
         (&["render", "still.toml", "--frames", "1-2"], "`still.toml` has no [animation]"),
         (&["render", "anim.toml", "--frames", "1-2", "-o", "no/f-#.png"], "the folder `no` does not exist"),
         (&["render", "anim.toml", "--frames", "4-2"], "the first frame comes before the last"),
         (&["render", "anim.toml", "--frames", "1-2", "--layers"], "--frames cannot be used with"),
+        (&["render", "anim.toml", "--frames", "1-2", "-t", "0"], "--threads must be at least 1"),
     ];
     for (arguments, message) in cases {
         let output = glint(dir.path(), arguments);
