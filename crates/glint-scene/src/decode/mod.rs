@@ -71,8 +71,15 @@ impl<'doc> Fields<'doc> {
     /// Marks keys as known without reading them (they belong to another variant and are
     /// reported by it), so they get no "unknown key" error of their own.
     pub fn ignore(&mut self, keys: &[&'static str]) {
-        for key in keys {
-            let _ = self.optional(key);
+        // What reading each key would do (its first entry taken, every key known), by one
+        // pass over the table's few entries instead of a search of them for each of `keys`:
+        // an object's table is ignored the keys of every other kind of object, about 70.
+        self.known.extend_from_slice(keys);
+        for index in 0..self.entries.len() {
+            let key = self.entries[index].key.as_str();
+            if keys.contains(&key) && !self.entries[..index].iter().any(|earlier| earlier.key == key) {
+                self.taken[index] = true;
+            }
         }
     }
 

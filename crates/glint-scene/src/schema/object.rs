@@ -284,7 +284,8 @@ fn report_foreign_keys(fields: &mut Fields, kind: Kind, node: &Node, diagnostics
     let all = ALL_KIND_KEYS.as_slice();
     let (own, kind_name) = (kind.keys(), kind.name());
     for entry in entries {
-        if all.contains(&entry.key.as_str()) && !own.contains(&entry.key.as_str()) {
+        // The kind's own few keys first: most keys are among them.
+        if !own.contains(&entry.key.as_str()) && all.contains(&entry.key.as_str()) {
             diagnostics
                 .error(entry.key_span.clone(), format!("`{}` does not apply to a {kind_name}", entry.key))
                 .set_help(format!("a {kind_name} takes {}", crate::suggest::quoted_list(own)));
