@@ -11,7 +11,7 @@ use crate::{Failure, builtin, dask_command, memory_check, render_frames, resume,
 use glint_core::film::{Film, Tile, tiles};
 use glint_core::render::{RenderSettings, RenderStats, TileOutcome, on_threads, render_layers, render_tiles};
 use glint_io::layers_file::{write_layer_pngs, write_layers_exr};
-use glint_io::{DisplayEncoding, ImageFormat, WriteError, write_image_as};
+use glint_io::{DisplayEncoding, ImageFormat, WriteError, write_image_releasing};
 use glint_report::stats as stats_report;
 use glint_scene::{LoadedScene, SceneFormat};
 use std::path::{Path, PathBuf};
@@ -194,7 +194,7 @@ fn render_image(
     if stopped_by.is_some() {
         mark_unfinished(&mut film, format, &all_tiles, &finished);
     }
-    write_on_render_threads(output, &film, loaded.format, settings)?;
+    write_on_render_threads(output, film, loaded.format, settings)?;
     if stopped_by.is_none()
         && let Some(writer) = &writer
     {
@@ -242,7 +242,7 @@ fn render_with_layers(
     if stopped_by.is_some() {
         mark_unfinished(&mut beauty, format, &all_tiles, &finished);
     }
-    write_on_render_threads(output, &beauty, loaded.format, settings)?;
+    write_on_render_threads(output, beauty, loaded.format, settings)?;
     let written = match layers_format {
         LayersFormat::Exr => {
             let path = output.with_extension("layers.exr");
@@ -301,11 +301,11 @@ fn scene_text(scene: Option<&Path>) -> Result<Vec<u8>, Failure> {
 /// to 8-bit codes is most of the time an image takes to write.
 pub fn write_on_render_threads(
     output: &Path,
-    film: &Film,
+    film: Film,
     format: SceneFormat,
     settings: &RenderSettings,
 ) -> Result<(), Failure> {
-    on_threads(settings.threads, || write_image_as(output, film, display_encoding(format)))
+    on_threads(settings.threads, || write_image_releasing(output, film, display_encoding(format)))
         .map_err(|error| Failure::Runtime(error.to_string()))?
         .map_err(write_failure)?;
     Ok(())

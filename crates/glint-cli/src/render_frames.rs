@@ -101,7 +101,7 @@ impl Frames<'_> {
                     status: signal.exit_status(),
                 });
             }
-            write_on_render_threads(&path, &rendered.film, loaded.format, &settings)?;
+            write_on_render_threads(&path, rendered.film, loaded.format, &settings)?;
             written += 1;
             if !args.quiet {
                 eprintln!(

@@ -102,8 +102,73 @@ pub fn write_image(path: &Path, film: &Film) -> Result<ImageFormat, WriteError> 
 /// Writes `film` to `path` in the format its extension names, 8-bit formats as `encoding`
 /// says.
 pub fn write_image_as(path: &Path, film: &Film, encoding: DisplayEncoding) -> Result<ImageFormat, WriteError> {
-    let format = ImageFormat::from_path(path).ok_or_else(|| WriteError::UnknownFormat { path: path.to_path_buf() })?;
+    let format = format_of(path)?;
     let bytes = encode_as(film, format, encoding)?;
-    atomic::write_atomically(path, &bytes).map_err(|source| WriteError::Io { path: path.to_path_buf(), source })?;
+    write_bytes(path, &bytes)?;
     Ok(format)
+}
+
+/// [`write_image_as`] for a film not needed after it. A PNG in sRGB, once its 8-bit codes are
+/// made (on the current rayon pool), is compressed and written on one thread while another
+/// gives the film's memory back: at 1920x1080 the film is 33 MB, whose release took about
+/// 5 ms on one thread after the PNG's 5 ms on the same thread (docs/performance.md).
+pub fn write_image_releasing(path: &Path, film: Film, encoding: DisplayEncoding) -> Result<ImageFormat, WriteError> {
+    let format = format_of(path)?;
+    if (format, encoding) != (ImageFormat::Png, DisplayEncoding::Srgb) {
+        return write_image_as(path, &film, encoding);
+    }
+    let codes = Rgb8Image::from_film(&film);
+    let ((), written) = rayon::join(
+        move || drop(film),
+        || {
+            let bytes = png_file::encode_rgb8(&codes).map_err(|reason| WriteError::Encode { format, reason })?;
+            write_bytes(path, &bytes)
+        },
+    );
+    written?;
+    Ok(format)
+}
+
+fn format_of(path: &Path) -> Result<ImageFormat, WriteError> {
+    ImageFormat::from_path(path).ok_or_else(|| WriteError::UnknownFormat { path: path.to_path_buf() })
+}
+
+fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), WriteError> {
+    atomic::write_atomically(path, bytes).map_err(|source| WriteError::Io { path: path.to_path_buf(), source })
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)] // Tests may fail loudly.
+mod tests {
+    use super::*;
+    use glint_core::math::Color;
+
+    #[test]
+    fn a_film_written_and_released_is_the_file_written_from_a_borrowed_one() {
+        let (width, height) = (23, 7);
+        let mut film = Film::new(width, height);
+        for y in 0..height {
+            for x in 0..width {
+                film.set_pixel(x, y, Color::new(x as f32 / 20.0, y as f32 / 6.0, 0.5 - x as f32 / 40.0));
+            }
+        }
+        let folder = std::env::temp_dir().join(format!("glint-releasing-{}", std::process::id()));
+        std::fs::create_dir_all(&folder).unwrap();
+        for name in ["a.png", "a.ppm", "a.exr"] {
+            for encoding in [DisplayEncoding::Srgb, DisplayEncoding::RayTracerChallenge] {
+                let (borrowed, released) = (folder.join(format!("b-{name}")), folder.join(name));
+                assert_eq!(
+                    write_image_as(&borrowed, &film, encoding).unwrap(),
+                    ImageFormat::from_path(&borrowed).unwrap()
+                );
+                write_image_releasing(&released, film.clone(), encoding).unwrap();
+                let bytes = std::fs::read(&released).unwrap();
+                assert!(!bytes.is_empty());
+                assert_eq!(bytes, std::fs::read(&borrowed).unwrap(), "{name} {encoding:?}");
+            }
+        }
+        let unknown = write_image_releasing(&folder.join("a.bmp"), film, DisplayEncoding::Srgb);
+        assert!(matches!(unknown, Err(WriteError::UnknownFormat { .. })));
+        std::fs::remove_dir_all(&folder).unwrap();
+    }
 }
