@@ -3,29 +3,61 @@
 //! built, or halfway through, helps nobody.
 
 use crate::Failure;
+use glint_core::math::Color;
 use glint_core::render::{RenderSettings, image_bytes};
 use glint_io::system_memory::{available_bytes, gibibytes};
 
+/// What a render keeps beside its images.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Keeping {
+    /// Its images only.
+    Images,
+    /// Every layer (`--layers`).
+    Layers,
+    /// A checkpoint (`--checkpoint`): every finished tile again, and while it is saved, the
+    /// file's bytes.
+    Checkpoint,
+    /// A resumed checkpoint (`--resume`): as [`Keeping::Checkpoint`], and the tiles read back
+    /// once more, to place in the image at the end.
+    Resume,
+}
+
 /// An error if the render's images need more memory than the machine has available now.
 /// Where the available memory cannot be read (no `/proc/meminfo`), the render goes ahead.
-pub fn check(settings: &RenderSettings, layers: bool) -> Result<(), Failure> {
-    let needed = image_bytes(settings, layers);
+pub fn check(settings: &RenderSettings, keeping: Keeping) -> Result<(), Failure> {
+    let needed = needed_bytes(settings, keeping);
     match available_bytes() {
-        Some(available) if needed > available => Err(Failure::Input(refusal(settings, layers, needed, available))),
+        Some(available) if needed > available => Err(Failure::Input(refusal(settings, keeping, needed, available))),
         _ => Ok(()),
     }
 }
 
-fn refusal(settings: &RenderSettings, layers: bool, needed: u64, available: u64) -> String {
-    let what = if layers { "with layers " } else { "" };
+fn needed_bytes(settings: &RenderSettings, keeping: Keeping) -> u64 {
+    let images = image_bytes(settings, keeping == Keeping::Layers);
+    let pixels = u64::from(settings.width) * u64::from(settings.height);
+    // The kept tiles, a colour a pixel, and the saved file's three 32-bit floats a pixel.
+    let colour = std::mem::size_of::<Color>() as u64;
+    match keeping {
+        Keeping::Images | Keeping::Layers => images,
+        Keeping::Checkpoint => images + pixels * (colour + 12),
+        Keeping::Resume => images + pixels * (2 * colour + 12),
+    }
+}
+
+fn refusal(settings: &RenderSettings, keeping: Keeping, needed: u64, available: u64) -> String {
+    let (what, way_out) = match keeping {
+        Keeping::Images => ("", ""),
+        Keeping::Layers => ("with layers ", ", or without --layers"),
+        Keeping::Checkpoint => ("with a checkpoint ", ", or without --checkpoint"),
+        Keeping::Resume => ("resumed from a checkpoint ", ""),
+    };
     format!(
         "glint: error: a {}x{} render {what}needs {} of memory for its images, but {} is available: \
-         render a smaller image{}",
+         render a smaller image{way_out}",
         settings.width,
         settings.height,
         gibibytes(needed),
         gibibytes(available),
-        if layers { ", or without --layers" } else { "" }
     )
 }
 
@@ -36,8 +68,21 @@ mod tests {
     #[test]
     fn the_refusal_names_the_size_and_the_way_out() {
         let settings = RenderSettings { width: 16_384, height: 16_384, ..RenderSettings::default() };
-        let message = refusal(&settings, true, image_bytes(&settings, true), 20 << 30);
+        let message = refusal(&settings, Keeping::Layers, needed_bytes(&settings, Keeping::Layers), 20 << 30);
         assert!(message.contains("16384x16384 render with layers needs"), "{message}");
         assert!(message.contains("20.0 GiB is available") && message.contains("without --layers"), "{message}");
+        let message = refusal(&settings, Keeping::Checkpoint, 30 << 30, 20 << 30);
+        assert!(message.contains("render with a checkpoint needs 30.0 GiB"), "{message}");
+        assert!(message.ends_with("render a smaller image, or without --checkpoint"), "{message}");
+    }
+
+    #[test]
+    fn a_checkpoint_keeps_the_tiles_again_and_its_file() {
+        let settings = RenderSettings { width: 100, height: 50, ..RenderSettings::default() };
+        let images = needed_bytes(&settings, Keeping::Images);
+        assert_eq!(images, image_bytes(&settings, false));
+        assert_eq!(needed_bytes(&settings, Keeping::Checkpoint), images + 5_000 * (16 + 12));
+        assert_eq!(needed_bytes(&settings, Keeping::Resume), images + 5_000 * (2 * 16 + 12));
+        assert_eq!(needed_bytes(&settings, Keeping::Layers), image_bytes(&settings, true));
     }
 }

@@ -1,6 +1,7 @@
 use crate::checkpoint::Checkpoint;
 use crate::checkpoint_writer::CheckpointWriter;
 use crate::cli::{LayersFormat, RenderArgs, StatsFormat};
+use crate::memory_check::Keeping;
 use crate::partial_image::hatch_unfinished;
 use crate::progress::TileProgress;
 use crate::render_identity::RenderIdentity;
@@ -68,7 +69,16 @@ pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
         settings.threads = Some(threads);
     }
     settings.count_traversal = args.stats.is_some();
-    memory_check::check(&settings, args.layers.is_some())?;
+    let keeping = if args.layers.is_some() {
+        Keeping::Layers
+    } else if args.resume.is_some() {
+        Keeping::Resume
+    } else if args.checkpoint.is_some() {
+        Keeping::Checkpoint
+    } else {
+        Keeping::Images
+    };
+    memory_check::check(&settings, keeping)?;
     let watchers = Watchers { stop: &stop, startup };
     if args.layers.is_some() && (args.checkpoint.is_some() || args.resume.is_some()) {
         return Err(Failure::Input(

@@ -83,7 +83,7 @@ impl Frames<'_> {
             };
             let mut settings = scene_input::settings(&loaded, &args.image)?;
             settings.threads = args.threads;
-            memory_check::check(&settings, false)?;
+            memory_check::check(&settings, memory_check::Keeping::Images)?;
             let progress =
                 TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), args.quiet);
             let watch = RenderWatch { progress: &progress, stop, checkpoint: None, startup };
