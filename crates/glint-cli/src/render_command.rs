@@ -305,10 +305,9 @@ fn scene_text(scene: Option<&Path>) -> Result<Vec<u8>, Failure> {
     }
 }
 
-/// A write error, saying what a full disk or a file-size limit (EFBIG, ENOSPC) means here:
-/// the image is written to a temporary file and renamed, so the name holds no torn file.
 /// Writes the image on as many threads as the render had (`--threads`): converting the film
-/// to 8-bit codes is most of the time an image takes to write.
+/// to 8-bit codes is most of the time an image takes to write. The film is given back while
+/// the file is written (`write_image_releasing`).
 pub fn write_on_render_threads(
     output: &Path,
     film: Film,
@@ -321,6 +320,8 @@ pub fn write_on_render_threads(
     Ok(())
 }
 
+/// A write error, saying what a full disk or a file-size limit (EFBIG, ENOSPC) means here:
+/// the image is written to a temporary file and renamed, so the name holds no torn file.
 pub fn write_failure(error: WriteError) -> Failure {
     let full = match &error {
         WriteError::Io { source, .. } => {

@@ -100,8 +100,8 @@ fn part_in_current_pool(
     let (first, count) = (part.first_sample, part.sample_count);
     let mut film = Film::new(region.width(), region.height());
     let region_pixels = Mutex::new(&mut film);
-    // The part's tiles each copy what they share with the region; a part is a small share of
-    // an image, so one lock for its film is enough.
+    // The part's tiles each copy what they share with the region under one lock for the
+    // region's film: a tile's copy is a small fraction of the time its pixels take to render.
     let rendered = |_: usize, tile: &Tile, pixels: &[Color]| {
         let Some(shared) = overlap(tile, &region) else { return };
         let mut film = region_pixels.lock().unwrap_or_else(PoisonError::into_inner);
