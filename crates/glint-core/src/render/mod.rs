@@ -14,7 +14,7 @@ mod stats;
 pub use layers::{LayeredOutput, layer_pixel, render_layers};
 pub use memory::image_bytes;
 pub use part::{PartError, RenderPart, render_part};
-pub use sample_tree::{combine_means, sample_halves};
+pub use sample_tree::{SamplePlan, combine_means, sample_halves};
 pub use sampler::sample_offset;
 pub use stats::RenderStats;
 
@@ -151,12 +151,14 @@ pub struct RenderOutput {
 }
 
 /// Everything a pixel's samples need, prepared once per render.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct PixelRenderer<'scene> {
     tracer: Tracer<'scene>,
     rays: FilmRays,
     camera_media: MediaStack,
     samples_per_axis: u32,
+    /// The halving tree of all of a pixel's samples.
+    pixel_plan: SamplePlan,
 }
 
 impl<'scene> PixelRenderer<'scene> {
@@ -167,6 +169,7 @@ impl<'scene> PixelRenderer<'scene> {
             rays: scene.camera().film_rays(settings.width, settings.height),
             camera_media: tracer.camera_media(),
             samples_per_axis: settings.samples_per_axis,
+            pixel_plan: SamplePlan::new(settings.samples_per_axis * settings.samples_per_axis),
         }
     }
 
@@ -184,48 +187,28 @@ impl<'scene> PixelRenderer<'scene> {
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
-        self.pixel_samples_recorded(x, y, 0, self.samples_per_pixel(), counters, recorder)
+        self.pixel_samples_recorded(x, y, 0, &self.pixel_plan, counters, recorder)
     }
 
-    /// The mean of samples `first..first + count` of pixel `(x, y)`, counted as one pixel:
-    /// [`Self::pixel_recorded`] is this over all of its samples. Where the run is a node of
-    /// the halving tree ([`sample_halves`]) it is the very value the whole pixel's mean is
-    /// made from, so runs rendered apart combine to the pixel bit for bit.
+    /// The mean of samples `first..first + plan.count()` of pixel `(x, y)`, counted as one
+    /// pixel: [`Self::pixel_recorded`] is this over all of its samples. Where the run is a
+    /// node of the halving tree ([`sample_halves`]) it is the very value the whole pixel's
+    /// mean is made from, so runs rendered apart combine to the pixel bit for bit.
     pub fn pixel_samples_recorded<R: TraceRecorder>(
         &self,
         x: u32,
         y: u32,
         first: u32,
-        count: u32,
+        plan: &SamplePlan,
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
         let tree_rays_before = counters.tree_rays();
-        let mean = self.samples_mean(x, y, first, count.max(1), counters, recorder);
+        let mean = plan.mean(|index| self.sample_recorded(x, y, first + index, counters, recorder));
         let tree_rays = counters.tree_rays() - tree_rays_before;
         counters.most_tree_rays_per_pixel = counters.most_tree_rays_per_pixel.max(tree_rays);
         counters.pixels += 1;
         mean
-    }
-
-    /// The mean of a run of samples by the halving tree, tracing them in sample order.
-    fn samples_mean<R: TraceRecorder>(
-        &self,
-        x: u32,
-        y: u32,
-        first: u32,
-        count: u32,
-        counters: &mut RayCounters,
-        recorder: &mut R,
-    ) -> Color {
-        match sample_halves(first, count) {
-            None => self.sample_recorded(x, y, first, counters, recorder),
-            Some(((first_left, left), (first_right, right))) => {
-                let left_mean = self.samples_mean(x, y, first_left, left, counters, recorder);
-                let right_mean = self.samples_mean(x, y, first_right, right, counters, recorder);
-                combine_means(left_mean, left, right_mean, right)
-            }
-        }
     }
 
     pub fn samples_per_pixel(&self) -> u32 {

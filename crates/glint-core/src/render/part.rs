@@ -4,7 +4,9 @@
 //! rectangles by placing them, the runs of samples by [`super::combine_means`] over the
 //! halving tree of [`super::sample_halves`].
 
-use super::{PixelRenderer, RenderError, RenderObserver, RenderOutput, RenderSettings, RenderStats, trace_tiles};
+use super::{
+    PixelRenderer, RenderError, RenderObserver, RenderOutput, RenderSettings, RenderStats, SamplePlan, trace_tiles,
+};
 use crate::film::{Film, Tile, tiles};
 use crate::integrator::{CountTraversal, NoRecorder};
 use crate::math::Color;
@@ -98,6 +100,7 @@ fn part_in_current_pool(
     let outside = |index: usize| grid.get(index).is_none_or(|tile| overlap(tile, &region).is_none());
     let inside = |x: u32, y: u32| x >= region.x0 && x < region.x1 && y >= region.y0 && y < region.y1;
     let (first, count) = (part.first_sample, part.sample_count);
+    let plan = SamplePlan::new(count);
     let mut film = Film::new(region.width(), region.height());
     let region_pixels = Mutex::new(&mut film);
     // The part's tiles each copy what they share with the region under one lock for the
@@ -115,7 +118,7 @@ fn part_in_current_pool(
     let traced = if settings.count_traversal {
         trace_tiles(settings, observer, &outside, rendered, |x, y, counters| {
             if inside(x, y) {
-                renderer.pixel_samples_recorded(x, y, first, count, counters, &mut CountTraversal)
+                renderer.pixel_samples_recorded(x, y, first, &plan, counters, &mut CountTraversal)
             } else {
                 Color::BLACK
             }
@@ -123,7 +126,7 @@ fn part_in_current_pool(
     } else {
         trace_tiles(settings, observer, &outside, rendered, |x, y, counters| {
             if inside(x, y) {
-                renderer.pixel_samples_recorded(x, y, first, count, counters, &mut NoRecorder)
+                renderer.pixel_samples_recorded(x, y, first, &plan, counters, &mut NoRecorder)
             } else {
                 Color::BLACK
             }
