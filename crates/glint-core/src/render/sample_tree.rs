@@ -29,7 +29,8 @@ pub fn combine_means(left: Color, left_count: u32, right: Color, right_count: u3
 /// combinations of two runs ([`combine_means`]) follow it. Evaluating it with a stack of
 /// (mean, count) entries makes the same combinations in the same order as recursing over
 /// [`sample_halves`], so the bits are the same, without a call for every node of the tree
-/// (whitted 3x3 at 240x135: 705.3 M -> 693.2 M instructions).
+/// (whitted 3x3 at 240x135: 705.3 M -> 693.2 M instructions; at one sample a pixel, which
+/// skips the stack, whitted 480x270 318.4 M -> 313.5 M).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SamplePlan {
     combinations_after: Vec<u8>,
@@ -68,6 +69,10 @@ impl SamplePlan {
     /// halving tree.
     #[inline]
     pub fn mean(&self, mut sample: impl FnMut(u32) -> Color) -> Color {
+        // One sample a pixel, the common case, takes no stack.
+        if let [_] = self.combinations_after[..] {
+            return sample(0);
+        }
         let mut stack = arrayvec::ArrayVec::<(Color, u32), PLAN_STACK>::new();
         for (index, &combinations) in self.combinations_after.iter().enumerate() {
             // Never full: see PLAN_STACK.
