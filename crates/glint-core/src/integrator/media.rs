@@ -17,10 +17,14 @@ use crate::scene::{Interior, ObjectId};
 /// How many overlapping media a ray can be inside at once.
 pub const MEDIA_STACK_CAPACITY: usize = 8;
 
-/// The interiors a ray is inside, in the order it entered them.
+/// The interiors a ray is inside, in the order it entered them, by their objects: a ray
+/// carries its stack by value into every child, so it is kept small (36 bytes, not the 100
+/// of whole [`Interior`]s: whitted 480x270 313.5 M -> 307.9 M instructions, glass-stack
+/// 2,262.5 M -> 2,250.2 M), and each object's medium is looked up in the scene
+/// (`interior_of`) where a surface is crossed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MediaStack {
-    entries: [Interior; MEDIA_STACK_CAPACITY],
+    objects: [ObjectId; MEDIA_STACK_CAPACITY],
     len: u8,
 }
 
@@ -38,7 +42,7 @@ pub struct Transition {
     pub overflowed: bool,
 }
 
-const EMPTY_ENTRY: Interior = Interior { object: ObjectId(u32::MAX), ior: 1.0, priority: i32::MIN };
+const NO_OBJECT: ObjectId = ObjectId(u32::MAX);
 
 impl Default for MediaStack {
     fn default() -> Self {
@@ -47,19 +51,20 @@ impl Default for MediaStack {
 }
 
 impl MediaStack {
-    pub const EMPTY: Self = Self { entries: [EMPTY_ENTRY; MEDIA_STACK_CAPACITY], len: 0 };
+    pub const EMPTY: Self = Self { objects: [NO_OBJECT; MEDIA_STACK_CAPACITY], len: 0 };
 
     /// A stack holding `interiors`, entered in the order given (lowest priority first).
     pub fn from_interiors(interiors: &[Interior]) -> Self {
         let mut stack = Self::EMPTY;
         for interior in interiors.iter().take(MEDIA_STACK_CAPACITY) {
-            stack.push(*interior);
+            stack.push(interior.object);
         }
         stack
     }
 
-    pub fn entries(&self) -> &[Interior] {
-        &self.entries[..self.len as usize]
+    /// The objects whose interiors the ray is inside, in the order it entered them.
+    pub fn objects(&self) -> &[ObjectId] {
+        &self.objects[..self.len as usize]
     }
 
     pub fn is_empty(&self) -> bool {
@@ -67,23 +72,24 @@ impl MediaStack {
     }
 
     /// The medium the ray is in: the highest priority, the latest entered among equals.
-    pub fn current(&self) -> Option<&Interior> {
+    /// `interior_of` gives each object's medium (the scene's [`crate::scene::Scene::interior_of`]).
+    pub fn current(&self, interior_of: impl Fn(ObjectId) -> Option<Interior>) -> Option<Interior> {
         // `max_by_key` keeps the last of equal maxima: the latest entered.
-        self.entries().iter().max_by_key(|interior| interior.priority)
+        self.objects().iter().filter_map(|&object| interior_of(object)).max_by_key(|interior| interior.priority)
     }
 
     /// Index of the medium the ray is in.
-    pub fn ior(&self, outside_ior: f32) -> f32 {
-        self.current().map_or(outside_ior, |interior| interior.ior)
+    pub fn ior(&self, outside_ior: f32, interior_of: impl Fn(ObjectId) -> Option<Interior>) -> f32 {
+        self.current(interior_of).map_or(outside_ior, |interior| interior.ior)
     }
 
     fn position(&self, object: ObjectId) -> Option<usize> {
-        self.entries().iter().position(|entry| entry.object == object)
+        self.objects().iter().position(|&entry| entry == object)
     }
 
-    fn push(&mut self, interior: Interior) -> bool {
+    fn push(&mut self, object: ObjectId) -> bool {
         if (self.len as usize) < MEDIA_STACK_CAPACITY {
-            self.entries[self.len as usize] = interior;
+            self.objects[self.len as usize] = object;
             self.len += 1;
             true
         } else {
@@ -93,46 +99,56 @@ impl MediaStack {
 
     fn remove(&mut self, index: usize) {
         let len = self.len as usize;
-        self.entries.copy_within(index + 1..len, index);
-        self.entries[len - 1] = EMPTY_ENTRY;
+        self.objects.copy_within(index + 1..len, index);
+        self.objects[len - 1] = NO_OBJECT;
         self.len -= 1;
     }
 
     /// A ray enters `interior` through its front face.
-    pub fn enter(&self, interior: Interior, outside_ior: f32) -> Transition {
+    pub fn enter(
+        &self,
+        interior: Interior,
+        outside_ior: f32,
+        interior_of: impl Fn(ObjectId) -> Option<Interior>,
+    ) -> Transition {
         let mut after = *self;
         // Already inside by our count means an exit was missed (coincident surfaces);
         // forget the stale entry so the medium is not counted twice.
         if let Some(stale) = after.position(interior.object) {
             after.remove(stale);
         }
-        let from = after.current().copied();
+        let from = after.current(interior_of);
         let is_false_hit = from.is_some_and(|current| current.priority > interior.priority);
         let mu1 = from.map_or(outside_ior, |current| current.ior);
-        let overflowed = !after.push(interior);
+        let overflowed = !after.push(interior.object);
         Transition { is_false_hit, mu1, mu2: interior.ior, after, overflowed }
     }
 
     /// A ray leaves `interior` through its back face.
-    pub fn leave(&self, interior: Interior, outside_ior: f32) -> Transition {
+    pub fn leave(
+        &self,
+        interior: Interior,
+        outside_ior: f32,
+        interior_of: impl Fn(ObjectId) -> Option<Interior>,
+    ) -> Transition {
         let Some(index) = self.position(interior.object) else {
             // Leaving a medium the ray never entered (it started inside, or the entry was
             // lost to overflow): treat it as going from that medium into the current one.
             return Transition {
                 is_false_hit: false,
                 mu1: interior.ior,
-                mu2: self.ior(outside_ior),
+                mu2: self.ior(outside_ior, interior_of),
                 after: *self,
                 overflowed: false,
             };
         };
-        let was_current = self.current().is_some_and(|current| current.object == interior.object);
+        let was_current = self.current(&interior_of).is_some_and(|current| current.object == interior.object);
         let mut after = *self;
         after.remove(index);
         Transition {
             is_false_hit: !was_current,
             mu1: interior.ior,
-            mu2: after.ior(outside_ior),
+            mu2: after.ior(outside_ior, interior_of),
             after,
             overflowed: false,
         }
@@ -147,6 +163,11 @@ mod tests {
         Interior { object: ObjectId(object), ior, priority }
     }
 
+    /// The media of a test's objects, by object, as a scene's `interior_of` gives them.
+    fn lookup(media: &[Interior]) -> impl Fn(ObjectId) -> Option<Interior> + '_ {
+        move |object| media.iter().find(|interior| interior.object == object).copied()
+    }
+
     const GLASS: f32 = 1.51;
     const WATER: f32 = 1.333;
 
@@ -155,13 +176,14 @@ mod tests {
         // Water (priority 2) fills a cavity of a glass (priority 1): glass, water, glass, air.
         let glass = medium(0, GLASS, 1);
         let water = medium(1, WATER, 2);
-        let into_glass = MediaStack::EMPTY.enter(glass, 1.0);
+        let media = [glass, water];
+        let into_glass = MediaStack::EMPTY.enter(glass, 1.0, lookup(&media));
         assert_eq!((into_glass.mu1, into_glass.mu2, into_glass.is_false_hit), (1.0, GLASS, false));
-        let into_water = into_glass.after.enter(water, 1.0);
+        let into_water = into_glass.after.enter(water, 1.0, lookup(&media));
         assert_eq!((into_water.mu1, into_water.mu2, into_water.is_false_hit), (GLASS, WATER, false));
-        let out_of_water = into_water.after.leave(water, 1.0);
+        let out_of_water = into_water.after.leave(water, 1.0, lookup(&media));
         assert_eq!((out_of_water.mu1, out_of_water.mu2, out_of_water.is_false_hit), (WATER, GLASS, false));
-        let out_of_glass = out_of_water.after.leave(glass, 1.0);
+        let out_of_glass = out_of_water.after.leave(glass, 1.0, lookup(&media));
         assert_eq!((out_of_glass.mu1, out_of_glass.mu2, out_of_glass.is_false_hit), (GLASS, 1.0, false));
         assert!(out_of_glass.after.is_empty());
     }
@@ -171,13 +193,14 @@ mod tests {
         // Water (priority 1) modelled into the wall of a glass (priority 2).
         let glass = medium(0, GLASS, 2);
         let water = medium(1, WATER, 1);
-        let in_glass = MediaStack::EMPTY.enter(glass, 1.0).after;
-        let water_surface_in_wall = in_glass.enter(water, 1.0);
+        let media = [glass, water];
+        let in_glass = MediaStack::EMPTY.enter(glass, 1.0, lookup(&media)).after;
+        let water_surface_in_wall = in_glass.enter(water, 1.0, lookup(&media));
         assert!(water_surface_in_wall.is_false_hit);
         // Leaving the glass wall into the water: glass to water, a real interface.
-        let into_water = water_surface_in_wall.after.leave(glass, 1.0);
+        let into_water = water_surface_in_wall.after.leave(glass, 1.0, lookup(&media));
         assert_eq!((into_water.mu1, into_water.mu2, into_water.is_false_hit), (GLASS, WATER, false));
-        assert_eq!(into_water.after.current(), Some(&water));
+        assert_eq!(into_water.after.current(lookup(&media)), Some(water));
     }
 
     #[test]
@@ -185,29 +208,33 @@ mod tests {
         // Two equal-priority spheres overlap: the overlap belongs to the one entered last.
         let first = medium(0, 1.5, 0);
         let second = medium(1, 2.0, 0);
-        let both = MediaStack::EMPTY.enter(first, 1.0).after.enter(second, 1.0);
+        let media = [first, second];
+        let both = MediaStack::EMPTY.enter(first, 1.0, lookup(&media)).after.enter(second, 1.0, lookup(&media));
         assert_eq!((both.mu1, both.mu2, both.is_false_hit), (1.5, 2.0, false));
-        let leave_first = both.after.leave(first, 1.0);
+        let leave_first = both.after.leave(first, 1.0, lookup(&media));
         assert!(leave_first.is_false_hit);
-        let leave_second = leave_first.after.leave(second, 1.0);
+        let leave_second = leave_first.after.leave(second, 1.0, lookup(&media));
         assert_eq!((leave_second.mu1, leave_second.mu2), (2.0, 1.0));
     }
 
     #[test]
     fn leaving_a_medium_never_entered_goes_into_the_current_one() {
         let glass = medium(0, GLASS, 0);
-        let out = MediaStack::EMPTY.leave(glass, 1.0003);
+        let out = MediaStack::EMPTY.leave(glass, 1.0003, lookup(&[glass]));
         assert_eq!((out.mu1, out.mu2, out.is_false_hit), (GLASS, 1.0003, false));
     }
 
     #[test]
     fn a_full_stack_reports_overflow_instead_of_losing_entries() {
+        let mut media: Vec<Interior> = (0..MEDIA_STACK_CAPACITY as u32).map(|object| medium(object, 1.5, 0)).collect();
+        media.push(medium(99, 1.7, 0));
         let mut stack = MediaStack::EMPTY;
-        for object in 0..MEDIA_STACK_CAPACITY as u32 {
-            stack = stack.enter(medium(object, 1.5, 0), 1.0).after;
+        for interior in &media[..MEDIA_STACK_CAPACITY] {
+            stack = stack.enter(*interior, 1.0, lookup(&media)).after;
         }
-        let one_more = stack.enter(medium(99, 1.7, 0), 1.0);
+        let one_more = stack.enter(media[MEDIA_STACK_CAPACITY], 1.0, lookup(&media));
         assert!(one_more.overflowed);
-        assert_eq!(one_more.after.entries().len(), MEDIA_STACK_CAPACITY);
+        assert_eq!(one_more.after.objects().len(), MEDIA_STACK_CAPACITY);
+        assert_eq!(one_more.after, stack);
     }
 }

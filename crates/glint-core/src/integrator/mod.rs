@@ -314,10 +314,11 @@ impl<'scene> Tracer<'scene> {
             let Some(interior) = self.scene.interior_of(ObjectId(hit.primitive)) else {
                 return Some(Found { hit, media, transition: None, false_hits });
             };
+            let interior_of = |object| self.scene.interior_of(object);
             let transition = if hit.is_front_face(ray.direction) {
-                media.enter(interior, outside_ior)
+                media.enter(interior, outside_ior, interior_of)
             } else {
-                media.leave(interior, outside_ior)
+                media.leave(interior, outside_ior, interior_of)
             };
             if transition.overflowed {
                 counters.media_overflows += 1;
