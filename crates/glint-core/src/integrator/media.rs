@@ -99,7 +99,10 @@ impl MediaStack {
 
     fn remove(&mut self, index: usize) {
         let len = self.len as usize;
-        self.objects.copy_within(index + 1..len, index);
+        // A loop of at most MEDIA_STACK_CAPACITY moves, not a call of `memmove`.
+        for slot in index..len - 1 {
+            self.objects[slot] = self.objects[slot + 1];
+        }
         self.objects[len - 1] = NO_OBJECT;
         self.len -= 1;
     }
@@ -142,9 +145,13 @@ impl MediaStack {
                 overflowed: false,
             };
         };
-        let was_current = self.current(&interior_of).is_some_and(|current| current.object == interior.object);
         let mut after = *self;
         after.remove(index);
+        if after.is_empty() {
+            // Out of the only medium the ray was in, which was therefore current.
+            return Transition { is_false_hit: false, mu1: interior.ior, mu2: outside_ior, after, overflowed: false };
+        }
+        let was_current = self.current(&interior_of).is_some_and(|current| current.object == interior.object);
         Transition {
             is_false_hit: !was_current,
             mu1: interior.ior,
