@@ -183,14 +183,16 @@ impl WideRay {
     #[inline]
     fn new(ray: &Ray) -> Self {
         let d = ray.direction;
+        // One vector division for the three reciprocals: each lane rounds as `1.0 / d.x` does.
+        let inverse = d.recip();
         Self {
             origin_x: Lanes::splat(ray.origin.x),
             origin_y: Lanes::splat(ray.origin.y),
             origin_z: Lanes::splat(ray.origin.z),
-            inverse_x: Lanes::splat(1.0 / d.x),
-            inverse_y: Lanes::splat(1.0 / d.y),
-            inverse_z: Lanes::splat(1.0 / d.z),
-            parallel: d.x == 0.0 || d.y == 0.0 || d.z == 0.0,
+            inverse_x: Lanes::splat(inverse.x),
+            inverse_y: Lanes::splat(inverse.y),
+            inverse_z: Lanes::splat(inverse.z),
+            parallel: d.cmpeq(Vec3A::ZERO).any(),
         }
     }
 }
