@@ -10,6 +10,7 @@ mod dask_command;
 mod diff_command;
 mod explain;
 mod explain_command;
+mod image_assembly;
 mod memory_check;
 mod partial_image;
 mod presets_command;

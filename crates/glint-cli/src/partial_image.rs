@@ -14,11 +14,16 @@ const HATCH_WIDTH: u32 = 2;
 /// Draws diagonal stripes over every tile of `tiles` that is not `finished`, leaving the
 /// rest black.
 pub fn hatch_unfinished(film: &mut Film, tiles: &[Tile], finished: &[bool]) {
+    hatch_unfinished_with(tiles, finished, |x, y, color| film.set_pixel(x, y, color));
+}
+
+/// [`hatch_unfinished`] for any image: `set(x, y, colour)` for each pixel of the unfinished
+/// tiles.
+pub fn hatch_unfinished_with(tiles: &[Tile], finished: &[bool], mut set: impl FnMut(u32, u32, Color)) {
     for (tile, _) in tiles.iter().zip(finished).filter(|(_, finished)| !**finished) {
         for y in tile.y0..tile.y1 {
             for x in tile.x0..tile.x1 {
-                let color = if (x + y) % HATCH_PERIOD < HATCH_WIDTH { HATCH } else { Color::BLACK };
-                film.set_pixel(x, y, color);
+                set(x, y, if (x + y) % HATCH_PERIOD < HATCH_WIDTH { HATCH } else { Color::BLACK });
             }
         }
     }

@@ -1,16 +1,16 @@
 use crate::checkpoint::Checkpoint;
 use crate::checkpoint_writer::CheckpointWriter;
 use crate::cli::{LayersFormat, RenderArgs, StatsFormat};
+use crate::image_assembly::ImageAssembly;
 use crate::memory_check::Keeping;
-use crate::partial_image::hatch_unfinished;
 use crate::progress::TileProgress;
 use crate::render_identity::RenderIdentity;
 use crate::render_watch::{RenderWatch, Watchers};
 use crate::startup::Startup;
 use crate::stop_signals::{StopRequest, StopSignal};
 use crate::{Failure, builtin, dask_command, memory_check, render_frames, resume, scene_input};
-use glint_core::film::{Film, Tile, tiles};
-use glint_core::render::{RenderSettings, RenderStats, TileOutcome, on_threads, render_layers, render_tiles};
+use glint_core::film::{Film, tiles};
+use glint_core::render::{RenderSettings, RenderStats, TileOutcome, on_threads, render_layers};
 use glint_io::layers_file::{write_layer_pngs, write_layers_exr};
 use glint_io::{DisplayEncoding, ImageFormat, WriteError, write_image_releasing};
 use glint_report::stats as stats_report;
@@ -181,15 +181,15 @@ fn render_image(
     let progress = TileProgress::new(all_tiles.len() - resumed_count, args.quiet);
     let Watchers { stop, startup } = watchers;
     let watch = RenderWatch { progress: &progress, stop, checkpoint: writer.as_ref(), startup };
-    let rendered =
-        render_tiles(&loaded.built.scene, settings, &watch, &|index| have.get(index).copied().unwrap_or(false))
-            .map_err(|error| Failure::Runtime(error.to_string()))?;
+    let mut image = ImageAssembly::for_output(format, display_encoding(loaded.format), settings.width, settings.height);
+    let rendered = image
+        .render(&loaded.built.scene, settings, &watch, &|index| have.get(index).copied().unwrap_or(false))
+        .map_err(|error| Failure::Runtime(error.to_string()))?;
     progress.finish();
-    let mut film = rendered.film;
     if let Some(checkpoint) = &resumed {
         for (tile, pixels) in all_tiles.iter().zip(&checkpoint.tiles) {
             if let Some(pixels) = pixels {
-                film.write_tile(tile, pixels);
+                image.write_tile(tile, pixels);
             }
         }
     }
@@ -202,9 +202,9 @@ fn render_image(
     }
     let finished = finished_tiles(&rendered.tile_outcomes);
     if stopped_by.is_some() {
-        mark_unfinished(&mut film, format, &all_tiles, &finished);
+        image.mark_unfinished(format, &all_tiles, &finished);
     }
-    write_on_render_threads(output, film, loaded.format, settings)?;
+    image.write(output, loaded.format, settings)?;
     if stopped_by.is_none()
         && let Some(writer) = &writer
     {
@@ -248,11 +248,11 @@ fn render_with_layers(
     let stopped_by = if rendered.stopped { stop.received() } else { None };
     let finished = finished_tiles(&rendered.tile_outcomes);
     let layers = &rendered.layers;
-    let mut beauty = layers.film_of(|pixel| pixel.beauty);
+    let mut beauty = ImageAssembly::Film(layers.film_of(|pixel| pixel.beauty));
     if stopped_by.is_some() {
-        mark_unfinished(&mut beauty, format, &all_tiles, &finished);
+        beauty.mark_unfinished(format, &all_tiles, &finished);
     }
-    write_on_render_threads(output, beauty, loaded.format, settings)?;
+    beauty.write(output, loaded.format, settings)?;
     let written = match layers_format {
         LayersFormat::Exr => {
             let path = output.with_extension("layers.exr");
@@ -279,15 +279,6 @@ fn render_with_layers(
 /// Which tiles have their pixels: rendered now, or taken from a checkpoint.
 fn finished_tiles(outcomes: &[TileOutcome]) -> Vec<bool> {
     outcomes.iter().map(|outcome| *outcome != TileOutcome::Stopped).collect()
-}
-
-/// OpenEXR keeps the unfinished tiles black, so its finished pixels stay exact data; the
-/// 8-bit formats are for looking at, so the unfinished tiles are hatched.
-fn mark_unfinished(film: &mut Film, format: ImageFormat, tiles: &[Tile], finished: &[bool]) {
-    match format {
-        ImageFormat::Exr => {}
-        ImageFormat::Png | ImageFormat::Ppm => hatch_unfinished(film, tiles, finished),
-    }
 }
 
 fn checkpoint_interval(seconds: f64) -> Result<Duration, Failure> {

@@ -129,6 +129,14 @@ pub fn write_image_releasing(path: &Path, film: Film, encoding: DisplayEncoding)
     Ok(format)
 }
 
+/// Writes 8-bit codes made already (an sRGB PNG assembled tile by tile, for one) to `path`
+/// as a PNG, the codes as they are.
+pub fn write_png_codes(path: &Path, image: &Rgb8Image) -> Result<(), WriteError> {
+    let bytes =
+        png_file::encode_rgb8(image).map_err(|reason| WriteError::Encode { format: ImageFormat::Png, reason })?;
+    write_bytes(path, &bytes)
+}
+
 fn format_of(path: &Path) -> Result<ImageFormat, WriteError> {
     ImageFormat::from_path(path).ok_or_else(|| WriteError::UnknownFormat { path: path.to_path_buf() })
 }
@@ -167,6 +175,11 @@ mod tests {
                 assert_eq!(bytes, std::fs::read(&borrowed).unwrap(), "{name} {encoding:?}");
             }
         }
+        // An sRGB PNG from codes made tile by tile is the file made from the film.
+        let (codes, srgb) = (folder.join("codes.png"), folder.join("srgb.png"));
+        write_png_codes(&codes, &Rgb8Image::from_film(&film)).unwrap();
+        write_image(&srgb, &film).unwrap();
+        assert_eq!(std::fs::read(&codes).unwrap(), std::fs::read(&srgb).unwrap());
         let unknown = write_image_releasing(&folder.join("a.bmp"), film, DisplayEncoding::Srgb);
         assert!(matches!(unknown, Err(WriteError::UnknownFormat { .. })));
         std::fs::remove_dir_all(&folder).unwrap();

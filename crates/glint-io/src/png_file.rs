@@ -19,9 +19,13 @@ impl Rgb8Image {
     /// to write.
     pub fn from_film(film: &Film) -> Self {
         let encoder = Srgb8Encoder::new();
-        let pixels =
-            film.pixels().par_iter().map(|color| color.to_array().map(|value| encoder.encode(value))).collect();
+        let pixels = film.pixels().par_iter().map(|color| encoder.encode_color(*color)).collect();
         Self { width: film.width(), height: film.height(), pixels }
+    }
+
+    /// An image of `width` x `height` black pixels (zeroed memory, touched as it is filled).
+    pub fn black(width: u32, height: u32) -> Self {
+        Self { width, height, pixels: vec![[0; 3]; width as usize * height as usize] }
     }
 }
 

@@ -1,5 +1,7 @@
 //! The sRGB transfer function (IEC 61966-2-1:1999), exactly, not a 2.2 power law.
 
+use glint_core::math::Color;
+
 /// Encodes a linear value to sRGB, both in `[0, 1]`.
 #[inline]
 pub fn srgb_from_linear(linear: f32) -> f32 {
@@ -87,6 +89,12 @@ impl Srgb8Encoder {
         let bits = clamped.to_bits() & 0x7FFF_FFFF;
         let code = self.bucket_codes.get((bits >> BUCKET_SHIFT) as usize).copied().unwrap_or(255);
         code + u8::from(self.next_threshold[usize::from(code)] <= clamped)
+    }
+
+    /// The codes of a linear colour's three channels.
+    #[inline]
+    pub fn encode_color(&self, color: Color) -> [u8; 3] {
+        color.to_array().map(|value| self.encode(value))
     }
 
     /// The code by binary search of the thresholds, which [`Srgb8Encoder::encode`] must equal.

@@ -7,7 +7,7 @@ mod tile;
 
 pub use bands::TileBands;
 pub use layers::{LayerPixel, LayeredFilm};
-pub use tile::{Tile, tiles};
+pub use tile::{Tile, copy_into, tiles};
 
 use crate::math::Color;
 

@@ -35,7 +35,7 @@ pub fn tiles(width: u32, height: u32, size: u32) -> Vec<Tile> {
 }
 
 /// Copies a tile's pixels (row by row within the tile) into `image`, `width` pixels to a row.
-pub(super) fn copy_into<P: Copy>(image: &mut [P], width: u32, tile: &Tile, pixels: &[P]) {
+pub fn copy_into<P: Copy>(image: &mut [P], width: u32, tile: &Tile, pixels: &[P]) {
     let (image_width, tile_width) = (width as usize, tile.width() as usize);
     for (row, y) in (tile.y0..tile.y1).enumerate() {
         let start = y as usize * image_width + tile.x0 as usize;

@@ -294,13 +294,53 @@ fn render_in_current_pool(
     observer: &dyn RenderObserver,
     skip: &(dyn Fn(usize) -> bool + Sync),
 ) -> RenderOutput {
-    let start = Instant::now();
-    let renderer = PixelRenderer::new(scene, settings);
     let mut film = Film::new(settings.width, settings.height);
     let bands = TileBands::new(film.pixels_mut(), settings.width, settings.tile_size);
+    let placed = render_placed_in_current_pool(scene, settings, observer, skip, &|tile, pixels| {
+        bands.place(tile, pixels);
+    });
+    drop(bands);
+    RenderOutput { film, stats: placed.stats, stopped: placed.stopped, tile_outcomes: placed.tile_outcomes }
+}
+
+/// A render whose tiles went to the caller's `place` rather than into a film.
+#[derive(Clone, Debug)]
+pub struct PlacedRender {
+    pub stats: RenderStats,
+    /// Whether the observer stopped it before every tile was done.
+    pub stopped: bool,
+    /// Each tile's outcome, in the order of [`tiles`].
+    pub tile_outcomes: Vec<TileOutcome>,
+}
+
+/// [`render_tiles`] without a film: each finished tile's pixels go to the observer, then to
+/// `place`, on the thread that rendered them, and nowhere else. A caller that needs only
+/// 8-bit codes keeps those (3 bytes a pixel) and never writes the 16 bytes a pixel of a
+/// linear film, which at 1920x1080 is 33 MB of memory first touched page by page (whitted
+/// 1920x1080, 2 threads: docs/performance.md). The pixels are the same as in a film.
+pub fn render_tiles_placed(
+    scene: &Scene,
+    settings: &RenderSettings,
+    observer: &dyn RenderObserver,
+    skip: &(dyn Fn(usize) -> bool + Sync),
+    place: &(dyn Fn(&Tile, &[Color]) + Sync),
+) -> Result<PlacedRender, RenderError> {
+    settings.validate()?;
+    on_threads(settings.threads, || render_placed_in_current_pool(scene, settings, observer, skip, place))
+}
+
+fn render_placed_in_current_pool(
+    scene: &Scene,
+    settings: &RenderSettings,
+    observer: &dyn RenderObserver,
+    skip: &(dyn Fn(usize) -> bool + Sync),
+    place: &(dyn Fn(&Tile, &[Color]) + Sync),
+) -> PlacedRender {
+    let start = Instant::now();
+    let renderer = PixelRenderer::new(scene, settings);
     let rendered = |index: usize, tile: &Tile, pixels: &[Color]| {
         observer.tile_rendered(index, tile, pixels);
-        bands.place(tile, pixels);
+        place(tile, pixels);
     };
     let traced = if settings.count_traversal {
         trace_tiles(settings, observer, skip, rendered, |x, y, counters| {
@@ -309,9 +349,8 @@ fn render_in_current_pool(
     } else {
         trace_tiles(settings, observer, skip, rendered, |x, y, counters| renderer.pixel(x, y, counters))
     };
-    drop(bands);
     let stats = traced.stats(settings, start.elapsed());
-    RenderOutput { film, stats, stopped: traced.stopped, tile_outcomes: traced.outcomes }
+    PlacedRender { stats, stopped: traced.stopped, tile_outcomes: traced.outcomes }
 }
 
 /// What became of a render's tiles, and the summed counters.
