@@ -4,14 +4,15 @@
 //! stopped, and an interrupted frame is never written, so it is never taken for done.
 
 use crate::cli::RenderArgs;
+use crate::image_assembly::ImageAssembly;
 use crate::progress::TileProgress;
-use crate::render_command::write_on_render_threads;
+use crate::render_command::display_encoding;
 use crate::render_watch::RenderWatch;
 use crate::startup::Startup;
 use crate::stop_signals::StopRequest;
 use crate::{Failure, memory_check, scene_input};
 use glint_core::film::tiles;
-use glint_core::render::{on_threads, render};
+use glint_core::render::on_threads;
 use glint_io::ImageFormat;
 use glint_scene::LoadedScene;
 use std::path::{Path, PathBuf};
@@ -87,8 +88,12 @@ impl Frames<'_> {
             let progress =
                 TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), args.quiet);
             let watch = RenderWatch { progress: &progress, stop, checkpoint: None, startup };
-            let rendered =
-                render(&loaded.built.scene, &settings, &watch).map_err(|error| Failure::Runtime(error.to_string()))?;
+            let format = ImageFormat::from_path(&path).ok_or_else(|| input("the frames' name has no image format"))?;
+            let mut image =
+                ImageAssembly::for_output(format, display_encoding(loaded.format), settings.width, settings.height);
+            let rendered = image
+                .render(&loaded.built.scene, &settings, &watch, &|_| false)
+                .map_err(|error| Failure::Runtime(error.to_string()))?;
             progress.finish();
             if rendered.stopped
                 && let Some(signal) = stop.received()
@@ -101,7 +106,7 @@ impl Frames<'_> {
                     status: signal.exit_status(),
                 });
             }
-            write_on_render_threads(&path, rendered.film, loaded.format, &settings)?;
+            image.write(&path, loaded.format, &settings)?;
             written += 1;
             if !args.quiet {
                 eprintln!(
