@@ -20,7 +20,16 @@ use std::path::Path;
 /// A linear film, or the 8-bit sRGB codes of a PNG.
 pub enum ImageAssembly {
     Film(Film),
-    Srgb8 { image: Rgb8Image, encoder: Box<Srgb8Encoder> },
+    /// The encoder's tables (1 KB of thresholds) boxed, so the two variants are alike in size.
+    Srgb8 {
+        image: Rgb8Image,
+        encoder: Box<Srgb8Encoder>,
+    },
+}
+
+/// The codes of a tile's pixels.
+fn codes_of(encoder: &Srgb8Encoder, pixels: &[Color]) -> Vec<[u8; 3]> {
+    pixels.iter().map(|color| encoder.encode_color(*color)).collect()
 }
 
 impl ImageAssembly {
@@ -51,8 +60,7 @@ impl ImageAssembly {
                 let encoder = &**encoder;
                 let bands = TileBands::new(&mut image.pixels, settings.width, settings.tile_size);
                 render_tiles_placed(scene, settings, observer, skip, &|tile, pixels| {
-                    let codes: Vec<[u8; 3]> = pixels.iter().map(|color| encoder.encode_color(*color)).collect();
-                    bands.place(tile, &codes);
+                    bands.place(tile, &codes_of(encoder, pixels));
                 })
             }
         }
@@ -63,8 +71,7 @@ impl ImageAssembly {
         match self {
             Self::Film(film) => film.write_tile(tile, pixels),
             Self::Srgb8 { image, encoder } => {
-                let codes: Vec<[u8; 3]> = pixels.iter().map(|color| encoder.encode_color(*color)).collect();
-                copy_into(&mut image.pixels, image.width, tile, &codes);
+                copy_into(&mut image.pixels, image.width, tile, &codes_of(encoder, pixels))
             }
         }
     }
