@@ -6,6 +6,7 @@
 //! The codes are those of [`Rgb8Image::from_film`] for the film the render would have made.
 
 use crate::Failure;
+use crate::memory_check::Assembled;
 use crate::partial_image::{hatch_unfinished, hatch_unfinished_with};
 use crate::render_command::{write_failure, write_on_render_threads};
 use glint_core::film::{Film, Tile, TileBands, copy_into};
@@ -34,12 +35,20 @@ fn codes_of(encoder: &Srgb8Encoder, pixels: &[Color]) -> Vec<[u8; 3]> {
 
 impl ImageAssembly {
     /// What an image of `format` written with `encoding` is assembled in.
-    pub fn for_output(format: ImageFormat, encoding: DisplayEncoding, width: u32, height: u32) -> Self {
+    pub fn kind_for(format: ImageFormat, encoding: DisplayEncoding) -> Assembled {
         match (format, encoding) {
-            (ImageFormat::Png, DisplayEncoding::Srgb) => {
+            (ImageFormat::Png, DisplayEncoding::Srgb) => Assembled::Srgb8Codes,
+            _ => Assembled::Film,
+        }
+    }
+
+    /// An empty image of [`ImageAssembly::kind_for`] the output.
+    pub fn for_output(format: ImageFormat, encoding: DisplayEncoding, width: u32, height: u32) -> Self {
+        match Self::kind_for(format, encoding) {
+            Assembled::Srgb8Codes => {
                 Self::Srgb8 { image: Rgb8Image::black(width, height), encoder: Box::new(Srgb8Encoder::new()) }
             }
-            _ => Self::Film(Film::new(width, height)),
+            Assembled::Film => Self::Film(Film::new(width, height)),
         }
     }
 

@@ -22,19 +22,36 @@ pub enum Keeping {
     Resume,
 }
 
+/// What a render's tiles are assembled in ([`crate::image_assembly::ImageAssembly`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Assembled {
+    /// A linear film, and the image written from it.
+    Film,
+    /// An sRGB PNG's 8-bit codes, and the PNG's bytes.
+    Srgb8Codes,
+}
+
+/// An sRGB PNG's bytes a pixel: its three codes, and the file at most its filtered rows (3
+/// bytes a pixel and 1 a row) with the deflate stream's few bytes of framing a block.
+const SRGB8_BYTES_PER_PIXEL: u64 = 3 + 4;
+
 /// An error if the render's images need more memory than the machine has available now.
 /// Where the available memory cannot be read (no `/proc/meminfo`), the render goes ahead.
-pub fn check(settings: &RenderSettings, keeping: Keeping) -> Result<(), Failure> {
-    let needed = needed_bytes(settings, keeping);
+pub fn check(settings: &RenderSettings, keeping: Keeping, assembled: Assembled) -> Result<(), Failure> {
+    let needed = needed_bytes(settings, keeping, assembled);
     match available_bytes() {
         Some(available) if needed > available => Err(Failure::Input(refusal(settings, keeping, needed, available))),
         _ => Ok(()),
     }
 }
 
-fn needed_bytes(settings: &RenderSettings, keeping: Keeping) -> u64 {
-    let images = image_bytes(settings, keeping == Keeping::Layers);
+fn needed_bytes(settings: &RenderSettings, keeping: Keeping, assembled: Assembled) -> u64 {
     let pixels = u64::from(settings.width) * u64::from(settings.height);
+    let images = match (keeping, assembled) {
+        (Keeping::Layers, _) => image_bytes(settings, true),
+        (_, Assembled::Film) => image_bytes(settings, false),
+        (_, Assembled::Srgb8Codes) => pixels * SRGB8_BYTES_PER_PIXEL,
+    };
     // The kept tiles, a colour a pixel, and the saved file's three 32-bit floats a pixel.
     let colour = std::mem::size_of::<Color>() as u64;
     match keeping {
@@ -68,7 +85,8 @@ mod tests {
     #[test]
     fn the_refusal_names_the_size_and_the_way_out() {
         let settings = RenderSettings { width: 16_384, height: 16_384, ..RenderSettings::default() };
-        let message = refusal(&settings, Keeping::Layers, needed_bytes(&settings, Keeping::Layers), 20 << 30);
+        let message =
+            refusal(&settings, Keeping::Layers, needed_bytes(&settings, Keeping::Layers, Assembled::Film), 20 << 30);
         assert!(message.contains("16384x16384 render with layers needs"), "{message}");
         assert!(message.contains("20.0 GiB is available") && message.contains("without --layers"), "{message}");
         let message = refusal(&settings, Keeping::Checkpoint, 30 << 30, 20 << 30);
@@ -79,10 +97,15 @@ mod tests {
     #[test]
     fn a_checkpoint_keeps_the_tiles_again_and_its_file() {
         let settings = RenderSettings { width: 100, height: 50, ..RenderSettings::default() };
-        let images = needed_bytes(&settings, Keeping::Images);
+        let images = needed_bytes(&settings, Keeping::Images, Assembled::Film);
         assert_eq!(images, image_bytes(&settings, false));
-        assert_eq!(needed_bytes(&settings, Keeping::Checkpoint), images + 5_000 * (16 + 12));
-        assert_eq!(needed_bytes(&settings, Keeping::Resume), images + 5_000 * (2 * 16 + 12));
-        assert_eq!(needed_bytes(&settings, Keeping::Layers), image_bytes(&settings, true));
+        assert_eq!(needed_bytes(&settings, Keeping::Checkpoint, Assembled::Film), images + 5_000 * (16 + 12));
+        assert_eq!(needed_bytes(&settings, Keeping::Resume, Assembled::Film), images + 5_000 * (2 * 16 + 12));
+        assert_eq!(needed_bytes(&settings, Keeping::Layers, Assembled::Film), image_bytes(&settings, true));
+        // An sRGB PNG keeps 8-bit codes, not a film: 7 bytes a pixel instead of 28.
+        assert_eq!(needed_bytes(&settings, Keeping::Images, Assembled::Srgb8Codes), 5_000 * 7);
+        assert_eq!(needed_bytes(&settings, Keeping::Checkpoint, Assembled::Srgb8Codes), 5_000 * (7 + 16 + 12));
+        // With layers the beauty image is a film whatever the format.
+        assert_eq!(needed_bytes(&settings, Keeping::Layers, Assembled::Srgb8Codes), image_bytes(&settings, true));
     }
 }

@@ -78,7 +78,7 @@ pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
     } else {
         Keeping::Images
     };
-    memory_check::check(&settings, keeping)?;
+    memory_check::check(&settings, keeping, ImageAssembly::kind_for(format, display_encoding(loaded.format)))?;
     let watchers = Watchers { stop: &stop, startup };
     if args.layers.is_some() && (args.checkpoint.is_some() || args.resume.is_some()) {
         return Err(Failure::Input(

@@ -84,13 +84,13 @@ impl Frames<'_> {
             };
             let mut settings = scene_input::settings(&loaded, &args.image)?;
             settings.threads = args.threads;
-            memory_check::check(&settings, memory_check::Keeping::Images)?;
+            let format = ImageFormat::from_path(&path).ok_or_else(|| input("the frames' name has no image format"))?;
+            let encoding = display_encoding(loaded.format);
+            memory_check::check(&settings, memory_check::Keeping::Images, ImageAssembly::kind_for(format, encoding))?;
             let progress =
                 TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), args.quiet);
             let watch = RenderWatch { progress: &progress, stop, checkpoint: None, startup };
-            let format = ImageFormat::from_path(&path).ok_or_else(|| input("the frames' name has no image format"))?;
-            let mut image =
-                ImageAssembly::for_output(format, display_encoding(loaded.format), settings.width, settings.height);
+            let mut image = ImageAssembly::for_output(format, encoding, settings.width, settings.height);
             let rendered = image
                 .render(&loaded.built.scene, &settings, &watch, &|_| false)
                 .map_err(|error| Failure::Runtime(error.to_string()))?;
