@@ -39,12 +39,12 @@ pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
     if last > frames {
         return Err(input(format!("--frames {first}-{last}: the scene has frames 1 to {frames}")));
     }
-    let pattern = output_pattern(scene, args.output.as_deref())?;
+    let (pattern, format) = output_pattern(scene, args.output.as_deref())?;
     if args.threads == Some(0) {
         return Err(input("--threads must be at least 1"));
     }
     // Every frame is rendered and written on one pool of `--threads` threads (`on_threads`).
-    let frames = Frames { args, scene, pattern: &pattern, startup, stop: &stop, first, last };
+    let frames = Frames { args, scene, pattern: &pattern, format, startup, stop: &stop, first, last };
     let skipped = on_threads(args.threads, || frames.render_each(loaded))
         .map_err(|error| Failure::Runtime(error.to_string()))??;
     if !args.quiet && skipped > 0 {
@@ -58,6 +58,8 @@ struct Frames<'a> {
     args: &'a RenderArgs,
     scene: &'a Path,
     pattern: &'a str,
+    /// The format the pattern's extension names.
+    format: ImageFormat,
     startup: &'a Startup,
     stop: &'a StopRequest,
     first: u32,
@@ -68,7 +70,7 @@ impl Frames<'_> {
     /// Renders and writes the frames not on disk yet (`frame_one`, already loaded, is frame
     /// 1); how many were on disk and skipped.
     fn render_each(&self, frame_one: LoadedScene) -> Result<usize, Failure> {
-        let Self { args, scene, pattern, startup, stop, first, last } = *self;
+        let Self { args, scene, pattern, format, startup, stop, first, last } = *self;
         let mut frame_one = Some(frame_one);
         let mut written = 0;
         let mut skipped = 0;
@@ -84,7 +86,6 @@ impl Frames<'_> {
             };
             let mut settings = scene_input::settings(&loaded, &args.image)?;
             settings.threads = args.threads;
-            let format = ImageFormat::from_path(&path).ok_or_else(|| input("the frames' name has no image format"))?;
             let encoding = display_encoding(loaded.format);
             memory_check::check(&settings, memory_check::Keeping::Images, ImageAssembly::kind_for(format, encoding))?;
             let progress =
@@ -124,9 +125,9 @@ fn input(message: impl std::fmt::Display) -> Failure {
     Failure::Input(format!("glint: error: {message}"))
 }
 
-/// The output name with `#`s for the frame number: -o's, or `SCENE-####.png`; checked for
-/// its #s, its format and its folder before any frame is rendered.
-fn output_pattern(scene: &Path, output: Option<&Path>) -> Result<String, Failure> {
+/// The output name with `#`s for the frame number: -o's, or `SCENE-####.png`, and the image
+/// format it names; checked for its #s, its format and its folder before any frame is rendered.
+fn output_pattern(scene: &Path, output: Option<&Path>) -> Result<(String, ImageFormat), Failure> {
     let pattern = match output {
         Some(output) => output.display().to_string(),
         None => {
@@ -140,15 +141,15 @@ fn output_pattern(scene: &Path, output: Option<&Path>) -> Result<String, Failure
         )));
     }
     let example = frame_path(&pattern, 1);
-    if ImageFormat::from_path(&example).is_none() {
+    let Some(format) = ImageFormat::from_path(&example) else {
         return Err(input(format!("cannot tell the image format of `{pattern}`: use a .png, .exr or .ppm name")));
-    }
+    };
     if let Some(folder) = example.parent().filter(|folder| !folder.as_os_str().is_empty())
         && !folder.is_dir()
     {
         return Err(input(format!("cannot write `{pattern}`: the folder `{}` does not exist", folder.display())));
     }
-    Ok(pattern)
+    Ok((pattern, format))
 }
 
 /// `out/frame-####.png` for frame 7: `out/frame-0007.png`; the first run of #s is the
