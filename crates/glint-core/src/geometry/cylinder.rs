@@ -1,9 +1,9 @@
 use super::{Candidate, Intersect, LocalHit};
 use crate::math::float::gamma;
-use crate::math::roots::quadratic;
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::f32::consts::TAU;
 use std::ops::ControlFlow;
+use wide::f32x4;
 
 /// A cylinder around the object-space y axis, from `y = bottom` to `y = top`; a transform
 /// places it (glint's scenes give its start and end points, so `bottom` is 0 there). Capped,
@@ -23,15 +23,70 @@ const BOTTOM: u32 = 1;
 const TOP: u32 = 2;
 
 impl Cylinder {
-    /// Every hit, in no order: up to two on the side, and on the caps when capped.
+    /// Every hit: the side's two in slots 0 and 1, the bottom cap's in slot 2 and the top's in
+    /// slot 3, each slot's distance in a lane and the slots that hold a hit as bits of a mask.
+    ///
+    /// The four divisions go in one vector division, and the side's height tests and the
+    /// caps' circle tests on the four lanes at once. Each lane does what the scalar code
+    /// ([`Cylinder::hits_one_by_one`], kept as the tests' reference) does for its slot, in
+    /// the same order, so every distance and every decision is the same bit for bit, and the
+    /// hits are visited in the same order (the test `the_lanes_find_what_the_slots_found`).
+    /// glass-stack, whose tumbler is a CSG of two cylinders: 2,204.0 M -> 2,149.3 M
+    /// instructions (480x270, 1 thread).
     #[inline]
-    fn hits(&self, ray: &Ray) -> [Option<Candidate>; 4] {
+    fn hits(&self, ray: &Ray) -> FourHits {
         let (o, d) = (ray.origin, ray.direction);
-        let mut found = [None; 4];
+        let radius_squared = self.radius * self.radius;
+        // The side's two roots as numerator over denominator, q / a and c / q (Numerical
+        // Recipes' stable form, as math::roots::quadratic computes them), or -b / a twice
+        // where q is zero; `None` where the ray's line misses the side.
+        let mut side = None;
         let a = d.x * d.x + d.z * d.z;
         if a > 0.0 {
             // The 2D circle test with the precise discriminant of the sphere's (see
             // sphere.rs): r^2 minus the squared distance of the line from the axis.
+            let half_b = o.x * d.x + o.z * d.z;
+            let (px, pz) = (o.x - half_b / a * d.x, o.z - half_b / a * d.z);
+            let discriminant_over_a = radius_squared - (px * px + pz * pz);
+            if discriminant_over_a >= 0.0 {
+                let c = o.x * o.x + o.z * o.z - radius_squared;
+                let discriminant = half_b * half_b - a * c;
+                // `quadratic` returns no roots where the discriminant is negative; where it is
+                // NaN its roots are NaN, which no height test below keeps: no hit either way.
+                if discriminant >= 0.0 {
+                    let q = -(half_b + discriminant.sqrt().copysign(half_b));
+                    side = Some(if q == 0.0 { ([-half_b, -half_b], [a, a]) } else { ([q, c], [a, q]) });
+                }
+            }
+        }
+        let ([side_0, side_1], [side_over_0, side_over_1]) = side.unwrap_or(([0.0; 2], [1.0; 2]));
+        // The roots are left in the order of their formulas; `FourHits::visit` visits the
+        // nearer first, as the scalar code's sort puts it first.
+        let t = f32x4::new([side_0, side_1, self.bottom - o.y, self.top - o.y])
+            / f32x4::new([side_over_0, side_over_1, d.y, d.y]);
+        let along = |origin: f32, direction: f32| f32x4::splat(origin) + t * f32x4::splat(direction);
+        let y = along(o.y, d.y);
+        let (x, z) = (along(o.x, d.x), along(o.z, d.z));
+        // Lanes 0 and 1: the height on the side within [bottom, top]. Lanes 2 and 3: the
+        // point on the cap's plane within the radius; an infinite end has no cap.
+        let on_side = f32x4::splat(self.bottom).simd_le(y) & y.simd_le(f32x4::splat(self.top));
+        let on_cap = (x * x + z * z).simd_le(f32x4::splat(radius_squared));
+        let sides = if side.is_some() { 0b0011 } else { 0 };
+        let caps = u32::from(self.capped && d.y != 0.0)
+            * (u32::from(self.bottom.is_finite()) << 2 | u32::from(self.top.is_finite()) << 3);
+        let kept = (on_side.to_bitmask() & sides) | (on_cap.to_bitmask() & caps);
+        FourHits { t, kept }
+    }
+
+    /// Every hit, slot by slot: up to two on the side, and on the caps when capped. The
+    /// reference [`Cylinder::hits`] is tested against.
+    #[cfg(test)]
+    fn hits_one_by_one(&self, ray: &Ray) -> [Option<Candidate>; 4] {
+        use crate::math::roots::quadratic;
+        let (o, d) = (ray.origin, ray.direction);
+        let mut found = [None; 4];
+        let a = d.x * d.x + d.z * d.z;
+        if a > 0.0 {
             let half_b = o.x * d.x + o.z * d.z;
             let (px, pz) = (o.x - half_b / a * d.x, o.z - half_b / a * d.z);
             let discriminant_over_a = self.radius * self.radius - (px * px + pz * pz);
@@ -63,16 +118,67 @@ impl Cylinder {
     }
 }
 
+/// A cylinder's up to four hits: the distance of each slot in a lane, and a bit for each slot
+/// that holds a hit ([`Cylinder::hits`]).
+#[derive(Clone, Copy, Debug)]
+struct FourHits {
+    t: f32x4,
+    kept: u32,
+}
+
+impl FourHits {
+    /// The part of each slot's hit.
+    const PARTS: [u32; 4] = [SIDE, SIDE, BOTTOM, TOP];
+
+    /// The hits with `0 < t < t_max`, in slot order, as `visit_all` passes the scalar code's:
+    /// of the side's two, the nearer first (where the two are equal, which comes first makes
+    /// no difference: they are the same candidate).
+    #[inline]
+    fn visit<F>(&self, t_max: f32, visit: &mut F) -> ControlFlow<()>
+    where
+        F: FnMut(Candidate) -> ControlFlow<()>,
+    {
+        let in_range = self.t.simd_gt(f32x4::ZERO) & self.t.simd_lt(f32x4::splat(t_max));
+        let mut slots = self.kept & in_range.to_bitmask();
+        let t = self.t.to_array();
+        // The scalar code sorts the roots with `t0 <= t1`; a NaN root is never in range.
+        if slots & 0b0011 == 0b0011 && t[1] < t[0] {
+            visit(Candidate { t: t[1], part: SIDE, u: 0.0, v: 0.0 })?;
+            slots &= !0b0010;
+        }
+        while slots != 0 {
+            let slot = slots.trailing_zeros() as usize;
+            slots &= slots - 1;
+            visit(Candidate { t: t[slot], part: Self::PARTS[slot], u: 0.0, v: 0.0 })?;
+        }
+        ControlFlow::Continue(())
+    }
+
+    /// The nearest hit with `0 < t < t_max`; of equal distances the first slot's, as
+    /// `nearest` keeps it.
+    #[inline]
+    fn nearest(&self, t_max: f32) -> Option<Candidate> {
+        let mut best: Option<Candidate> = None;
+        let _ = self.visit(t_max, &mut |candidate: Candidate| {
+            if best.is_none_or(|best| candidate.t < best.t) {
+                best = Some(candidate);
+            }
+            ControlFlow::Continue(())
+        });
+        best
+    }
+}
+
 impl Intersect for Cylinder {
     fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
-        nearest(self.hits(ray), t_max)
+        self.hits(ray).nearest(t_max)
     }
 
     fn for_each_hit<F>(&self, ray: &Ray, t_max: f32, visit: &mut F) -> ControlFlow<()>
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
-        visit_all(self.hits(ray), t_max, visit)
+        self.hits(ray).visit(t_max, visit)
     }
 
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
@@ -221,6 +327,78 @@ mod tests {
         let down = Ray::new(Vec3A::new(0.5, 5.0, 0.0), -Vec3A::Y);
         assert!(endless.intersect(&down, f32::INFINITY).is_none(), "no cap at an infinite end");
         assert!(!endless.bounds().is_finite());
+    }
+
+    /// Rays of every kind against cylinders of every kind: random origins and directions,
+    /// directions along and across the axis, grazing the side and the caps' rims, from on
+    /// the surface, from inside, and with infinities and NaNs in them.
+    fn awkward_rays() -> Vec<Ray> {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0
+        };
+        let mut rays = Vec::new();
+        let special = [0.0, -0.0, 1.0, -1.0, 2.0, 0.5, 1.0e-20, f32::INFINITY, f32::NAN];
+        for &a in &special {
+            for &b in &special {
+                rays.push(Ray::new(Vec3A::new(a, b, -3.0), Vec3A::new(0.0, 0.0, 1.0)));
+                rays.push(Ray::new(Vec3A::new(-3.0, a, b), Vec3A::new(1.0, a, b)));
+                rays.push(Ray::new(Vec3A::new(a, 5.0, b), Vec3A::new(b, -1.0, a)));
+            }
+        }
+        for _ in 0..20_000 {
+            let origin = Vec3A::new(next() * 3.0, next() * 3.0 + 1.0, next() * 3.0);
+            let direction = Vec3A::new(next(), next(), next());
+            rays.push(Ray::new(origin, direction));
+            // Along the axis, and flat across it.
+            rays.push(Ray::new(origin, Vec3A::new(0.0, direction.y, 0.0)));
+            rays.push(Ray::new(origin, Vec3A::new(direction.x, 0.0, direction.z)));
+            // At the rim of the top cap, and tangent to the side.
+            rays.push(Ray::new(origin, Vec3A::new(1.0, 2.0, 0.0) - origin));
+            rays.push(Ray::new(Vec3A::new(1.0, origin.y, origin.z), Vec3A::new(0.0, direction.y, 1.0)));
+        }
+        rays
+    }
+
+    #[test]
+    fn the_lanes_find_what_the_slots_found() {
+        let cylinders = [
+            unit(true),
+            unit(false),
+            Cylinder { radius: 0.67, bottom: 0.0, top: 2.14, capped: true },
+            Cylinder { radius: 1.0, bottom: f32::NEG_INFINITY, top: f32::INFINITY, capped: true },
+            Cylinder { radius: 1.0, bottom: 0.0, top: f32::INFINITY, capped: true },
+            Cylinder { radius: 1.0, bottom: f32::NEG_INFINITY, top: 1.0, capped: true },
+            Cylinder { radius: 0.0, bottom: 0.0, top: 1.0, capped: true },
+        ];
+        fn record(hits: &mut Vec<(u32, u32)>) -> impl FnMut(Candidate) -> ControlFlow<()> + '_ {
+            move |candidate: Candidate| {
+                hits.push((candidate.t.to_bits(), candidate.part));
+                ControlFlow::Continue(())
+            }
+        }
+        let mut compared = 0;
+        for cylinder in &cylinders {
+            for ray in awkward_rays() {
+                for t_max in [f32::INFINITY, 1.5, 0.0, f32::NAN] {
+                    let (mut lanes, mut slots) = (Vec::new(), Vec::new());
+                    let _ = cylinder.hits(&ray).visit(t_max, &mut record(&mut lanes));
+                    let _ = visit_all(cylinder.hits_one_by_one(&ray), t_max, &mut record(&mut slots));
+                    assert_eq!(lanes, slots, "{cylinder:?} {ray:?} {t_max}");
+                    let key = |found: Option<Candidate>| found.map(|c| (c.t.to_bits(), c.part));
+                    assert_eq!(
+                        key(cylinder.hits(&ray).nearest(t_max)),
+                        key(nearest(cylinder.hits_one_by_one(&ray), t_max)),
+                        "{cylinder:?} {ray:?} {t_max}"
+                    );
+                    compared += slots.len();
+                }
+            }
+        }
+        assert!(compared > 100_000, "the rays hit: {compared} hits compared");
     }
 
     #[test]
