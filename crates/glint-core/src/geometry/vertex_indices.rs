@@ -14,6 +14,8 @@ const PACKED_MASK: u64 = (1 << PACKED_BITS) - 1;
 
 /// Three vertex indices per triangle, in one of two widths.
 #[derive(Clone, Debug, PartialEq)]
+/// Its tag is one explicit byte (`repr(u8)`), as [`crate::geometry::Shape`]'s is: a match loads it and jumps.
+#[repr(u8)]
 pub enum VertexIndices {
     /// 21 bits an index, three to a word: meshes of fewer than 2^21 vertices.
     Packed(Vec<u64>),

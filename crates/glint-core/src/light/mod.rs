@@ -52,6 +52,8 @@ pub struct LightSample {
 
 /// Every light glint knows.
 #[derive(Clone, Debug, PartialEq)]
+/// Its tag is one explicit byte (`repr(u8)`), as [`crate::geometry::Shape`]'s is: a match loads it and jumps.
+#[repr(u8)]
 pub enum Light {
     Point(PointLight),
     Directional(DirectionalLight),
