@@ -225,43 +225,10 @@ impl Shape {
     }
 }
 
-/// Forwards a ray's test to the variant as `dispatch!` does, with the sphere's and the
-/// plane's code in the match itself and every other shape's called apart (`apart`): those
-/// two tests fit in the scratch registers, so the match saves none and is a load and a jump,
-/// where with a mesh's walk or a cylinder's four hits inlined beside them it saved six
-/// registers and restored them on every call. Used for `intersect` and `occluded`: whitted
-/// 292.0 M -> 287.3 M instructions, many-spheres 683.5 M -> 673.7 M, glass-stack 2,085.4 M
-/// -> 2,081.8 M (480x270, 1 thread). The surface records, `for_each_hit` and `contains` keep
-/// `dispatch!`: called apart, they cost glass-stack's CSG up to 17 M more than they saved.
-macro_rules! dispatch_test {
-    ($self:expr, $shape:ident => $call:expr) => {
-        match $self {
-            Shape::Sphere($shape) => $call,
-            Shape::Plane($shape) => $call,
-            Shape::Box($shape) => apart(|| $call),
-            Shape::Triangle($shape) => apart(|| $call),
-            Shape::Mesh($shape) => apart(|| $call),
-            Shape::Cylinder($shape) => apart(|| $call),
-            Shape::Cone($shape) => apart(|| $call),
-            Shape::Disk($shape) => apart(|| $call),
-            Shape::Quad($shape) => apart(|| $call),
-            Shape::Capsule($shape) => apart(|| $call),
-            Shape::Torus($shape) => apart(|| $call),
-            Shape::Csg($shape) => apart(|| $call),
-        }
-    };
-}
-
-/// Runs `test` in a function of its own, kept out of line (see `dispatch_test!`).
-#[inline(never)]
-fn apart<R>(test: impl FnOnce() -> R) -> R {
-    test()
-}
-
 impl Intersect for Shape {
     #[inline]
     fn intersect(&self, ray: &Ray, t_max: f32) -> Option<Candidate> {
-        dispatch_test!(self, shape => shape.intersect(ray, t_max))
+        dispatch!(self, shape => shape.intersect(ray, t_max))
     }
 
     #[inline]
@@ -274,7 +241,7 @@ impl Intersect for Shape {
 
     #[inline]
     fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
-        dispatch_test!(self, shape => shape.occluded(ray, t_max))
+        dispatch!(self, shape => shape.occluded(ray, t_max))
     }
 
     #[inline]
