@@ -53,8 +53,9 @@ pub fn precedes(index: u32, candidate: &Candidate, nearest: Option<(u32, Candida
 }
 
 /// The cells a light's shadow feelers read instead of walking the hierarchy.
-#[derive(Clone, Debug)]
+///
 /// Its tag is one explicit byte (`repr(u8)`), as [`crate::geometry::Shape`]'s is: a match loads it and jumps.
+#[derive(Clone, Debug)]
 #[repr(u8)]
 pub enum FeelerCells {
     /// For a light at a point.

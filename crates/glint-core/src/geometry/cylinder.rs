@@ -329,9 +329,9 @@ mod tests {
         assert!(!endless.bounds().is_finite());
     }
 
-    /// Rays of every kind against cylinders of every kind: random origins and directions,
-    /// directions along and across the axis, grazing the side and the caps' rims, from on
-    /// the surface, from inside, and with infinities and NaNs in them.
+    /// Rays of every kind against cylinders of every kind: random origins (inside and outside)
+    /// and directions, directions along and across the axis, through the top cap's rim,
+    /// tangent to the side, and with zeros, infinities and NaNs in them.
     fn awkward_rays() -> Vec<Ray> {
         let mut state = 0x9e37_79b9_7f4a_7c15u64;
         let mut next = move || {

@@ -13,8 +13,9 @@ const PACKED_BITS: u32 = 21;
 const PACKED_MASK: u64 = (1 << PACKED_BITS) - 1;
 
 /// Three vertex indices per triangle, in one of two widths.
-#[derive(Clone, Debug, PartialEq)]
+///
 /// Its tag is one explicit byte (`repr(u8)`), as [`crate::geometry::Shape`]'s is: a match loads it and jumps.
+#[derive(Clone, Debug, PartialEq)]
 #[repr(u8)]
 pub enum VertexIndices {
     /// 21 bits an index, three to a word: meshes of fewer than 2^21 vertices.

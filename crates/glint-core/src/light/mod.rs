@@ -51,8 +51,9 @@ pub struct LightSample {
 }
 
 /// Every light glint knows.
-#[derive(Clone, Debug, PartialEq)]
+///
 /// Its tag is one explicit byte (`repr(u8)`), as [`crate::geometry::Shape`]'s is: a match loads it and jumps.
+#[derive(Clone, Debug, PartialEq)]
 #[repr(u8)]
 pub enum Light {
     Point(PointLight),
