@@ -26,7 +26,6 @@ use crate::integrator::{
 };
 use crate::math::Color;
 use crate::scene::Scene;
-use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
@@ -375,10 +374,16 @@ impl TracedTiles {
     }
 }
 
-/// Runs `shade` on every pixel of every tile `skip` leaves, tile by tile on the current rayon
-/// pool, handing each finished tile's pixels to `rendered` on the thread that made them (which
-/// copies them into place: no tile's pixels outlive it). Counters are summed in tile order, so
-/// they are as reproducible as the pixels.
+/// Runs `shade` on every pixel of every tile `skip` leaves, on every thread of the current
+/// rayon pool, handing each finished tile's pixels to `rendered` on the thread that made them
+/// (which copies them into place: no tile's pixels outlive it).
+///
+/// The threads take the tiles in order from one counter, so the image fills from the top
+/// down, and no thread idles while a tile is left (a thread that meets a run of costly tiles,
+/// glass-stack's tumbler, holds up no other). Each thread sums its own tiles' counters; they
+/// are integers (counts and maxima), so the total is the same in any order, and as
+/// reproducible as the pixels. Before, every tile returned its own counters (1.3 KB), kept
+/// until the render ended: 10 MB at 1920x1080, written and read back.
 pub(crate) fn trace_tiles<P, F, R>(
     settings: &RenderSettings,
     observer: &dyn RenderObserver,
@@ -392,44 +397,42 @@ where
 {
     let tiles = tiles(settings.width, settings.height, settings.tile_size);
     let finished = AtomicUsize::new(0);
-    let results: Vec<Result<RayCounters, TileOutcome>> = tiles
-        .par_iter()
-        .enumerate()
-        // One tile per rayon job: with rayon's adaptive splitting, a thread that ends up with
-        // a run of costly tiles (glass-stack's tumbler) leaves the other idle at the end.
-        // glass-stack 1920x1080 on 2 threads: 3.69-3.85 s -> 3.53-3.55 s (docs/performance.md).
-        .with_max_len(1)
-        .map(|(index, tile)| {
-            if skip(index) {
-                return Err(TileOutcome::Skipped);
-            }
-            if observer.should_stop() {
-                return Err(TileOutcome::Stopped);
-            }
-            let mut counters = RayCounters::default();
-            let mut pixels = Vec::with_capacity(tile.pixel_count());
-            for y in tile.y0..tile.y1 {
-                for x in tile.x0..tile.x1 {
-                    pixels.push(shade(x, y, &mut counters));
+    let next = AtomicUsize::new(0);
+    let by_thread: Vec<(RayCounters, Vec<(usize, TileOutcome)>)> = rayon::broadcast(|_| {
+        let mut rays = RayCounters::default();
+        let mut outcomes = Vec::new();
+        loop {
+            let index = next.fetch_add(1, Ordering::Relaxed);
+            let Some(tile) = tiles.get(index) else {
+                return (rays, outcomes);
+            };
+            let outcome = if skip(index) {
+                TileOutcome::Skipped
+            } else if observer.should_stop() {
+                TileOutcome::Stopped
+            } else {
+                let mut pixels = Vec::with_capacity(tile.pixel_count());
+                for y in tile.y0..tile.y1 {
+                    for x in tile.x0..tile.x1 {
+                        pixels.push(shade(x, y, &mut rays));
+                    }
                 }
-            }
-            rendered(index, tile, &pixels);
-            let done = finished.fetch_add(1, Ordering::Relaxed) + 1;
-            observer.tile_finished(done, tiles.len());
-            Ok(counters)
-        })
-        .collect();
-    let mut rays = RayCounters::default();
-    let outcomes: Vec<TileOutcome> = results
-        .into_iter()
-        .map(|result| match result {
-            Ok(counters) => {
-                rays.merge(&counters);
+                rendered(index, tile, &pixels);
+                let done = finished.fetch_add(1, Ordering::Relaxed) + 1;
+                observer.tile_finished(done, tiles.len());
                 TileOutcome::Rendered
-            }
-            Err(outcome) => outcome,
-        })
-        .collect();
+            };
+            outcomes.push((index, outcome));
+        }
+    });
+    let mut rays = RayCounters::default();
+    let mut outcomes = vec![TileOutcome::Skipped; tiles.len()];
+    for (thread_rays, thread_outcomes) in by_thread {
+        rays.merge(&thread_rays);
+        for (index, outcome) in thread_outcomes {
+            outcomes[index] = outcome;
+        }
+    }
     let stopped = outcomes.contains(&TileOutcome::Stopped);
     TracedTiles { tiles, outcomes, rays, stopped }
 }
