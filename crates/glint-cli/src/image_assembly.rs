@@ -4,17 +4,20 @@
 //! to touch page by page and give back (docs/performance.md, the row "8-bit codes straight
 //! from the tiles"). Every other output (OpenEXR, PPM, the book's codes) keeps the film.
 //! The codes are those of [`Rgb8Image::from_film`] for the film the render would have made.
+//! The PNG is compressed behind the render, band by band as the bands are complete
+//! ([`StreamedPng`]).
 
 use crate::Failure;
 use crate::memory_check::Assembled;
 use crate::partial_image::{hatch_unfinished, hatch_unfinished_with};
 use crate::render_command::{write_failure, write_on_render_threads};
+use crate::streamed_png::StreamedPng;
 use glint_core::film::{Film, Tile, TileBands, copy_into};
 use glint_core::math::Color;
 use glint_core::render::{PlacedRender, RenderError, RenderObserver, RenderSettings, render_tiles_placed};
 use glint_core::scene::Scene;
 use glint_io::srgb::Srgb8Encoder;
-use glint_io::{DisplayEncoding, ImageFormat, Rgb8Image, write_png_codes};
+use glint_io::{DisplayEncoding, ImageFormat, Rgb8Image, write_png_bytes, write_png_codes};
 use glint_scene::SceneFormat;
 use std::path::Path;
 
@@ -22,9 +25,11 @@ use std::path::Path;
 pub enum ImageAssembly {
     Film(Film),
     /// The encoder's tables (1 KB of thresholds) boxed, so the two variants are alike in size.
+    /// `png` is the file compressed behind the render, from its first [`ImageAssembly::render`].
     Srgb8 {
         image: Rgb8Image,
         encoder: Box<Srgb8Encoder>,
+        png: Option<Box<StreamedPng>>,
     },
 }
 
@@ -45,9 +50,11 @@ impl ImageAssembly {
     /// An empty image of [`ImageAssembly::kind_for`] the output.
     pub fn for_output(format: ImageFormat, encoding: DisplayEncoding, width: u32, height: u32) -> Self {
         match Self::kind_for(format, encoding) {
-            Assembled::Srgb8Codes => {
-                Self::Srgb8 { image: Rgb8Image::black(width, height), encoder: Box::new(Srgb8Encoder::new()) }
-            }
+            Assembled::Srgb8Codes => Self::Srgb8 {
+                image: Rgb8Image::black(width, height),
+                encoder: Box::new(Srgb8Encoder::new()),
+                png: None,
+            },
             Assembled::Film => Self::Film(Film::new(width, height)),
         }
     }
@@ -65,12 +72,23 @@ impl ImageAssembly {
                 let bands = TileBands::new(film.pixels_mut(), settings.width, settings.tile_size);
                 render_tiles_placed(scene, settings, observer, skip, &|tile, pixels| bands.place(tile, pixels))
             }
-            Self::Srgb8 { image, encoder } => {
+            Self::Srgb8 { image, encoder, png } => {
                 let encoder = &**encoder;
+                // Without a stream (a second render into the same image, which none makes, or
+                // a compressor that cannot start) the image is compressed after the render.
+                let streamed = match png {
+                    None => StreamedPng::new(settings.width, settings.height, settings.tile_size).ok().map(Box::new),
+                    Some(_) => None,
+                };
                 let bands = TileBands::new(&mut image.pixels, settings.width, settings.tile_size);
-                render_tiles_placed(scene, settings, observer, skip, &|tile, pixels| {
+                let rendered = render_tiles_placed(scene, settings, observer, skip, &|tile, pixels| {
                     bands.place(tile, &codes_of(encoder, pixels));
-                })
+                    if let Some(streamed) = &streamed {
+                        streamed.tile_placed(tile, &bands);
+                    }
+                });
+                *png = streamed;
+                rendered
             }
         }
     }
@@ -79,7 +97,7 @@ impl ImageAssembly {
     pub fn write_tile(&mut self, tile: &Tile, pixels: &[Color]) {
         match self {
             Self::Film(film) => film.write_tile(tile, pixels),
-            Self::Srgb8 { image, encoder } => {
+            Self::Srgb8 { image, encoder, .. } => {
                 copy_into(&mut image.pixels, image.width, tile, &codes_of(encoder, pixels))
             }
         }
@@ -91,7 +109,7 @@ impl ImageAssembly {
         match (self, format) {
             (_, ImageFormat::Exr) => {}
             (Self::Film(film), ImageFormat::Png | ImageFormat::Ppm) => hatch_unfinished(film, tiles, finished),
-            (Self::Srgb8 { image, encoder }, ImageFormat::Png | ImageFormat::Ppm) => {
+            (Self::Srgb8 { image, encoder, .. }, ImageFormat::Png | ImageFormat::Ppm) => {
                 let width = image.width as usize;
                 hatch_unfinished_with(tiles, finished, |x, y, color| {
                     if let Some(pixel) = image.pixels.get_mut(y as usize * width + x as usize) {
@@ -106,7 +124,10 @@ impl ImageAssembly {
     pub fn write(self, output: &Path, scene_format: SceneFormat, settings: &RenderSettings) -> Result<(), Failure> {
         match self {
             Self::Film(film) => write_on_render_threads(output, film, scene_format, settings),
-            Self::Srgb8 { image, .. } => write_png_codes(output, &image).map_err(write_failure),
+            Self::Srgb8 { image, png: Some(png), .. } => {
+                write_png_bytes(output, png.finish(&image)).map_err(write_failure)
+            }
+            Self::Srgb8 { image, png: None, .. } => write_png_codes(output, &image).map_err(write_failure),
         }
     }
 }

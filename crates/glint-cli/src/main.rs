@@ -23,6 +23,7 @@ mod resume;
 mod scene_input;
 mod startup;
 mod stop_signals;
+mod streamed_png;
 
 use clap::Parser;
 use cli::{Cli, Command};

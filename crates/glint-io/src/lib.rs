@@ -13,6 +13,7 @@ pub mod layers_file;
 pub mod mesh;
 pub mod metrics;
 mod png_file;
+mod png_rows;
 mod ppm_file;
 pub mod srgb;
 pub mod system_memory;
@@ -20,6 +21,7 @@ pub mod system_memory;
 pub use heat_map::{HeatScale, heat_map_with_legend};
 pub use layers_file::{encode_layers_exr, write_layer_pngs, write_layers_exr};
 pub use png_file::{Rgb8Image, read_png};
+pub use png_rows::PngRows;
 
 use glint_core::film::Film;
 use std::path::{Path, PathBuf};
@@ -132,8 +134,12 @@ pub fn write_image_releasing(path: &Path, film: Film, encoding: DisplayEncoding)
 /// Writes 8-bit codes made already (an sRGB PNG assembled tile by tile, for one) to `path`
 /// as a PNG, the codes as they are.
 pub fn write_png_codes(path: &Path, image: &Rgb8Image) -> Result<(), WriteError> {
-    let bytes =
-        png_file::encode_rgb8(image).map_err(|reason| WriteError::Encode { format: ImageFormat::Png, reason })?;
+    write_png_bytes(path, png_file::encode_rgb8(image))
+}
+
+/// Writes a PNG encoded already ([`PngRows::finish`]), or reports why encoding it failed.
+pub fn write_png_bytes(path: &Path, encoded: Result<Vec<u8>, String>) -> Result<(), WriteError> {
+    let bytes = encoded.map_err(|reason| WriteError::Encode { format: ImageFormat::Png, reason })?;
     write_bytes(path, &bytes)
 }
 

@@ -1,7 +1,6 @@
+use crate::png_rows::PngRows;
 use crate::srgb::Srgb8Encoder;
 use glint_core::film::Film;
-use image::ImageEncoder;
-use image::codecs::png::{CompressionType, FilterType, PngEncoder};
 use rayon::prelude::*;
 use std::path::Path;
 
@@ -41,17 +40,14 @@ pub(crate) fn encode_with(film: &Film, code: fn(f32) -> u8) -> Result<Vec<u8>, S
 
 /// An 8-bit RGB image as PNG bytes, the codes as they are (no transfer curve applied).
 ///
-/// Fast deflate with the Sub filter: on whitted at 1920x1080 the conversion and this encoding
-/// took 255 million instructions (callgrind) and 276 KB, against 702 million and 188 KB for the
-/// crate's default (balanced deflate, adaptive filters); the deflate itself is about 4 ms of it.
-/// It runs on one core after the render, so it was a quarter of the wall time of a 1-sample
-/// render (docs/performance.md).
+/// Fast deflate with the Sub filter ([`PngRows`]): on whitted at 1920x1080 the conversion and
+/// this encoding took 255 million instructions (callgrind) and 276 KB, against 702 million and
+/// 188 KB for the `image` crate's default (balanced deflate, adaptive filters); the deflate
+/// itself is about 4 ms of it (docs/performance.md).
 pub(crate) fn encode_rgb8(image: &Rgb8Image) -> Result<Vec<u8>, String> {
-    let mut out = Vec::new();
-    PngEncoder::new_with_quality(&mut out, CompressionType::Fast, FilterType::Sub)
-        .write_image(image.pixels.as_flattened(), image.width, image.height, image::ExtendedColorType::Rgb8)
-        .map_err(|error| error.to_string())?;
-    Ok(out)
+    let mut png = PngRows::new(image.width, image.height)?;
+    png.push_rows(&image.pixels)?;
+    png.finish(image)
 }
 
 /// Reads a PNG as 8-bit RGB (dropping alpha, expanding grey).

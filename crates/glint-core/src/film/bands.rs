@@ -28,6 +28,19 @@ impl<'image, P: Copy> TileBands<'image, P> {
         Self { width, band_height, bands }
     }
 
+    /// The band of rows that holds row `y` (a tile of [`super::tiles`] with the tile size as
+    /// the band height lies in one band: the band of its first row).
+    pub fn band_of_row(&self, y: u32) -> usize {
+        y as usize / self.band_height
+    }
+
+    /// `read` of band `band`'s pixels, row by row, while no tile is placed in it; `None` past
+    /// the last band.
+    pub fn read_band<R>(&self, band: usize, read: impl FnOnce(&[P]) -> R) -> Option<R> {
+        let band = self.bands.get(band)?.lock().unwrap_or_else(PoisonError::into_inner);
+        Some(read(&band))
+    }
+
     /// Copies a tile's pixels (row by row within the tile) into place. Rows outside the
     /// image, and columns past its width, are left out.
     pub fn place(&self, tile: &Tile, pixels: &[P]) {
