@@ -148,13 +148,15 @@ for setting in 1spp 3x3; do
 done
 
 # --- 2. glint's thread scaling: -t 1 against -t THREADS, 1 sample per pixel -----------------
+# startup_probe.py times each run to the microsecond: quiet_run.py rounds wall times to 10 ms,
+# which for whitted's 0.15 s on 2 threads (2026-12-24) is 3 % of the speedup.
 for pair in $pairs; do
   scene=${pair%%:*}; depth=${pair##*:}
   for run in $(seq "$runs"); do
     for t in 1 "$threads"; do
       log "$scene threads $t, run $run of $runs"
-      timed "threads-$scene-$t" sh -c \
-        "$glint render examples/$scene.toml -W $width -H $height -s 1 -d $depth -t $t -q -o $povtmp/threads.png 2>&1"
+      timed "threads-$scene-$t" python3 bench/startup_probe.py \
+        "$glint" render "examples/$scene.toml" -W "$width" -H "$height" -s 1 -d "$depth" -t "$t" -q -o "$povtmp/threads.png"
     done
   done
 done

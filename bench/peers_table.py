@@ -77,6 +77,18 @@ def comparison(folder):
                   f"| {share + ' %' if share else 'n/a'} | {len(gw)} + {len(pw)} |")
 
 
+def precise_walls(folder, name):
+    """The wall time of each accepted run: startup_probe.py's, to the microsecond, where the run
+    went through it, and quiet_run.py's, to 10 ms, where it did not (records made before
+    2026-12-24)."""
+    walls = []
+    for run in accepted(folder, name):
+        probe = next((json.loads(line)["startup_probe"] for line in run[2].splitlines()
+                      if line.startswith('{"startup_probe"')), None)
+        walls.append(probe["wall_s"] if probe else run[0])
+    return walls
+
+
 def thread_scaling(folder):
     counts = sorted({int(p.stem.rsplit("-", 1)[1]) for p in (folder / "raw").glob("threads-*.jsonl")})
     if not counts:
@@ -86,11 +98,11 @@ def thread_scaling(folder):
           f"| runs accepted, 1 + {many} threads |")
     print("|---|---|---|---|---|")
     for scene in SCENES:
-        one = [r[0] for r in accepted(folder, f"threads-{scene}-1")]
-        all_ = [r[0] for r in accepted(folder, f"threads-{scene}-{many}")]
+        one = precise_walls(folder, f"threads-{scene}-1")
+        all_ = precise_walls(folder, f"threads-{scene}-{many}")
         if not one and not all_:
             continue
-        print(f"| {scene} | {spread(one)} | {spread(all_)} | {ratio(median(one), median(all_), 2)} "
+        print(f"| {scene} | {spread(one, 3)} | {spread(all_, 3)} | {ratio(median(one), median(all_), 2)} "
               f"| {len(one)} + {len(all_)} |")
 
 

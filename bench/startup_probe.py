@@ -7,7 +7,8 @@ bench/peers.sh uses it for the start-up figures: POV-Ray reports each finished b
 console ("Rendered 1024 of 4096 pixels"), so the arrival of the first such line bounds from
 above when its first block finished; glint reports the moment itself (`--stats=json`,
 startup.first_tile_seconds) and the probe gives its wall time. quiet_run.py, which gates the
-run, rounds wall times to 10 ms: too coarse for a 64x64 render.
+run, rounds wall times to 10 ms: too coarse for a 64x64 render, and for the thread scaling's
+short renders, whose wall times peers.sh takes from this probe too.
 
 Usage: startup_probe.py CMD [ARG...]
 """
