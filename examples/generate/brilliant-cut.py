@@ -5,8 +5,12 @@ Proportions after Tolkowsky, "Diamond Design" (1919): table 53% of the diameter,
 angle 34.5 degrees, pavilion angle 40.75 degrees, a thin girdle. The facets follow the
 round brilliant's eightfold plan: a table, 8 star facets, 8 bezels, 16 upper girdle
 facets, the girdle band, 16 lower girdle facets and 8 pavilion mains meeting at the culet.
-The stone is convex, so every triangle is oriented outward against its centre, which the
-renderer needs to know inside from outside. Radius 1, girdle at y = 0, table up.
+Every facet faces away from the stone's centre, so each triangle is oriented outward against
+it, which the renderer needs to know inside from outside. The stone is not quite convex: each
+pavilion main, the kite from a girdle point down to the culet, is two triangles that meet in a
+shallow valley along the line between its side corners (the culet lies 0.039 outside the upper
+triangle's plane, the girdle point 0.052 outside the lower one's), where a cut stone's is one
+flat facet. Radius 1, girdle at y = 0, table up.
 Usage: python3 examples/generate/brilliant-cut.py
 """
 import math
