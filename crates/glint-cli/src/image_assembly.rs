@@ -25,7 +25,7 @@ use std::path::Path;
 pub enum ImageAssembly {
     Film(Film),
     /// The encoder's tables (1 KB of thresholds) boxed, so the two variants are alike in size.
-    /// `png` is the file compressed behind the render, from its first [`ImageAssembly::render`].
+    /// `png` is the file compressed behind the render, from the last [`ImageAssembly::render`].
     Srgb8 {
         image: Rgb8Image,
         encoder: Box<Srgb8Encoder>,
@@ -74,12 +74,11 @@ impl ImageAssembly {
             }
             Self::Srgb8 { image, encoder, png } => {
                 let encoder = &**encoder;
-                // Without a stream (a second render into the same image, which none makes, or
-                // a compressor that cannot start) the image is compressed after the render.
-                let streamed = match png {
-                    None => StreamedPng::new(settings.width, settings.height, settings.tile_size).ok().map(Box::new),
-                    Some(_) => None,
-                };
+                // Each render starts its own stream, which counts only the tiles it places; a
+                // band it leaves incomplete (a resumed render's restored tiles) and those after
+                // it are compressed after the render. Without a stream (a compressor that cannot
+                // start) the whole image is.
+                let streamed = StreamedPng::new(settings.width, settings.height, settings.tile_size).ok().map(Box::new);
                 let bands = TileBands::new(&mut image.pixels, settings.width, settings.tile_size);
                 let rendered = render_tiles_placed(scene, settings, observer, skip, &|tile, pixels| {
                     bands.place(tile, &codes_of(encoder, pixels));
