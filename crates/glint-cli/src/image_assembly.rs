@@ -24,18 +24,16 @@ use std::path::Path;
 /// A linear film, or the 8-bit sRGB codes of a PNG.
 pub enum ImageAssembly {
     Film(Film),
-    /// The encoder's tables (1 KB of thresholds) boxed, so the two variants are alike in size.
     /// `png` is the file compressed behind the render, from the last [`ImageAssembly::render`].
     Srgb8 {
         image: Rgb8Image,
-        encoder: Box<Srgb8Encoder>,
         png: Option<Box<StreamedPng>>,
     },
 }
 
 /// The codes of a tile's pixels.
-fn codes_of(encoder: &Srgb8Encoder, pixels: &[Color]) -> Vec<[u8; 3]> {
-    pixels.iter().map(|color| encoder.encode_color(*color)).collect()
+fn codes_of(pixels: &[Color]) -> Vec<[u8; 3]> {
+    pixels.iter().map(|color| Srgb8Encoder.encode_color(*color)).collect()
 }
 
 impl ImageAssembly {
@@ -50,11 +48,7 @@ impl ImageAssembly {
     /// An empty image of [`ImageAssembly::kind_for`] the output.
     pub fn for_output(format: ImageFormat, encoding: DisplayEncoding, width: u32, height: u32) -> Self {
         match Self::kind_for(format, encoding) {
-            Assembled::Srgb8Codes => Self::Srgb8 {
-                image: Rgb8Image::black(width, height),
-                encoder: Box::new(Srgb8Encoder::new()),
-                png: None,
-            },
+            Assembled::Srgb8Codes => Self::Srgb8 { image: Rgb8Image::black(width, height), png: None },
             Assembled::Film => Self::Film(Film::new(width, height)),
         }
     }
@@ -72,8 +66,7 @@ impl ImageAssembly {
                 let bands = TileBands::new(film.pixels_mut(), settings.width, settings.tile_size);
                 render_tiles_placed(scene, settings, observer, skip, &|tile, pixels| bands.place(tile, pixels))
             }
-            Self::Srgb8 { image, encoder, png } => {
-                let encoder = &**encoder;
+            Self::Srgb8 { image, png } => {
                 // Each render starts its own stream, which counts only the tiles it places; a
                 // band it leaves incomplete (a resumed render's restored tiles) and those after
                 // it are compressed after the render. Without a stream (a compressor that cannot
@@ -81,7 +74,7 @@ impl ImageAssembly {
                 let streamed = StreamedPng::new(settings.width, settings.height, settings.tile_size).ok().map(Box::new);
                 let bands = TileBands::new(&mut image.pixels, settings.width, settings.tile_size);
                 let rendered = render_tiles_placed(scene, settings, observer, skip, &|tile, pixels| {
-                    bands.place(tile, &codes_of(encoder, pixels));
+                    bands.place(tile, &codes_of(pixels));
                     if let Some(streamed) = &streamed {
                         streamed.tile_placed(tile, &bands);
                     }
@@ -96,9 +89,7 @@ impl ImageAssembly {
     pub fn write_tile(&mut self, tile: &Tile, pixels: &[Color]) {
         match self {
             Self::Film(film) => film.write_tile(tile, pixels),
-            Self::Srgb8 { image, encoder, .. } => {
-                copy_into(&mut image.pixels, image.width, tile, &codes_of(encoder, pixels))
-            }
+            Self::Srgb8 { image, .. } => copy_into(&mut image.pixels, image.width, tile, &codes_of(pixels)),
         }
     }
 
@@ -108,11 +99,11 @@ impl ImageAssembly {
         match (self, format) {
             (_, ImageFormat::Exr) => {}
             (Self::Film(film), ImageFormat::Png | ImageFormat::Ppm) => hatch_unfinished(film, tiles, finished),
-            (Self::Srgb8 { image, encoder, .. }, ImageFormat::Png | ImageFormat::Ppm) => {
+            (Self::Srgb8 { image, .. }, ImageFormat::Png | ImageFormat::Ppm) => {
                 let width = image.width as usize;
                 hatch_unfinished_with(tiles, finished, |x, y, color| {
                     if let Some(pixel) = image.pixels.get_mut(y as usize * width + x as usize) {
-                        *pixel = encoder.encode_color(color);
+                        *pixel = Srgb8Encoder.encode_color(color);
                     }
                 });
             }

@@ -2,6 +2,8 @@
 
 use glint_core::math::Color;
 
+mod thresholds;
+
 /// Encodes a linear value to sRGB, both in `[0, 1]`.
 #[inline]
 pub fn srgb_from_linear(linear: f32) -> f32 {
@@ -25,11 +27,14 @@ pub fn srgb8_from_linear(linear: f32) -> u8 {
 /// [`srgb8_from_linear`] for whole images: the same codes, found by comparing against the 255
 /// linear values where the code steps up instead of evaluating `powf` for every channel.
 ///
-/// The thresholds are found by bisection over the bit patterns of the non-negative floats,
-/// whose order is their numeric order, so threshold `k` is exactly the smallest float whose
-/// code exceeds `k` as long as [`srgb8_from_linear`] never decreases (tested around every
-/// threshold; the ignored test `every_float_in_the_unit_interval` checks all 1,065,353,217 floats
-/// in [0, 1], and passed on glibc 2.36's `powf`).
+/// The thresholds are constants ([`thresholds::NEXT_THRESHOLD_BITS`]), found once by
+/// bisection over the bit patterns of the non-negative floats, whose order is their numeric
+/// order, so threshold `k` is exactly the smallest float whose code exceeds `k` as long as
+/// [`srgb8_from_linear`] never decreases (tested around every threshold; the ignored test
+/// `every_float_in_the_unit_interval` checks all 1,065,353,217 floats in [0, 1], and passed on
+/// glibc 2.36's `powf`). Being constants, they cost a render nothing to set up (the search
+/// took about 0.25 ms before every image) and give the same codes on every platform, whatever
+/// its `powf` rounds to.
 ///
 /// A value's code is then read from a table indexed by the top 16 bits of its float (its
 /// exponent and 7 bits of mantissa), which holds the code at the start of that range of
@@ -37,45 +42,53 @@ pub fn srgb8_from_linear(linear: f32) -> u8 {
 /// (the test `no_bucket_holds_two_thresholds` checks every range), since the ranges narrow
 /// towards 0 as the steps between codes do. That is a load and a compare a channel instead of
 /// a binary search (whitted 1920x1080, converting and writing the PNG: 241 M instructions down
-/// to 147 M).
-#[derive(Clone, Debug)]
-pub struct Srgb8Encoder {
-    /// `bucket_codes[bits >> 16]`: the code of the smallest float with those top bits, for
-    /// every float in `[0, 1]`.
-    bucket_codes: Vec<u8>,
-    /// `next_threshold[k]`: the smallest linear value with a code above `k` (infinity for 255).
-    next_threshold: [f32; 256],
-}
+/// to 147 M). The table is made by the compiler ([`bucket_codes`]).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Srgb8Encoder;
 
 /// Floats sharing their top `32 - BUCKET_SHIFT` bits share a table entry.
 const BUCKET_SHIFT: u32 = 16;
 
-impl Default for Srgb8Encoder {
-    fn default() -> Self {
-        Self::new()
+/// Table entries for the floats in `[0, 1]`: 16,257.
+const BUCKETS: usize = (0x3F80_0000 >> BUCKET_SHIFT) as usize + 1;
+
+/// `BUCKET_CODES[bits >> 16]`: the code of the smallest float with those top bits, for every
+/// float in `[0, 1]`.
+static BUCKET_CODES: [u8; BUCKETS] = bucket_codes();
+
+/// `NEXT_THRESHOLD[k]`: the smallest linear value with a code above `k` (infinity for 255).
+static NEXT_THRESHOLD: [f32; 256] = next_thresholds();
+
+/// How many thresholds each bucket's first float reaches, by one sweep of the buckets and the
+/// thresholds together (both ascend). Threshold bits compare as the floats do: all are positive.
+const fn bucket_codes() -> [u8; BUCKETS] {
+    let mut codes = [0u8; BUCKETS];
+    let mut code = 0;
+    let mut bucket = 0;
+    while bucket < BUCKETS {
+        let first = (bucket as u32) << BUCKET_SHIFT;
+        while code < thresholds::NEXT_THRESHOLD_BITS.len() && thresholds::NEXT_THRESHOLD_BITS[code] <= first {
+            code += 1;
+        }
+        codes[bucket] = code as u8;
+        bucket += 1;
     }
+    codes
+}
+
+const fn next_thresholds() -> [f32; 256] {
+    let mut next = [f32::INFINITY; 256];
+    let mut code = 0;
+    while code < thresholds::NEXT_THRESHOLD_BITS.len() {
+        next[code] = f32::from_bits(thresholds::NEXT_THRESHOLD_BITS[code]);
+        code += 1;
+    }
+    next
 }
 
 impl Srgb8Encoder {
-    pub fn new() -> Self {
-        let mut next_threshold = [f32::INFINITY; 256];
-        for (code, threshold) in next_threshold[..255].iter_mut().enumerate() {
-            // Invariant: the code at `low` is at most `code`, the code at `high` above it.
-            let (mut low, mut high) = (0u32, 1.0f32.to_bits());
-            while high - low > 1 {
-                let middle = low + (high - low) / 2;
-                if usize::from(srgb8_from_linear(f32::from_bits(middle))) > code {
-                    high = middle;
-                } else {
-                    low = middle;
-                }
-            }
-            *threshold = f32::from_bits(high);
-        }
-        let count = |linear: f32| next_threshold.partition_point(|&threshold| threshold <= linear) as u8;
-        let buckets = (1.0f32.to_bits() >> BUCKET_SHIFT) + 1;
-        let bucket_codes = (0..buckets).map(|bucket| count(f32::from_bits(bucket << BUCKET_SHIFT))).collect();
-        Self { bucket_codes, next_threshold }
+    pub const fn new() -> Self {
+        Self
     }
 
     /// The code of `linear`: how many thresholds it reaches. NaN and everything below the
@@ -87,8 +100,8 @@ impl Srgb8Encoder {
         #[allow(clippy::manual_clamp)]
         let clamped = linear.max(0.0).min(1.0);
         let bits = clamped.to_bits() & 0x7FFF_FFFF;
-        let code = self.bucket_codes.get((bits >> BUCKET_SHIFT) as usize).copied().unwrap_or(255);
-        code + u8::from(self.next_threshold[usize::from(code)] <= clamped)
+        let code = BUCKET_CODES.get((bits >> BUCKET_SHIFT) as usize).copied().unwrap_or(255);
+        code + u8::from(NEXT_THRESHOLD[usize::from(code)] <= clamped)
     }
 
     /// The codes of a linear colour's three channels.
@@ -100,7 +113,7 @@ impl Srgb8Encoder {
     /// The code by binary search of the thresholds, which [`Srgb8Encoder::encode`] must equal.
     #[cfg(test)]
     fn encode_by_search(&self, linear: f32) -> u8 {
-        self.next_threshold.partition_point(|&threshold| threshold <= linear) as u8
+        NEXT_THRESHOLD.partition_point(|&threshold| threshold <= linear) as u8
     }
 }
 
@@ -114,7 +127,7 @@ mod tests {
         let encoder = Srgb8Encoder::new();
         let mut checked = 0;
         // Around every threshold, where a wrong table would first show, and on a grid.
-        for &threshold in &encoder.next_threshold[..255] {
+        for &threshold in &NEXT_THRESHOLD[..255] {
             let bits = threshold.to_bits();
             for offset in 0..=64u32 {
                 for value in [f32::from_bits(bits + offset), f32::from_bits(bits.saturating_sub(offset))] {
@@ -146,10 +159,37 @@ mod tests {
         }
     }
 
+    /// The constants are what a bisection over the floats' bit patterns finds with this
+    /// platform's `powf`: the smallest float whose code exceeds each code. Another platform's
+    /// `powf` may round a value at a threshold the other way; glint's codes stay these.
+    #[test]
+    fn the_thresholds_are_those_of_the_formula() {
+        for (code, &bits) in thresholds::NEXT_THRESHOLD_BITS.iter().enumerate() {
+            // Invariant: the code at `low` is at most `code`, the code at `high` above it.
+            let (mut low, mut high) = (0u32, 1.0f32.to_bits());
+            while high - low > 1 {
+                let middle = low + (high - low) / 2;
+                if usize::from(srgb8_from_linear(f32::from_bits(middle))) > code {
+                    high = middle;
+                } else {
+                    low = middle;
+                }
+            }
+            assert_eq!(
+                bits,
+                high,
+                "code {code}: {:e} against the search's {:e}",
+                f32::from_bits(bits),
+                f32::from_bits(high)
+            );
+        }
+        assert!(thresholds::NEXT_THRESHOLD_BITS.windows(2).all(|pair| pair[0] < pair[1]));
+    }
+
     #[test]
     fn no_bucket_holds_two_thresholds() {
         let encoder = Srgb8Encoder::new();
-        let buckets = encoder.bucket_codes.len() as u32;
+        let buckets = BUCKET_CODES.len() as u32;
         assert_eq!(buckets, 16_257);
         for bucket in 0..buckets {
             let first = f32::from_bits(bucket << BUCKET_SHIFT);
