@@ -122,7 +122,10 @@ mod tests {
     use super::*;
     use approx::assert_relative_eq;
 
+    /// Exact against [`srgb8_from_linear`], so against the `powf` the thresholds were found
+    /// with (glibc's); elsewhere a value at a threshold may round the other way.
     #[test]
+    #[cfg_attr(not(target_env = "gnu"), ignore = "the thresholds are those of glibc's powf")]
     fn the_table_gives_the_codes_of_the_formula() {
         let encoder = Srgb8Encoder::new();
         let mut checked = 0;
@@ -159,10 +162,11 @@ mod tests {
         }
     }
 
-    /// The constants are what a bisection over the floats' bit patterns finds with this
-    /// platform's `powf`: the smallest float whose code exceeds each code. Another platform's
-    /// `powf` may round a value at a threshold the other way; glint's codes stay these.
+    /// The constants are what a bisection over the floats' bit patterns finds with glibc's
+    /// `powf`: the smallest float whose code exceeds each code. Another platform's `powf` may
+    /// round a value at a threshold the other way; glint's codes stay these.
     #[test]
+    #[cfg_attr(not(target_env = "gnu"), ignore = "the thresholds are those of glibc's powf")]
     fn the_thresholds_are_those_of_the_formula() {
         for (code, &bits) in thresholds::NEXT_THRESHOLD_BITS.iter().enumerate() {
             // Invariant: the code at `low` is at most `code`, the code at `high` above it.
