@@ -27,7 +27,7 @@ pub fn srgb8_from_linear(linear: f32) -> u8 {
 /// [`srgb8_from_linear`] for whole images: the same codes, found by comparing against the 255
 /// linear values where the code steps up instead of evaluating `powf` for every channel.
 ///
-/// The thresholds are constants ([`thresholds::NEXT_THRESHOLD_BITS`]), found once by
+/// The thresholds are constants (`srgb/thresholds.rs`), found once by
 /// bisection over the bit patterns of the non-negative floats, whose order is their numeric
 /// order, so threshold `k` is exactly the smallest float whose code exceeds `k` as long as
 /// [`srgb8_from_linear`] never decreases (tested around every threshold; the ignored test
@@ -42,7 +42,7 @@ pub fn srgb8_from_linear(linear: f32) -> u8 {
 /// (the test `no_bucket_holds_two_thresholds` checks every range), since the ranges narrow
 /// towards 0 as the steps between codes do. That is a load and a compare a channel instead of
 /// a binary search (whitted 1920x1080, converting and writing the PNG: 241 M instructions down
-/// to 147 M). The table is made by the compiler ([`bucket_codes`]).
+/// to 147 M). The table is made by the compiler (`bucket_codes`, a `const fn`).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Srgb8Encoder;
 
