@@ -50,7 +50,7 @@ pub struct Srgb8Encoder;
 const BUCKET_SHIFT: u32 = 16;
 
 /// Table entries for the floats in `[0, 1]`: 16,257.
-const BUCKETS: usize = (0x3F80_0000 >> BUCKET_SHIFT) as usize + 1;
+const BUCKETS: usize = (1.0f32.to_bits() >> BUCKET_SHIFT) as usize + 1;
 
 /// `BUCKET_CODES[bits >> 16]`: the code of the smallest float with those top bits, for every
 /// float in `[0, 1]`.
