@@ -62,17 +62,17 @@ struct Packing {
 }
 
 impl Packing {
-    fn add(&mut self, sizes: impl Iterator<Item = u32>, full: u32) {
+    fn add(&mut self, sizes: impl Iterator<Item = u32>, full: u64) {
         for size in sizes {
             self.rays += u64::from(size);
             self.packets += 1;
-            if size == full {
+            if u64::from(size) == full {
                 self.in_full_packets += u64::from(size);
             }
         }
     }
 
-    fn report(&self, name: &str, full: u32) {
+    fn report(&self, name: &str, full: u64) {
         let share = 100.0 * self.in_full_packets as f64 / self.rays.max(1) as f64;
         println!(
             "{name}: {} rays in {} packets, {:.2} rays a packet; {share:.1} % of the rays in packets of all {full}",
@@ -106,13 +106,13 @@ fn run() -> Result<(), Box<dyn Error>> {
     if block == 0 {
         return Err("BLOCK must be at least 1".into());
     }
-    let full = samples_per_axis * samples_per_axis * block * block;
+    let full = u64::from(samples_per_axis).pow(2).saturating_mul(u64::from(block).pow(2));
     let (mut tree_rays, mut feelers) = (Packing::default(), Packing::default());
     for top in (0..settings.height).step_by(block as usize) {
         for left in (0..settings.width).step_by(block as usize) {
             let mut group = GroupPaths::default();
-            for y in top..(top + block).min(settings.height) {
-                for x in left..(left + block).min(settings.width) {
+            for y in top..top.saturating_add(block).min(settings.height) {
+                for x in left..left.saturating_add(block).min(settings.width) {
                     for tree in explain_pixel(&loaded.built.scene, &settings, x, y)?.trees {
                         group.add_tree(&tree, &mut Vec::new());
                     }
