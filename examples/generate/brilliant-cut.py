@@ -6,11 +6,10 @@ angle 34.5 degrees, pavilion angle 40.75 degrees, a thin girdle. The facets foll
 round brilliant's eightfold plan: a table, 8 star facets, 8 bezels, 16 upper girdle
 facets, the girdle band, 16 lower girdle facets and 8 pavilion mains meeting at the culet.
 Every facet faces away from the stone's centre, so each triangle is oriented outward against
-it, which the renderer needs to know inside from outside. The stone is not quite convex: each
-pavilion main, the kite from a girdle point down to the culet, is two triangles that meet in a
-shallow valley along the line between its side corners (the culet lies 0.039 outside the upper
-triangle's plane, the girdle point 0.052 outside the lower one's), where a cut stone's is one
-flat facet. Radius 1, girdle at y = 0, table up.
+it, which the renderer needs to know inside from outside. Each pavilion main, the kite from a
+girdle point down to the culet, is two triangles in one plane, as a cut stone's is one flat
+facet, so the stone is convex (every vertex lies on or behind every facet's plane). Radius 1,
+girdle at y = 0, table up.
 Usage: python3 examples/generate/brilliant-cut.py
 """
 import math
@@ -41,8 +40,12 @@ table = [vertex(TABLE, 45 * k, top + crown_height) for k in range(8)]
 star = [vertex((TABLE + RADIUS) / 2, 45 * k + 22.5, top + crown_height / 2) for k in range(8)]
 girdle_top = [vertex(RADIUS, 22.5 * j, top) for j in range(16)]
 girdle_bottom = [vertex(RADIUS, 22.5 * j, bottom) for j in range(16)]
-# Where the lower girdle facets meet the pavilion mains.
-pavilion = [vertex(0.45 * RADIUS, 45 * k, bottom - 0.55 * pavilion_depth) for k in range(8)]
+# Where the lower girdle facets meet the pavilion mains: on the plane of the main between
+# them, which the culet and the girdle point at the main's middle span at the pavilion angle,
+# so each main (two triangles) is one flat kite.
+PAVILION_POINT = 0.45 * RADIUS
+main_span = PAVILION_POINT * math.cos(math.radians(22.5)) / RADIUS
+pavilion = [vertex(PAVILION_POINT, 45 * k, bottom - pavilion_depth * (1 - main_span)) for k in range(8)]
 culet = vertex(0.0, 0.0, bottom - pavilion_depth)
 
 faces = []
