@@ -92,3 +92,17 @@ fn missing_broken_and_open_mesh_files_are_errors_in_place() {
     assert!(directory_as_mesh.contains("it is a directory"), "{directory_as_mesh}");
     std::fs::remove_dir_all(&directory).unwrap();
 }
+
+#[test]
+fn the_brilliant_of_the_examples_is_convex_and_the_bunny_is_not() {
+    // examples/generate/brilliant-cut.py cuts each pavilion main as one flat kite.
+    let text = "[[object]]\ntype = \"mesh\"\nfile = \"meshes/brilliant.obj\"\n\n\
+                [[object]]\ntype = \"mesh\"\nfile = \"meshes/bunny.ply\"\ntransform = [{ translate = [3, 0, 0] }]\n";
+    let loaded = load(text, &meshes_directory()).unwrap();
+    let notes = &loaded.built.notes;
+    assert!(notes.iter().any(|note| note.contains("brilliant.obj: 110 triangles, closed, convex")), "{notes:?}");
+    assert!(
+        notes.iter().any(|note| note.contains("bunny.ply: 3674 triangles, closed") && !note.contains("convex")),
+        "{notes:?}"
+    );
+}

@@ -428,4 +428,18 @@ mod tests {
         assert!(mesh.contains(Vec3A::ZERO) && !mesh.contains(Vec3A::splat(2.0)));
         assert!(mesh.occluded(&ray, f32::INFINITY) && !mesh.occluded(&ray, 3.9));
     }
+
+    #[test]
+    fn a_small_sphere_mesh_is_convex_and_a_large_one_is_not_checked() {
+        // Every vertex on the sphere, every face a flat band of its hull.
+        use super::super::mesh_data::CONVEX_CHECK_MAX_TRIANGLES;
+        use super::super::{Reentry, Shape};
+        let small = TriangleMesh::new(sphere_mesh(8), false).unwrap();
+        assert!(small.report().convex, "{:?}", small.report());
+        assert_eq!(Shape::Mesh(std::sync::Arc::new(small)).reentry(), Reentry::Inwards);
+        let large = TriangleMesh::new(sphere_mesh(34), false).unwrap();
+        assert!(large.triangle_count() > CONVEX_CHECK_MAX_TRIANGLES, "{}", large.triangle_count());
+        assert!(large.report().closed && !large.report().convex, "{:?}", large.report());
+        assert_eq!(Shape::Mesh(std::sync::Arc::new(large)).reentry(), Reentry::Possible);
+    }
 }

@@ -47,7 +47,23 @@ pub struct MeshReport {
     pub closed: bool,
     /// The closed mesh was oriented inwards, and its triangles were turned.
     pub flipped: bool,
+    /// The mesh is closed and convex: no vertex lies in front of any triangle's plane by
+    /// more than [`CONVEX_TOLERANCE`] of its size. A ray that leaves it outwards cannot meet
+    /// it again ([`super::Reentry::Inwards`]). Checked for meshes of up to
+    /// [`CONVEX_CHECK_MAX_TRIANGLES`] triangles (every vertex against every plane); larger
+    /// ones count as not convex.
+    pub convex: bool,
 }
+
+/// How far in front of a triangle's plane a vertex of a convex mesh may lie, as a share of
+/// the mesh's size (the largest extent of its box): ten times the rounding of a vertex
+/// written with six decimals at size 1, and less than the offset a ray leaving the surface
+/// takes (`spawn_ray`, about 4e-7 of the point's magnitude) would need to meet such a fold.
+pub const CONVEX_TOLERANCE: f64 = 1.0e-6;
+
+/// The largest mesh whose convexity is checked: the check tests every vertex against every
+/// triangle's plane, 2,048 x 1,026 tests at most (a few milliseconds).
+pub const CONVEX_CHECK_MAX_TRIANGLES: usize = 2048;
 
 impl MeshData {
     fn vertex(&self, index: u32) -> Vec3A {
@@ -183,6 +199,26 @@ impl MeshData {
             .sum()
     }
 
+    /// Whether the (closed, outward) mesh is convex: every vertex on or behind every
+    /// triangle's plane, within [`CONVEX_TOLERANCE`] of the mesh's size. In `f64`, so the
+    /// test's own rounding is far below the tolerance.
+    fn is_convex(&self) -> bool {
+        if self.triangles.len() > CONVEX_CHECK_MAX_TRIANGLES {
+            return false;
+        }
+        let vertices: Vec<_> = self.positions.iter().map(|&p| Vec3A::from_array(p).as_dvec3()).collect();
+        let (mut min, mut max) = (vertices[0], vertices[0]);
+        for vertex in &vertices {
+            (min, max) = (min.min(*vertex), max.max(*vertex));
+        }
+        let allowed = CONVEX_TOLERANCE * (max - min).max_element();
+        self.triangles.iter().all(|&[a, b, c]| {
+            let (a, b, c) = (vertices[a as usize], vertices[b as usize], vertices[c as usize]);
+            let normal = (b - a).cross(c - a).normalize_or_zero();
+            vertices.iter().all(|vertex| normal.dot(*vertex - a) <= allowed)
+        })
+    }
+
     /// Turns every triangle (so its normal points the other way).
     pub fn flip(&mut self) {
         for triangle in &mut self.triangles {
@@ -221,6 +257,7 @@ impl MeshData {
         if flipped {
             self.flip();
         }
+        let convex = closed && self.is_convex();
         if !smooth {
             self.normals = None;
         } else if self.normals.is_none() {
@@ -232,6 +269,7 @@ impl MeshData {
             dropped_degenerate,
             closed,
             flipped,
+            convex,
         })
     }
 }
@@ -257,6 +295,25 @@ mod tests {
         // Corner normals point out along the diagonal.
         let normal = Vec3A::from_array(cube.normals.as_ref().unwrap()[7]);
         assert!((normal - Vec3A::ONE.normalize()).length() < 1e-5, "{normal:?}");
+    }
+
+    #[test]
+    fn a_cube_is_convex_and_one_with_a_corner_pushed_in_is_not() {
+        assert!(cube().prepare(false).unwrap().convex);
+        // Corner (1, 1, 1) pushed towards the centre: the three faces around it fold inwards
+        // along their diagonals, and their other corners stand in front of the folded halves.
+        let mut dented = cube();
+        dented.positions[7] = [0.6, 0.6, 0.6];
+        let report = dented.prepare(false).unwrap();
+        assert!(report.closed && !report.convex, "{report:?}");
+        // Pulled out instead, each of the three faces folds outwards along its diagonal
+        // through that corner: a roof, still convex.
+        let mut peaked = cube();
+        peaked.positions[7] = [1.2, 1.2, 1.2];
+        assert!(peaked.prepare(false).unwrap().convex);
+        let mut open = cube();
+        open.triangles.truncate(10);
+        assert!(!open.prepare(false).unwrap().convex, "an open mesh is not convex");
     }
 
     #[test]

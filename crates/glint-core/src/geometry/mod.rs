@@ -187,10 +187,11 @@ pub enum Reentry {
     /// A flat surface (a plane, a triangle, a disk, a quad): a ray that leaves it on either
     /// side never meets it again.
     Never,
-    /// A convex solid (a sphere, a box, a capped cylinder or cone, a capsule): a ray that
-    /// leaves its surface outwards never meets it again; one that goes inwards crosses it.
+    /// A convex solid (a sphere, a box, a capped cylinder or cone, a capsule, a convex mesh):
+    /// a ray that leaves its surface outwards never meets it again; one that goes inwards
+    /// crosses it.
     Inwards,
-    /// Anything else (a mesh, a torus, a CSG, an open tube): a ray may meet it again.
+    /// Anything else (another mesh, a torus, a CSG, an open tube): a ray may meet it again.
     Possible,
 }
 
@@ -221,6 +222,7 @@ impl Shape {
             Shape::Sphere(_) | Shape::Box(_) | Shape::Capsule(_) => Reentry::Inwards,
             Shape::Cylinder(cylinder) if cylinder.capped => Reentry::Inwards,
             Shape::Cone(cone) if cone.capped => Reentry::Inwards,
+            Shape::Mesh(mesh) if mesh.report().convex => Reentry::Inwards,
             Shape::Cylinder(_) | Shape::Cone(_) | Shape::Mesh(_) | Shape::Torus(_) | Shape::Csg(_) => Reentry::Possible,
         }
     }

@@ -148,7 +148,11 @@ impl<'a> GeometryBuilder<'a> {
                         0 => String::new(),
                         dropped => format!(" ({dropped} degenerate dropped)"),
                     },
-                    if report.closed { "closed" } else { "open (transparent, it is a thin sheet)" }
+                    match (report.closed, report.convex) {
+                        (true, true) => "closed, convex",
+                        (true, false) => "closed",
+                        (false, _) => "open (transparent, it is a thin sheet)",
+                    }
                 ));
                 Some(Arc::new(mesh))
             }
