@@ -48,9 +48,9 @@ pub struct MeshReport {
     /// The closed mesh was oriented inwards, and its triangles were turned.
     pub flipped: bool,
     /// The mesh is closed and convex: no vertex lies in front of any triangle's plane by
-    /// more than [`CONVEX_TOLERANCE`] of its size. A ray that leaves it outwards cannot meet
-    /// it again ([`super::Reentry::Inwards`]). Checked for meshes of up to
-    /// [`CONVEX_CHECK_MAX_TRIANGLES`] triangles (every vertex against every plane); larger
+    /// more than a millionth of its size (`CONVEX_TOLERANCE`). A ray that leaves it outwards
+    /// cannot meet it again ([`super::Reentry::Inwards`]). Checked for meshes of up to 2,048
+    /// triangles (`CONVEX_CHECK_MAX_TRIANGLES`: every vertex against every plane); larger
     /// ones count as not convex.
     pub convex: bool,
 }
