@@ -56,9 +56,9 @@ pub struct MeshReport {
 }
 
 /// How far in front of a triangle's plane a vertex of a convex mesh may lie, as a share of
-/// the mesh's size (the largest extent of its box): ten times the rounding of a vertex
-/// written with six decimals at size 1, and less than the offset a ray leaving the surface
-/// takes (`spawn_ray`, about 4e-7 of the point's magnitude) would need to meet such a fold.
+/// the mesh's size (the largest extent of its box): about ten times what the rounding of a
+/// file's vertices gives a convex model (the examples' brilliant, written with six decimals:
+/// 1.1e-7), and far below any fold a model is meant to have.
 pub const CONVEX_TOLERANCE: f64 = 1.0e-6;
 
 /// The largest mesh whose convexity is checked: the check tests every vertex against every
@@ -207,10 +207,9 @@ impl MeshData {
             return false;
         }
         let vertices: Vec<_> = self.positions.iter().map(|&p| Vec3A::from_array(p).as_dvec3()).collect();
-        let (mut min, mut max) = (vertices[0], vertices[0]);
-        for vertex in &vertices {
-            (min, max) = (min.min(*vertex), max.max(*vertex));
-        }
+        let Some(&first) = vertices.first() else { return false };
+        let (min, max) =
+            vertices.iter().fold((first, first), |(min, max), vertex| (min.min(*vertex), max.max(*vertex)));
         let allowed = CONVEX_TOLERANCE * (max - min).max_element();
         self.triangles.iter().all(|&[a, b, c]| {
             let (a, b, c) = (vertices[a as usize], vertices[b as usize], vertices[c as usize]);
