@@ -57,8 +57,8 @@ pub struct MeshReport {
 
 /// How far in front of a triangle's plane a vertex of a convex mesh may lie, as a share of
 /// the mesh's size (the largest extent of its box): about ten times what the rounding of a
-/// file's vertices gives a convex model (the examples' brilliant, written with six decimals:
-/// 1.1e-7), and far below any fold a model is meant to have.
+/// file's vertices gives a convex model (the examples' brilliant, 2 across, written with six
+/// decimals: 1.1e-7 at most), and far below any fold a model is meant to have.
 pub const CONVEX_TOLERANCE: f64 = 1.0e-6;
 
 /// The largest mesh whose convexity is checked: the check tests every vertex against every
