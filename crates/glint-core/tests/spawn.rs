@@ -6,9 +6,10 @@
 mod common;
 
 use common::{shape, torus, unit_vector, vector};
-use glint_core::geometry::{Cone, Cylinder, Primitive, Reentry, Shape, Sphere, SurfaceHit};
+use glint_core::geometry::{Cone, Cylinder, MeshData, Primitive, Reentry, Shape, Sphere, SurfaceHit, TriangleMesh};
 use glint_core::math::{Ray, Transform, Vec3A, spawn_ray};
 use proptest::prelude::*;
+use std::sync::Arc;
 
 /// Random rotation, scale and translation up to 1000 away. Scales differ by at most 25:1
 /// between axes: stretched further, a ray that leaves a curved surface at a moderate angle in
@@ -79,6 +80,27 @@ fn aimed_ray(primitive: &Primitive, from: Vec3A, aim: Vec3A) -> Ray {
     Ray::new(target + from * distance, (-from).normalize())
 }
 
+/// A convex mesh around the origin: an `n`-sided bipyramid (a ring of `n` corners with an
+/// apex above and below), flat or stretched, of 2n triangles. Prepared meshes face outwards
+/// whichever way they are wound, and these are convex (`MeshReport::convex`).
+fn convex_mesh() -> impl Strategy<Value = Shape> {
+    (3u32..12, 0.1f32..3.0, 0.05f32..3.0, 0.05f32..3.0).prop_map(|(n, radius, up, down)| {
+        let mut positions: Vec<[f32; 3]> = (0..n)
+            .map(|k| {
+                let angle = std::f32::consts::TAU * k as f32 / n as f32;
+                [radius * angle.cos(), 0.0, radius * angle.sin()]
+            })
+            .collect();
+        positions.push([0.0, up, 0.0]);
+        positions.push([0.0, -down, 0.0]);
+        let (top, bottom) = (n, n + 1);
+        let triangles = (0..n).flat_map(|k| [[k, (k + 1) % n, top], [(k + 1) % n, k, bottom]]).collect();
+        let mesh = TriangleMesh::new(MeshData { positions, triangles, ..MeshData::default() }, false).unwrap();
+        assert!(mesh.report().convex, "{:?}", mesh.report());
+        Shape::Mesh(Arc::new(mesh))
+    })
+}
+
 fn first_hit(primitive: &Primitive, ray: &Ray) -> Option<SurfaceHit> {
     primitive.intersect(ray, f32::INFINITY).map(|candidate| primitive.surface_hit(ray, &candidate, 0))
 }
@@ -121,7 +143,7 @@ proptest! {
     /// leaving it outwards; and a convex one is closed, so a ray going in does meet it again.
     #[test]
     fn a_shape_that_a_ray_cannot_meet_again_is_not_met_again(
-        shape in shape(),
+        shape in prop_oneof![shape(), convex_mesh()],
         world_from_object in transform(),
         from in unit_vector(),
         aim in vector(1.0),
