@@ -22,6 +22,10 @@ pub struct WatertightRay {
     shear_x: f32,
     shear_y: f32,
     shear_z: f32,
+    /// `|d[kx]|` and `|d[ky]|`: the shear adds `d[kx] z'` to a corner's x', whose rounding
+    /// the bound on `t` carries.
+    direction_x_abs: f32,
+    direction_y_abs: f32,
 }
 
 impl WatertightRay {
@@ -33,7 +37,15 @@ impl WatertightRay {
         let ky = (kx + 1) % 3;
         // An array: indexing a glam vector by a run-time axis is a jump table.
         let d = d.to_array();
-        Self { origin: ray.origin, kz, shear_x: -d[kx] / d[kz], shear_y: -d[ky] / d[kz], shear_z: 1.0 / d[kz] }
+        Self {
+            origin: ray.origin,
+            kz,
+            shear_x: -d[kx] / d[kz],
+            shear_y: -d[ky] / d[kz],
+            shear_z: 1.0 / d[kz],
+            direction_x_abs: d[kx].abs(),
+            direction_y_abs: d[ky].abs(),
+        }
     }
 
     /// The axis that becomes z: callers that test many triangles pick the matching
@@ -97,16 +109,30 @@ impl WatertightRay {
         }
         let inverse = 1.0 / determinant;
         let t = t_scaled * inverse;
-        // pbrt-v4: bound the error of t, and accept only hits beyond it.
-        let max_z = Vec3A::new(a.z, b.z, c.z).abs().max_element();
-        let max_x = Vec3A::new(a.x, b.x, c.x).abs().max_element();
-        let max_y = Vec3A::new(a.y, b.y, c.y).abs().max_element();
-        let delta_z = gamma(3) * max_z;
-        let delta_x = gamma(5) * (max_x + max_z);
-        let delta_y = gamma(5) * (max_y + max_z);
-        let delta_e = 2.0 * (gamma(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
-        let max_e = Vec3A::new(e0, e1, e2).abs().max_element();
-        let delta_t = 3.0 * (gamma(3) * max_e * max_z + delta_e * max_z + delta_z * max_e) * inverse.abs();
+        // pbrt-v4 (section 6.8.7) bounds the error of t and accepts only hits beyond it,
+        // which keeps a spawned ray off the triangle it leaves. Two changes make the bound
+        // tighter and keep it a bound:
+        // - pbrt takes each quantity's maximum over the triangle. Here each term keeps its
+        //   own vertices' values, the same derivation without the maxima: the error of edge
+        //   function i comes from the two corners it is made of and is weighted by the third
+        //   corner's z.
+        // - pbrt bounds the sheared term S_x z of x' = x + S_x z by |z'| = |z / d[kz]|,
+        //   which assumes |d[kz]| <= 1. The term is -d[kx] z', so its rounding is bounded by
+        //   |d[kx]| |z'| for any length: tighter for the short directions of a ray mapped
+        //   into a scaled-up object, and still a bound for the long ones of a scaled-down one.
+        // With pbrt's bound, a ray into a thin convex solid near an edge had its way out, on
+        // the tall facet beside it, rejected as rounding at a thousandth of the facet's length.
+        let (x, y, z) =
+            (Vec3A::new(a.x, b.x, c.x).abs(), Vec3A::new(a.y, b.y, c.y).abs(), Vec3A::new(a.z, b.z, c.z).abs());
+        let of_edges = |v: Vec3A| Vec3A::new(v.y, v.z, v.x).max(Vec3A::new(v.z, v.x, v.y));
+        let delta_x = gamma(5) * of_edges(x + self.direction_x_abs * z);
+        let delta_y = gamma(5) * of_edges(y + self.direction_y_abs * z);
+        let (edge_x, edge_y) = (of_edges(x), of_edges(y));
+        let delta_e = 2.0 * (gamma(2) * edge_x * edge_y + delta_y * edge_x + delta_x * edge_y);
+        let e = Vec3A::new(e0, e1, e2).abs();
+        // Each term e_i z_i: the product's and the sum's rounding (gamma(3)), the edge
+        // function's error, and z's own (gamma(3) |z|).
+        let delta_t = ((2.0 * gamma(3)) * e * z + delta_e * z).element_sum() * inverse.abs();
         if t <= delta_t || t >= t_max {
             return None;
         }
@@ -208,6 +234,59 @@ mod tests {
                 prop_assert!(!hit || kept & (1 << lane) != 0, "lane {} hit but screened out", lane);
             }
         }
+    }
+
+    /// The exact parameter of the triangle's plane along the ray, in f64: the inputs are f32,
+    /// so their differences and products are exact or nearly so.
+    fn plane_t(corners: [Vec3A; 3], origin: Vec3A, direction: Vec3A) -> f64 {
+        let wide = |v: Vec3A| glam::DVec3::new(v.x.into(), v.y.into(), v.z.into());
+        let [p0, p1, p2] = corners.map(wide);
+        let normal = (p1 - p0).cross(p2 - p0);
+        normal.dot(p0 - wide(origin)) / normal.dot(wide(direction))
+    }
+
+    proptest! {
+        /// The bound on t stays a bound: every hit reported lies truly in front of the ray,
+        /// for rays that start within rounding of the triangle's plane (as spawned rays do)
+        /// with directions from a thousandth to a thousand long (as rays mapped into scaled
+        /// objects are).
+        #[test]
+        fn every_hit_reported_is_truly_in_front_of_the_ray(
+            corners in [point(), point(), point()],
+            weights in (0.0f32..1.0, 0.0f32..1.0),
+            offset in -64i32..64,
+            direction in point(),
+            length_exponent in -10i32..10,
+        ) {
+            let corners = corners.map(Vec3A::from_array);
+            let normal = (corners[1] - corners[0]).cross(corners[2] - corners[0]);
+            prop_assume!(normal.length() > 1e-3);
+            let (u, v) = if weights.0 + weights.1 > 1.0 { (1.0 - weights.0, 1.0 - weights.1) } else { weights };
+            let on_plane = corners[0] + (corners[1] - corners[0]) * u + (corners[2] - corners[0]) * v;
+            let origin = on_plane + normal.normalize() * (offset as f32 * 1e-7 * on_plane.abs().max_element().max(1.0));
+            let direction = Vec3A::from_array(direction) * 2f32.powi(length_exponent);
+            prop_assume!(direction.length_squared() > 0.0);
+            let exact = plane_t(corners, origin, direction);
+            let reported = WatertightRay::new(&Ray::new(origin, direction)).intersect(corners[0], corners[1], corners[2], f32::INFINITY);
+            if let Some((t, _, _)) = reported {
+                prop_assert!(exact > 0.0, "a hit at t = {} reported, exactly at {}", t, exact);
+            }
+        }
+    }
+
+    /// A tall facet seen almost edge-on, met just past the ray's origin by a ray a tenth
+    /// long (a ray mapped into an object scaled ten times): pbrt-v4's bound, which takes the
+    /// far corner's z (210 along the ray) into every term, put this hit at t = 0.026 within
+    /// its own rounding (the bound was 0.22); the bound term by term does not.
+    #[test]
+    fn a_near_hit_on_a_tall_oblique_facet_is_found() {
+        let near = 0.0026f32;
+        // The plane z = near - 30 y, crossed by the ray up the z axis at y = 0.
+        let corners =
+            [Vec3A::new(-0.2, -0.1, near + 3.0), Vec3A::new(0.2, -0.1, near + 3.0), Vec3A::new(0.0, 0.7, near - 21.0)];
+        let ray = WatertightRay::new(&Ray::new(Vec3A::ZERO, Vec3A::Z * 0.1));
+        let (t, _, _) = ray.intersect(corners[0], corners[1], corners[2], f32::INFINITY).expect("crossed at t = 0.026");
+        assert!((t - near / 0.1).abs() < 1e-4, "t = {t}");
     }
 
     #[test]
