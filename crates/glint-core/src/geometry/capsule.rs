@@ -1,7 +1,7 @@
 use super::cylinder::{nearest, visit_all};
 use super::{Candidate, Intersect, LocalHit};
 use crate::math::float::gamma;
-use crate::math::roots::quadratic;
+use crate::math::roots::line_ball_roots;
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::f32::consts::TAU;
 use std::ops::ControlFlow;
@@ -33,7 +33,7 @@ impl Capsule {
             entry = Some(entry.map_or(t, |entry| entry.min(t)));
             exit = Some(exit.map_or(t, |exit| exit.max(t)));
         };
-        if let Some((t0, t1)) = quadratic(d.x * d.x + d.z * d.z, o.x * d.x + o.z * d.z, o.x * o.x + o.z * o.z - r2) {
+        if let Some((t0, t1)) = line_ball_roots(Vec3A::new(o.x, 0.0, o.z), Vec3A::new(d.x, 0.0, d.z), r2) {
             for t in [t0, t1] {
                 if (0.0..=self.length).contains(&(o.y + t * d.y)) {
                     cross(t);
@@ -42,7 +42,7 @@ impl Capsule {
         }
         for (center_y, beyond) in [(0.0f32, -1.0f32), (self.length, 1.0)] {
             let f = o - Vec3A::new(0.0, center_y, 0.0);
-            if let Some((t0, t1)) = quadratic(d.length_squared(), f.dot(d), f.length_squared() - r2) {
+            if let Some((t0, t1)) = line_ball_roots(f, d, r2) {
                 for t in [t0, t1] {
                     if (o.y + t * d.y - center_y) * beyond > 0.0 {
                         cross(t);

@@ -43,20 +43,19 @@ impl Cylinder {
         let mut side = None;
         let a = d.x * d.x + d.z * d.z;
         if a > 0.0 {
-            // The 2D circle test with the precise discriminant of the sphere's (see
-            // sphere.rs): r^2 minus the squared distance of the line from the axis.
+            // The 2D circle test and roots with the precise discriminant of `line_ball_roots`:
+            // a times r^2 minus the squared distance of the line from the axis. The naive
+            // `half_b^2 - a c` cancels for a ray almost along the axis, where it put a side
+            // hit just below the rim above it, past the top, and the ray slipped in unseen
+            // between the side and the cap.
             let half_b = o.x * d.x + o.z * d.z;
             let (px, pz) = (o.x - half_b / a * d.x, o.z - half_b / a * d.z);
             let discriminant_over_a = radius_squared - (px * px + pz * pz);
+            // Where it is NaN no root is formed: no hit.
             if discriminant_over_a >= 0.0 {
                 let c = o.x * o.x + o.z * o.z - radius_squared;
-                let discriminant = half_b * half_b - a * c;
-                // `quadratic` returns no roots where the discriminant is negative; where it is
-                // NaN its roots are NaN, which no height test below keeps: no hit either way.
-                if discriminant >= 0.0 {
-                    let q = -(half_b + discriminant.sqrt().copysign(half_b));
-                    side = Some(if q == 0.0 { ([-half_b, -half_b], [a, a]) } else { ([q, c], [a, q]) });
-                }
+                let q = -(half_b + (a * discriminant_over_a).sqrt().copysign(half_b));
+                side = Some(if q == 0.0 { ([-half_b, -half_b], [a, a]) } else { ([q, c], [a, q]) });
             }
         }
         let ([side_0, side_1], [side_over_0, side_over_1]) = side.unwrap_or(([0.0; 2], [1.0; 2]));
@@ -82,22 +81,24 @@ impl Cylinder {
     /// reference [`Cylinder::hits`] is tested against.
     #[cfg(test)]
     fn hits_one_by_one(&self, ray: &Ray) -> [Option<Candidate>; 4] {
-        use crate::math::roots::quadratic;
         let (o, d) = (ray.origin, ray.direction);
         let mut found = [None; 4];
         let a = d.x * d.x + d.z * d.z;
         if a > 0.0 {
+            // `line_ball_roots` in two dimensions, written out: its dot product would add the
+            // zero y terms, which turns a -0 `half_b` into +0 and swaps the stable pair's roles.
             let half_b = o.x * d.x + o.z * d.z;
             let (px, pz) = (o.x - half_b / a * d.x, o.z - half_b / a * d.z);
             let discriminant_over_a = self.radius * self.radius - (px * px + pz * pz);
             if discriminant_over_a >= 0.0 {
                 let c = o.x * o.x + o.z * o.z - self.radius * self.radius;
-                if let Some((t0, t1)) = quadratic(a, half_b, c) {
-                    for (slot, t) in [t0, t1].into_iter().enumerate() {
-                        let y = o.y + t * d.y;
-                        if (self.bottom..=self.top).contains(&y) {
-                            found[slot] = Some(Candidate { t, part: SIDE, u: 0.0, v: 0.0 });
-                        }
+                let q = -(half_b + (a * discriminant_over_a).sqrt().copysign(half_b));
+                let (t0, t1) = if q == 0.0 { (-half_b / a, -half_b / a) } else { (q / a, c / q) };
+                let (t0, t1) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
+                for (slot, t) in [t0, t1].into_iter().enumerate() {
+                    let y = o.y + t * d.y;
+                    if (self.bottom..=self.top).contains(&y) {
+                        found[slot] = Some(Candidate { t, part: SIDE, u: 0.0, v: 0.0 });
                     }
                 }
             }
@@ -361,6 +362,30 @@ mod tests {
             rays.push(Ray::new(Vec3A::new(1.0, origin.y, origin.z), Vec3A::new(0.0, direction.y, 1.0)));
         }
         rays
+    }
+
+    /// A ray almost along the axis (a ray mapped into a cylinder stretched 20 times along it)
+    /// entering the side 1.3e-4 below the rim: with the naive discriminant its side hit came
+    /// out 9e-5 above the rim, past the top, and it went in unseen, to hit the bottom cap
+    /// from inside. Found by the outward property of tests/spawn.rs.
+    #[test]
+    fn a_ray_almost_along_the_axis_enters_through_the_side_just_below_the_rim() {
+        let cylinder = Cylinder { radius: 1.4630326, bottom: 0.0, top: 0.45464393, capped: true };
+        let (origin, direction) =
+            (Vec3A::new(-1.6113081, 68.66379, -3.081251), Vec3A::new(0.03612073, -0.9953719, 0.027734198));
+        let ray = Ray::new(origin, direction);
+        // The entry in f64: the nearer root of |(o + t d)_xz|^2 = r^2.
+        let wide = |v: f32| f64::from(v);
+        let (ox, oz, dx, dz) = (wide(origin.x), wide(origin.z), wide(direction.x), wide(direction.z));
+        let (a, half_b, c) = (dx * dx + dz * dz, ox * dx + oz * dz, ox * ox + oz * oz - wide(cylinder.radius).powi(2));
+        let entry = (-half_b - (half_b * half_b - a * c).sqrt()) / a;
+        let below_rim = wide(cylinder.top) - (wide(origin.y) + entry * wide(direction.y));
+        assert!(below_rim > 1e-4 && below_rim < 2e-4, "{below_rim}");
+        let hit = cylinder.intersect(&ray, f32::INFINITY).expect("the ray enters");
+        assert_eq!(hit.part, SIDE);
+        // The line passes 4e-4 inside the side's circle, almost tangent to it, from 68 away:
+        // the closest point's f32 rounding alone moves the root by 1.4e-4 of 68.5.
+        assert!((f64::from(hit.t) - entry).abs() < 2e-4, "t = {} against {entry}", hit.t);
     }
 
     #[test]

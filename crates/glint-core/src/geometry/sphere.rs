@@ -1,5 +1,6 @@
 use super::{Candidate, Intersect, LocalHit, visit_pair};
 use crate::math::float::gamma;
+use crate::math::roots::line_ball_roots;
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::f32::consts::{PI, TAU};
 use std::ops::ControlFlow;
@@ -16,31 +17,11 @@ impl Sphere {
         Self { center, radius }
     }
 
-    /// Both roots of `|o + t d - c|^2 = r^2`, ordered, or `None` for a miss.
-    ///
-    /// The discriminant is formed as `r^2 - |f_perp|^2`, the squared distance between the
-    /// line and the centre subtracted from `r^2`, which keeps its precision for small spheres
-    /// far away, and the roots come from the stable pair `q / a`, `c / q` (Haines et al.,
-    /// "Precision Improvements for Ray/Sphere Intersection", Ray Tracing Gems, chapter 7).
+    /// Both roots of `|o + t d - c|^2 = r^2`, ordered, or `None` for a miss, in the precise
+    /// form of [`line_ball_roots`].
     #[inline]
     fn roots(&self, ray: &Ray) -> Option<(f32, f32)> {
-        let f = ray.origin - self.center;
-        let a = ray.direction.length_squared();
-        let half_b = f.dot(ray.direction);
-        let f_perp = f - (half_b / a) * ray.direction;
-        let radius_squared = self.radius * self.radius;
-        let discriminant = radius_squared - f_perp.length_squared();
-        if discriminant < 0.0 || a == 0.0 {
-            return None;
-        }
-        let c = f.length_squared() - radius_squared;
-        let q = -(half_b + (a * discriminant).sqrt().copysign(half_b));
-        if q == 0.0 {
-            let t = -half_b / a;
-            return Some((t, t));
-        }
-        let (t0, t1) = (q / a, c / q);
-        Some(if t0 <= t1 { (t0, t1) } else { (t1, t0) })
+        line_ball_roots(ray.origin - self.center, ray.direction, self.radius * self.radius)
     }
 }
 

@@ -1,6 +1,7 @@
 //! Real roots of polynomials, robustly.
 
 use arrayvec::ArrayVec;
+use glam::Vec3A;
 
 /// The real roots of `a t^2 + 2 half_b t + c = 0`, ordered, from the stable pair `q / a`,
 /// `c / q` that avoids cancellation (Press et al., Numerical Recipes, section 5.6). `None`
@@ -15,6 +16,35 @@ pub fn quadratic(a: f32, half_b: f32, c: f32) -> Option<(f32, f32)> {
         return None;
     }
     let q = -(half_b + discriminant.sqrt().copysign(half_b));
+    if q == 0.0 {
+        let t = -half_b / a;
+        return Some((t, t));
+    }
+    let (t0, t1) = (q / a, c / q);
+    Some(if t0 <= t1 { (t0, t1) } else { (t1, t0) })
+}
+
+/// Both roots of `|f + t d|^2 = r^2`, ordered, or `None` for a miss: a line from `f` (its
+/// start relative to a ball's centre) in direction `d` and a ball of squared radius
+/// `radius_squared`. With `y` zero in both, the same for a circle around the y axis: a
+/// cylinder's side.
+///
+/// The discriminant is formed as `r^2 - |f_perp|^2`, the squared distance between the line
+/// and the centre subtracted from `r^2`, which keeps its precision for small balls far away
+/// and for lines almost along a cylinder's axis (where `half_b^2 - a c` cancels to a few
+/// correct digits), and the roots come from the stable pair `q / a`, `c / q` (Haines et al.,
+/// "Precision Improvements for Ray/Sphere Intersection", Ray Tracing Gems, chapter 7).
+#[inline]
+pub fn line_ball_roots(f: Vec3A, d: Vec3A, radius_squared: f32) -> Option<(f32, f32)> {
+    let a = d.length_squared();
+    let half_b = f.dot(d);
+    let f_perp = f - (half_b / a) * d;
+    let discriminant = radius_squared - f_perp.length_squared();
+    if discriminant < 0.0 || a == 0.0 {
+        return None;
+    }
+    let c = f.length_squared() - radius_squared;
+    let q = -(half_b + (a * discriminant).sqrt().copysign(half_b));
     if q == 0.0 {
         let t = -half_b / a;
         return Some((t, t));
