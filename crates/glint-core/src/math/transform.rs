@@ -18,6 +18,13 @@ pub struct Transform {
     forward: Affine3A,
     inverse: Affine3A,
     kind: Kind,
+    /// How far the stored inverse is from inverting `forward` exactly: the largest row sum
+    /// of `|M - N^-1|`, with `M` the linear part of `forward` and `N^-1` the exact inverse
+    /// of the inverse's (both f32, so they never quite agree). Rays meet the surface the
+    /// inverse defines while hit points are mapped out with `forward`; this bounds the gap
+    /// between the two, a point `p` in object space moving by up to `mismatch max|p|` per
+    /// axis ([`Transform::point_with_error`]).
+    mismatch: f32,
 }
 
 /// Which maps a transform can skip. A product by the identity matrix gives back its vector
@@ -52,7 +59,15 @@ impl Default for Transform {
 const MIN_DETERMINANT: f32 = 1e-18;
 
 impl Transform {
-    pub const IDENTITY: Self = Self { forward: Affine3A::IDENTITY, inverse: Affine3A::IDENTITY, kind: Kind::Identity };
+    pub const IDENTITY: Self =
+        Self { forward: Affine3A::IDENTITY, inverse: Affine3A::IDENTITY, kind: Kind::Identity, mismatch: 0.0 };
+
+    /// The pair `forward`, `inverse`, with what they share worked out.
+    fn pair(forward: Affine3A, inverse: Affine3A) -> Self {
+        let kind = Kind::of(&forward);
+        let mismatch = if kind == Kind::General { mismatch(&forward.matrix3, &inverse.matrix3) } else { 0.0 };
+        Self { forward, inverse, kind, mismatch }
+    }
 
     /// The map `forward`, rejecting matrices without a finite inverse.
     pub fn from_affine(forward: Affine3A) -> Result<Self, TransformError> {
@@ -67,12 +82,12 @@ impl Transform {
         if !inverse.is_finite() {
             return Err(TransformError::NotFinite);
         }
-        Ok(Self { forward, inverse, kind: Kind::of(&forward) })
+        Ok(Self::pair(forward, inverse))
     }
 
     pub fn translation(offset: Vec3A) -> Self {
         let forward = Affine3A::from_translation(offset.into());
-        Self { forward, inverse: Affine3A::from_translation((-offset).into()), kind: Kind::of(&forward) }
+        Self::pair(forward, Affine3A::from_translation((-offset).into()))
     }
 
     /// A scale by `factors` per axis; zero factors are an error.
@@ -101,7 +116,7 @@ impl Transform {
     fn rotation(matrix: Mat3A) -> Self {
         // The inverse of a rotation is its transpose: exact, no division.
         let forward = Affine3A::from_mat3(matrix.into());
-        Self { forward, inverse: Affine3A::from_mat3(matrix.transpose().into()), kind: Kind::of(&forward) }
+        Self::pair(forward, Affine3A::from_mat3(matrix.transpose().into()))
     }
 
     /// The map that applies `self` first and `next` after it.
@@ -113,12 +128,12 @@ impl Transform {
             return *self;
         }
         let forward = next.forward * self.forward;
-        Self { forward, inverse: self.inverse * next.inverse, kind: Kind::of(&forward) }
+        Self::pair(forward, self.inverse * next.inverse)
     }
 
     /// The map back.
     pub fn inverse(&self) -> Transform {
-        Self { forward: self.inverse, inverse: self.forward, kind: Kind::of(&self.inverse) }
+        Self::pair(self.inverse, self.forward)
     }
 
     pub fn is_identity(&self) -> bool {
@@ -216,12 +231,27 @@ impl Transform {
             Kind::General => {
                 let m = self.forward.matrix3;
                 let abs_m = absolute(&m);
-                let rounding = gamma(3) * (abs_m * point.abs() + translation.abs());
+                // The map's own rounding, and the gap between the surface the inverse
+                // defines, which rays meet, and the one `forward` maps the point onto.
+                let rounding = gamma(3) * (abs_m * point.abs() + translation.abs())
+                    + Vec3A::splat(self.mismatch * point.abs().max_element());
                 (self.forward.transform_point3a(point), rounding, (gamma(3) + 1.0) * (abs_m * error))
             }
         };
         (mapped, rounding + carried)
     }
+}
+
+/// The largest row sum of `|forward - inverse^-1|`, worked out in f64 (whose own rounding,
+/// about 1e-16 of the entries, is far below the f32 gap it measures) and rounded up.
+fn mismatch(forward: &Mat3A, inverse: &Mat3A) -> f32 {
+    let wide = |m: &Mat3A| glam::DMat3::from_cols(m.x_axis.as_dvec3(), m.y_axis.as_dvec3(), m.z_axis.as_dvec3());
+    let gap = wide(forward) - wide(inverse).inverse();
+    let rows = gap.transpose();
+    let largest =
+        [rows.x_axis, rows.y_axis, rows.z_axis].map(|row| row.abs().element_sum()).into_iter().fold(0.0, f64::max);
+    // f32 rounds to nearest: one step more keeps the bound above the f64 value.
+    (largest as f32).next_up()
 }
 
 /// The matrix of the entries' absolute values, which bounds how a map carries errors.
@@ -308,6 +338,48 @@ mod tests {
         let exact = map.matrix().as_dmat4_point(point);
         for axis in 0..3 {
             assert!((mapped[axis] as f64 - exact[axis]).abs() <= error[axis] as f64);
+        }
+    }
+
+    /// The failure the spawn property found: a plane stretched 10, 3.3 and 4.6 times along
+    /// skewed axes, hit 22 from the origin. The point `forward` maps out lay 3.7e-6 off the
+    /// surface that rays meet (the one the stored inverse defines), across the plane, where
+    /// the map's rounding alone allowed 3.6e-8; a ray spawned from it crossed the plane again.
+    /// The surface rays meet is `t + N^-1 p`, with `N^-1` the exact inverse of the stored
+    /// inverse's matrix: the error bound covers it.
+    #[test]
+    fn error_bounds_cover_the_surface_the_inverse_defines() {
+        let forward = Affine3A::from_mat3(glam::Mat3::from_cols(
+            glam::Vec3::new(-0.011523255, 9.724417, 2.4907036),
+            glam::Vec3::new(3.318345, 0.007411423, -0.013581733),
+            glam::Vec3::new(-0.020922586, 1.1487259, -4.48505),
+        ));
+        let maps = [
+            Transform::from_affine(forward).unwrap(),
+            Transform::scale(Vec3A::new(0.05, 3.0, 17.0))
+                .unwrap()
+                .then(&Transform::rotation_axis(Vec3A::new(0.3, -1.0, 0.2), 2.1))
+                .then(&Transform::translation(Vec3A::new(-640.0, 12.0, 900.0))),
+        ];
+        for map in maps {
+            let inverse = map.inverse().matrix();
+            let wide = |v: Vec3A| v.as_dvec3();
+            let n = glam::DMat3::from_cols(
+                wide(inverse.matrix3.x_axis),
+                wide(inverse.matrix3.y_axis),
+                wide(inverse.matrix3.z_axis),
+            );
+            let (n_inverse, translation) = (n.inverse(), wide(map.matrix().translation));
+            for step in 0..64 {
+                let k = step as f32;
+                let point = Vec3A::new((k * 0.37).sin() * 2.3, (k * 0.91).cos() * 0.8, (k * 0.13).sin() * 3.1);
+                let (mapped, error) = map.point_with_error(point, Vec3A::ZERO);
+                let met = translation + n_inverse * wide(point);
+                for axis in 0..3 {
+                    let gap = (f64::from(mapped[axis]) - met[axis]).abs();
+                    assert!(gap <= f64::from(error[axis]), "{point:?} axis {axis}: {gap} > {}", error[axis]);
+                }
+            }
         }
     }
 
