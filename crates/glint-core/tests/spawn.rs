@@ -105,6 +105,20 @@ fn first_hit(primitive: &Primitive, ray: &Ray) -> Option<SurfaceHit> {
     primitive.intersect(ray, f32::INFINITY).map(|candidate| primitive.surface_hit(ray, &candidate, 0))
 }
 
+/// Whether a ray moved across by 16 times the hit point's error bound, in any of four
+/// directions, meets a different part of the shape (another face, the cap past a rim) or
+/// none: the hit is that close to an edge.
+fn near_an_edge(primitive: &Primitive, ray: &Ray, hit: &SurfaceHit) -> bool {
+    let Some(part) = primitive.intersect(ray, f32::INFINITY).map(|candidate| candidate.part) else { return true };
+    let across = ray.direction.any_orthonormal_vector();
+    let (first, second) = (across, ray.direction.cross(across));
+    let step = 16.0 * hit.point_error.length();
+    [first, -first, second, -second].into_iter().any(|offset| {
+        let moved = Ray::new(ray.origin + offset * step, ray.direction);
+        primitive.intersect(&moved, f32::INFINITY).map(|candidate| candidate.part) != Some(part)
+    })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 2000, max_global_rejects: 1 << 20, ..ProptestConfig::default() })]
 
@@ -159,7 +173,12 @@ proptest! {
         prop_assume!(hit.geometric_normal.dot(ray.direction).abs() > 0.02);
         let outward = hit.geometric_normal;
         // A flat shape is left on either side; a convex one outwards, or inwards to check
-        // that it is met again.
+        // that it is met again. Within rounding of an edge (a cylinder's rim, a facet's
+        // side) a ray into the solid by one face's normal may be out through the other face
+        // already: which face it starts on is the rounding's choice there. So entering rays
+        // start only on hits whose face stays the same when the ray moves 16 times the
+        // point's error bound across.
+        prop_assume!(!through || !near_an_edge(&primitive, &ray, &hit));
         let side = if through { -outward } else { outward };
         let direction = if out.dot(side) > 0.05 { out } else { (out + side * 2.0).normalize() };
         prop_assume!(direction.dot(side) > 0.05);
