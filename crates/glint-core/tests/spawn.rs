@@ -105,6 +105,19 @@ fn first_hit(primitive: &Primitive, ray: &Ray) -> Option<SurfaceHit> {
     primitive.intersect(ray, f32::INFINITY).map(|candidate| primitive.surface_hit(ray, &candidate, 0))
 }
 
+/// Every crossing of the ray with the shape's surface, nearest first: its distance, whether
+/// it goes in (against the outward normal), and the length of its point's error bound.
+fn crossings(primitive: &Primitive, ray: &Ray) -> Vec<(f32, bool, f32)> {
+    let mut found = Vec::new();
+    let _ = primitive.for_each_hit(ray, f32::INFINITY, &mut |candidate| {
+        let hit = primitive.surface_hit(ray, &candidate, 0);
+        found.push((candidate.t, hit.geometric_normal.dot(ray.direction) < 0.0, hit.point_error.length()));
+        std::ops::ControlFlow::Continue(())
+    });
+    found.sort_by(|a, b| a.0.total_cmp(&b.0));
+    found
+}
+
 /// Whether a ray moved across by 16 times the hit point's error bound, in any of four
 /// directions, meets a different part of the shape (another face, the cap past a rim) or
 /// none: the hit is that close to an edge.
@@ -187,6 +200,37 @@ proptest! {
         match (reentry, through) {
             (Reentry::Inwards, true) => prop_assert!(again.is_some(), "a ray into a convex solid found no way out"),
             _ => prop_assert!(again.is_none(), "met again at t = {:?} from {:?}", again.map(|c| c.t), hit.point),
+        }
+    }
+
+    /// Watertightness: a ray from outside a closed bounded shape crosses its surface an even number
+    /// of times, in and out by turns (a cylinder's side and cap meeting at the rim, a mesh's
+    /// facets at their edges). Within rounding of an edge a crossing may be counted on both
+    /// faces or on neither, so rays whose crossings change when moved across by 16 times
+    /// the largest crossing's error bound are left out.
+    #[test]
+    fn a_ray_through_a_closed_shape_leaves_it_as_often_as_it_enters(
+        shape in prop_oneof![shape(), convex_mesh(), torus()],
+        world_from_object in transform(),
+        from in unit_vector(),
+        aim in vector(1.0),
+    ) {
+        let primitive = Primitive::new(shape, world_from_object);
+        // Bounded: a plane is a closed half-space, which a ray from outside crosses once.
+        prop_assume!(primitive.is_closed() && primitive.world_bounds().is_finite());
+        let ray = aimed_ray(&primitive, from, aim);
+        let found = crossings(&primitive, &ray);
+        prop_assume!(!found.is_empty());
+        let step = 16.0 * found.iter().map(|(_, _, error)| *error).fold(0.0, f32::max);
+        let across = ray.direction.any_orthonormal_vector();
+        let parts = |found: &[(f32, bool, f32)]| found.iter().map(|(_, entering, _)| *entering).collect::<Vec<_>>();
+        let stable = [across, -across, ray.direction.cross(across), -ray.direction.cross(across)].into_iter().all(|offset| {
+            parts(&crossings(&primitive, &Ray::new(ray.origin + offset * step, ray.direction))) == parts(&found)
+        });
+        prop_assume!(stable);
+        prop_assert!(found.len().is_multiple_of(2), "{} crossings: {:?}", found.len(), found);
+        for (index, (t, entering, _)) in found.iter().enumerate() {
+            prop_assert_eq!(*entering, index.is_multiple_of(2), "crossing {} at t = {} out of turn: {:?}", index, t, found);
         }
     }
 
