@@ -123,13 +123,16 @@ fn crossings(primitive: &Primitive, ray: &Ray) -> Vec<(f32, bool, f32)> {
 /// none: the hit is that close to an edge.
 fn near_an_edge(primitive: &Primitive, ray: &Ray, hit: &SurfaceHit) -> bool {
     let Some(part) = primitive.intersect(ray, f32::INFINITY).map(|candidate| candidate.part) else { return true };
-    let across = ray.direction.any_orthonormal_vector();
-    let (first, second) = (across, ray.direction.cross(across));
-    let step = 16.0 * hit.point_error.length();
-    [first, -first, second, -second].into_iter().any(|offset| {
-        let moved = Ray::new(ray.origin + offset * step, ray.direction);
-        primitive.intersect(&moved, f32::INFINITY).map(|candidate| candidate.part) != Some(part)
-    })
+    moved_across(ray, 16.0 * hit.point_error.length())
+        .iter()
+        .any(|moved| primitive.intersect(moved, f32::INFINITY).map(|candidate| candidate.part) != Some(part))
+}
+
+/// The ray moved by `step` across itself, both ways along two directions perpendicular to it.
+fn moved_across(ray: &Ray, step: f32) -> [Ray; 4] {
+    let first = ray.direction.any_orthonormal_vector();
+    let second = ray.direction.cross(first);
+    [first, -first, second, -second].map(|offset| Ray::new(ray.origin + offset * step, ray.direction))
 }
 
 proptest! {
@@ -222,11 +225,8 @@ proptest! {
         let found = crossings(&primitive, &ray);
         prop_assume!(!found.is_empty());
         let step = 16.0 * found.iter().map(|(_, _, error)| *error).fold(0.0, f32::max);
-        let across = ray.direction.any_orthonormal_vector();
-        let parts = |found: &[(f32, bool, f32)]| found.iter().map(|(_, entering, _)| *entering).collect::<Vec<_>>();
-        let stable = [across, -across, ray.direction.cross(across), -ray.direction.cross(across)].into_iter().all(|offset| {
-            parts(&crossings(&primitive, &Ray::new(ray.origin + offset * step, ray.direction))) == parts(&found)
-        });
+        let turns = |found: &[(f32, bool, f32)]| found.iter().map(|(_, entering, _)| *entering).collect::<Vec<_>>();
+        let stable = moved_across(&ray, step).iter().all(|moved| turns(&crossings(&primitive, moved)) == turns(&found));
         prop_assume!(stable);
         prop_assert!(found.len().is_multiple_of(2), "{} crossings: {:?}", found.len(), found);
         for (index, (t, entering, _)) in found.iter().enumerate() {
