@@ -27,8 +27,8 @@ fn scene_error(py: Python<'_>, report: &Report) -> PyResult<PyErr> {
     for diagnostic in report.diagnostics.items() {
         let item = PyDict::new(py);
         item.set_item("message", &diagnostic.message)?;
-        item.set_item("file", &report.source.name)?;
-        let place = diagnostic.span.as_ref().map(|span| report.source.line_column(span.start));
+        let (file, place) = report.location(diagnostic);
+        item.set_item("file", file)?;
         item.set_item("line", place.map(|place| place.line))?;
         item.set_item("column", place.map(|place| place.column))?;
         item.set_item("label", &diagnostic.label)?;

@@ -2,15 +2,19 @@
 //! YAML scenes.
 //!
 //! Loading runs three passes (DESIGN.md principle 7): parse the text into a tree that keeps
-//! every value's place; decode and validate it against the schema, collecting every
-//! mistake; build the immutable [`glint_core::scene::Scene`]. Errors come back as a
-//! [`Report`] that prints like a compiler's: file:line:column, the line, a caret, a hint.
-//! The book's YAML is parsed into the same tree and decoded by its own schema (`rtc/`).
+//! every value's place; a reader decodes and validates it against its format, collecting
+//! every mistake, and lowers it into the one [`description::SceneDescription`]; the one
+//! builder (`build/`) makes the immutable [`glint_core::scene::Scene`]. Errors come back as
+//! a [`Report`] that prints like a compiler's: file:line:column, the line, a caret, a hint.
+//! The readers: glint's format (`schema/`, TOML or JSON) and the book's YAML (`rtc/`), both
+//! parsed into the same spanned tree (`document/`).
 //!
 //! The formats are documented in `docs/scene-format.md`.
 
+pub mod assets;
 mod build;
 mod decode;
+pub mod description;
 pub mod diagnostic;
 mod document;
 mod rtc;
@@ -18,9 +22,10 @@ mod schema;
 pub mod source;
 mod suggest;
 
+pub use assets::InputDigest;
 pub use build::BuiltScene;
 pub use diagnostic::{Diagnostic, Diagnostics, Report};
-pub use source::SourceFile;
+pub use source::{FileId, Place, SourceFile, Sources};
 
 use std::path::{Path, PathBuf};
 
@@ -39,6 +44,16 @@ impl SceneFormat {
             SceneFormat::Toml => "TOML",
             SceneFormat::Json => "JSON",
             SceneFormat::RtcYaml => "Ray Tracer Challenge YAML",
+        }
+    }
+
+    /// How its images are written for display. The Ray Tracer Challenge's scenes are
+    /// written as the book writes its canvas (8-bit codes without gamma, ASCII PPM), so a
+    /// student's own tracer and glint give the same files.
+    pub fn display_encoding(self) -> glint_io::DisplayEncoding {
+        match self {
+            SceneFormat::RtcYaml => glint_io::DisplayEncoding::RayTracerChallenge,
+            SceneFormat::Toml | SceneFormat::Json => glint_io::DisplayEncoding::Srgb,
         }
     }
 
@@ -102,6 +117,11 @@ pub struct LoadedScene {
     pub format: SceneFormat,
     /// The frame count of an animated scene (`[animation] frames`); `None` for a still.
     pub frames: Option<u32>,
+    /// Every input the scene was made of, with a digest of its bytes: the scene's own text
+    /// first (under its name), then each file it named, in the order first read.
+    pub inputs: Vec<InputDigest>,
+    /// The files places point into (`built.object_places`).
+    pub sources: Sources,
 }
 
 /// Why a scene could not be loaded.
@@ -168,34 +188,29 @@ pub fn load_str(source: SourceFile, format: SceneFormat) -> Result<LoadedScene, 
 /// [`load_str`] with `options`: frame `options.frame` of an animated scene.
 pub fn load_str_with(source: SourceFile, format: SceneFormat, options: &LoadOptions) -> Result<LoadedScene, LoadError> {
     let mut diagnostics = Diagnostics::default();
-    let mut frames = None;
-    let mut glint_format = |root: document::Node, diagnostics: &mut Diagnostics| {
-        let mut dto = schema::decode_scene(&root, diagnostics);
-        build::animation::check(&dto, diagnostics);
-        frames = dto.animation.as_ref().map(|animation| animation.frames);
-        // The frame is built from keyframes known to be good; with errors, the file as
-        // written is built to find the rest of them.
-        if diagnostics.is_empty() {
-            build::animation::apply(&mut dto, options.frame, diagnostics);
+    let description = match format {
+        SceneFormat::Toml => document::parse_toml(&source.text, &mut diagnostics)
+            .map(|root| schema::read(&root, &source.directory, options.frame, &mut diagnostics)),
+        SceneFormat::Json => document::parse_json(&source.text, &mut diagnostics)
+            .map(|root| schema::read(&root, &source.directory, options.frame, &mut diagnostics)),
+        SceneFormat::RtcYaml => {
+            document::parse_yaml(&source.text, &mut diagnostics).map(|root| rtc::read(&root, &source, &mut diagnostics))
         }
-        build::build(&dto, &source.directory, options.read, diagnostics)
     };
-    let built =
-        match format {
-            SceneFormat::Toml => document::parse_toml(&source.text, &mut diagnostics)
-                .and_then(|root| glint_format(root, &mut diagnostics)),
-            SceneFormat::Json => document::parse_json(&source.text, &mut diagnostics)
-                .and_then(|root| glint_format(root, &mut diagnostics)),
-            SceneFormat::RtcYaml => document::parse_yaml(&source.text, &mut diagnostics)
-                .and_then(|root| rtc::load(&root, &source, options.read, &mut diagnostics)),
-        };
+    let frames = description.as_ref().and_then(|description| description.frames);
+    let reader = assets::DigestingReader::new(options.read);
+    let built = description.and_then(|description| build::build(description, &reader, &mut diagnostics));
+    let sources = Sources::new(source);
     match built {
         Some(built) if diagnostics.is_empty() => {
             if options.frame == 0 || options.frame > frames.unwrap_or(1) {
                 return Err(LoadError::NoSuchFrame { frame: options.frame, frames });
             }
-            Ok(LoadedScene { built, format, frames })
+            let main = sources.main();
+            let mut inputs = vec![InputDigest::of(main.name.clone(), main.text.as_bytes())];
+            inputs.extend(reader.into_digests());
+            Ok(LoadedScene { built, format, frames, inputs, sources })
         }
-        _ => Err(LoadError::Invalid(Box::new(Report { source, diagnostics: diagnostics.sorted() }))),
+        _ => Err(LoadError::Invalid(Box::new(Report { sources, diagnostics: diagnostics.sorted() }))),
     }
 }

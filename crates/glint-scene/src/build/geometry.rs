@@ -5,18 +5,20 @@
 //! its intersections as precise as possible; a file used by several objects is built once
 //! and shared, each object placing it with its own transform (instancing: stored once).
 
-use crate::diagnostic::{Diagnostics, Span};
-use crate::schema::{GeometryDto, MeshNormals, ObjectDto};
+use crate::assets::{AssetId, Assets, DigestingReader};
+use crate::description::{Geometry, MeshNormals, ObjectDescription};
+use crate::diagnostic::Diagnostics;
+use crate::source::Place;
 use glint_core::geometry::{Csg, Primitive, Shape, TriangleMesh};
 use glint_core::material::Material;
 use glint_core::math::Transform;
 use glint_io::mesh::{LoadedMesh, load_mesh_with};
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 
 /// One mesh file with one smoothing choice.
-type MeshKey = (PathBuf, MeshNormals);
+type MeshKey = (AssetId, MeshNormals);
 
 #[derive(Default)]
 struct MeshEntry {
@@ -26,10 +28,10 @@ struct MeshEntry {
     reported: bool,
 }
 
-/// Builds geometry, loading each mesh file once.
+/// Builds geometry, loading each mesh asset once.
 pub struct GeometryBuilder<'a> {
-    directory: &'a Path,
-    read: &'a crate::ReadFile<'a>,
+    assets: &'a Assets,
+    reader: &'a DigestingReader<'a>,
     meshes: HashMap<MeshKey, MeshEntry>,
     /// What loading found, for `glint check`: "bunny.ply: 3,674 triangles, closed".
     pub notes: Vec<String>,
@@ -43,35 +45,22 @@ pub struct Built {
 }
 
 impl<'a> GeometryBuilder<'a> {
-    /// Prepares for `objects`, counting how many of them use each mesh file.
-    pub fn new(directory: &'a Path, read: &'a crate::ReadFile<'a>, objects: &[ObjectDto]) -> Self {
-        Self::for_geometry(
-            directory,
-            read,
-            objects.iter().filter_map(|object| object.geometry.as_ref().map(|(g, _)| g)),
-        )
-    }
-
-    /// Prepares for the objects made of `geometry`, counting how many use each mesh file.
-    pub fn for_geometry<'g>(
-        directory: &'a Path,
-        read: &'a crate::ReadFile<'a>,
-        geometry: impl IntoIterator<Item = &'g GeometryDto>,
-    ) -> Self {
-        let mut builder = Self { directory, read, meshes: HashMap::new(), notes: Vec::new() };
-        for description in geometry {
-            builder.count(description);
+    /// Prepares for `objects`, counting how many of them use each mesh asset.
+    pub fn new(assets: &'a Assets, reader: &'a DigestingReader<'a>, objects: &[ObjectDescription]) -> Self {
+        let mut builder = Self { assets, reader, meshes: HashMap::new(), notes: Vec::new() };
+        for object in objects {
+            builder.count(&object.geometry);
         }
         builder
     }
 
-    fn count(&mut self, geometry: &GeometryDto) {
+    fn count(&mut self, geometry: &Geometry) {
         match geometry {
-            GeometryDto::Shape(_) => {}
-            GeometryDto::Mesh { file, normals, .. } => {
-                self.meshes.entry((self.directory.join(file), *normals)).or_default().uses += 1;
+            Geometry::Shape(_) => {}
+            Geometry::Mesh { asset, normals, .. } => {
+                self.meshes.entry((*asset, *normals)).or_default().uses += 1;
             }
-            GeometryDto::Csg { parts, .. } => {
+            Geometry::Csg { parts, .. } => {
                 for (part, _) in parts {
                     self.count(part);
                 }
@@ -79,18 +68,13 @@ impl<'a> GeometryBuilder<'a> {
         }
     }
 
-    pub fn build(
-        &mut self,
-        geometry: &GeometryDto,
-        placement: Transform,
-        diagnostics: &mut Diagnostics,
-    ) -> Option<Built> {
+    pub fn build(&mut self, geometry: &Geometry, placement: Transform, diagnostics: &mut Diagnostics) -> Option<Built> {
         match geometry {
-            GeometryDto::Shape(shape) => {
+            Geometry::Shape(shape) => {
                 Some(Built { shape: shape.clone(), world_from_object: placement, file_materials: Vec::new() })
             }
-            GeometryDto::Mesh { file, span, normals } => self.mesh(file, span, *normals, placement, diagnostics),
-            GeometryDto::Csg { operation, parts, span } => {
+            Geometry::Mesh { asset, normals, place } => self.mesh(*asset, place, *normals, placement, diagnostics),
+            Geometry::Csg { operation, parts, place } => {
                 let mut primitives = Vec::with_capacity(parts.len());
                 for (part, part_placement) in parts {
                     let built = self.build(part, *part_placement, diagnostics)?;
@@ -101,7 +85,7 @@ impl<'a> GeometryBuilder<'a> {
                         Some(Built { shape: Shape::Csg(csg), world_from_object: placement, file_materials: Vec::new() })
                     }
                     Err(error) => {
-                        diagnostics.error(span.clone(), format!("cannot build this CSG: {error}"));
+                        diagnostics.error_at(place.clone(), format!("cannot build this CSG: {error}"));
                         None
                     }
                 }
@@ -111,22 +95,34 @@ impl<'a> GeometryBuilder<'a> {
 
     fn mesh(
         &mut self,
-        file: &str,
-        span: &Span,
+        id: AssetId,
+        place: &Place,
         normals: MeshNormals,
         placement: Transform,
         diagnostics: &mut Diagnostics,
     ) -> Option<Built> {
-        let path = self.directory.join(file);
-        let entry = self.meshes.entry((path.clone(), normals)).or_default();
-        let read = self.read;
-        let loaded = entry.loaded.get_or_insert_with(|| load_mesh_with(&path, read).map_err(|error| error.to_string()));
+        let asset = self.assets.get(id);
+        let file = asset.name.as_str();
+        let entry = self.meshes.entry((id, normals)).or_default();
+        let reader = self.reader;
+        let loaded = entry.loaded.get_or_insert_with(|| {
+            let loaded = match &asset.bytes {
+                // Bytes the reader holds: the file itself is not read, its MTL files would be.
+                Some(bytes) => {
+                    reader.record(&asset.path, bytes);
+                    let read = |path: &Path| if path == asset.path { Ok(bytes.to_vec()) } else { reader.read(path) };
+                    load_mesh_with(&asset.path, &read)
+                }
+                None => load_mesh_with(&asset.path, &|path| reader.read(path)),
+            };
+            loaded.map_err(|error| error.to_string())
+        });
         let loaded = match loaded {
             Ok(loaded) => loaded,
             Err(message) => {
                 if !entry.reported {
                     entry.reported = true;
-                    diagnostics.error(span.clone(), message.clone());
+                    diagnostics.error_at(place.clone(), message.clone());
                 }
                 return None;
             }
@@ -157,14 +153,14 @@ impl<'a> GeometryBuilder<'a> {
                 Some(Arc::new(mesh))
             }
             Err(error) => {
-                diagnostics.error(span.clone(), format!("`{file}`: {error}"));
+                diagnostics.error_at(place.clone(), format!("`{file}`: {error}"));
                 None
             }
         };
         if entry.shared.is_none()
             && let Some(message) = too_big_for_memory(file, loaded.data.triangles.len())
         {
-            diagnostics.error(span.clone(), message);
+            diagnostics.error_at(place.clone(), message);
             return None;
         }
         if entry.uses <= 1 {

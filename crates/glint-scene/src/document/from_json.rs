@@ -96,6 +96,6 @@ mod tests {
     fn a_syntax_error_has_a_place() {
         let mut diagnostics = Diagnostics::default();
         assert!(parse_json("{\"a\": [1, 2}", &mut diagnostics).is_none());
-        assert!(diagnostics.items()[0].span.is_some());
+        assert!(diagnostics.items()[0].place.is_some());
     }
 }

@@ -92,7 +92,7 @@ mod tests {
         let mut diagnostics = Diagnostics::default();
         assert!(parse_toml("a = [1,\nb = 2\n", &mut diagnostics).is_none());
         assert!(!diagnostics.is_empty());
-        let lines: Vec<_> = diagnostics.items().iter().map(|d| d.span.clone().unwrap().start).collect();
+        let lines: Vec<_> = diagnostics.items().iter().map(|d| d.place.clone().unwrap().span.start).collect();
         let mut unique = lines.clone();
         unique.dedup();
         assert_eq!(lines, unique);

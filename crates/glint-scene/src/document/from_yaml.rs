@@ -280,7 +280,7 @@ mod tests {
         let mut diagnostics = Diagnostics::default();
         assert!(parse_yaml(text, &mut diagnostics).is_none());
         let error = &diagnostics.items()[0];
-        assert_eq!(error.span.clone().unwrap().start, text.find('[').unwrap());
+        assert_eq!(error.place.clone().unwrap().span.start, text.find('[').unwrap());
         assert!(!error.message.contains("line"), "{}", error.message);
     }
 
@@ -289,6 +289,6 @@ mod tests {
         let text = "width: 1\nwidth: 2\n";
         let mut diagnostics = Diagnostics::default();
         assert!(parse_yaml(text, &mut diagnostics).is_none());
-        assert_eq!(diagnostics.items()[0].span, Some(9..14));
+        assert_eq!(diagnostics.items()[0].place.as_ref().map(|place| place.span.clone()), Some(9..14));
     }
 }

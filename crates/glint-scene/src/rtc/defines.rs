@@ -130,6 +130,11 @@ impl<'doc> Defines<'doc> {
         &self.items[index].name
     }
 
+    /// Where define `index` names itself.
+    pub fn name_span(&self, index: usize) -> Span {
+        self.items[index].name_span.clone()
+    }
+
     fn line(&self, offset: usize) -> usize {
         self.source.line_column(offset).line
     }

@@ -6,9 +6,10 @@
 use super::defines::Defines;
 use super::material::{self, MaterialKeys};
 use super::shape::{self, ShapeKind};
-use super::{BookObject, BookScene, camera, light, transform};
+use super::{BookScene, camera, light, transform};
 use crate::decode::Fields;
 use crate::decode::values::{boolean, choice, string};
+use crate::description::{LightDescription, NamedMaterial, ObjectDescription, ObjectMaterial};
 use crate::diagnostic::{Diagnostics, Span};
 use crate::document::{Entry, Node, Value};
 use crate::source::SourceFile;
@@ -88,7 +89,7 @@ pub fn decode(root: &Node, source: &SourceFile, diagnostics: &mut Diagnostics) -
             diagnostics
                 .error(root.span.clone(), "the file is empty")
                 .set_help("a Ray Tracer Challenge scene is a list of `- add: ...` and `- define: ...` items");
-            return BookScene::default();
+            return BookScene::in_directory(&source.directory);
         }
         other => {
             diagnostics
@@ -97,13 +98,13 @@ pub fn decode(root: &Node, source: &SourceFile, diagnostics: &mut Diagnostics) -
                     format!("a Ray Tracer Challenge scene is a list of items, not {}", other.kind()),
                 )
                 .set_help("start each item with `- add:` or `- define:`");
-            return BookScene::default();
+            return BookScene::in_directory(&source.directory);
         }
     };
     let mut decoder = Decoder {
         source,
         defines: Defines::new(source),
-        scene: BookScene::default(),
+        scene: BookScene::in_directory(&source.directory),
         define_materials: HashMap::new(),
         default_material: None,
         camera_at: None,
@@ -183,7 +184,7 @@ impl<'doc> Decoder<'doc> {
         &mut self,
         item: &'doc Node,
         inherited: &Inherited,
-        objects: &mut Vec<BookObject>,
+        objects: &mut Vec<ObjectDescription>,
         diagnostics: &mut Diagnostics,
     ) {
         let Some(add) = entry(item, "add") else {
@@ -213,7 +214,11 @@ impl<'doc> Decoder<'doc> {
                     self.scene.camera = camera::decode(&mut fields, &anchor, diagnostics);
                 }
             }
-            Kind::Light => self.scene.lights.extend(light::decode(&mut fields, diagnostics)),
+            Kind::Light => {
+                let place = Some(diagnostics.place(anchor.clone()));
+                let light = light::decode(&mut fields, diagnostics);
+                self.scene.lights.extend(light.map(|light| LightDescription { light, place }));
+            }
             Kind::Group | Kind::Shape(_) => self.object(item, kind, &mut fields, inherited, objects, diagnostics),
         }
         foreign_keys(&mut fields, item, kind, diagnostics);
@@ -227,7 +232,7 @@ impl<'doc> Decoder<'doc> {
         kind: Kind,
         fields: &mut Fields<'doc>,
         inherited: &Inherited,
-        objects: &mut Vec<BookObject>,
+        objects: &mut Vec<ObjectDescription>,
         diagnostics: &mut Diagnostics,
     ) {
         let name = entry(item, "add").map_or_else(|| kind.name().to_string(), |add| self.name(add, kind));
@@ -276,21 +281,25 @@ impl<'doc> Decoder<'doc> {
             }
             Kind::Shape(shape) => {
                 let anchor = entry(item, "add").map_or(item.span.clone(), |add| add.value.span.clone());
-                let parts = shape::decode(shape, fields, &anchor, diagnostics);
+                let parts = shape::decode(shape, fields, &anchor, &mut self.scene.assets, diagnostics);
                 let (Some(parts), Some(material), Some(casts_shadow), Some(world_from_object)) =
                     (parts, material, casts_shadow, world_from_object)
                 else {
                     return;
                 };
                 let material = material.unwrap_or_else(|| self.default_material());
+                let place = Some(diagnostics.place(anchor));
                 for part in parts {
-                    objects.push(BookObject {
+                    objects.push(ObjectDescription {
                         name: part.suffix.map_or_else(|| name.to_string(), |suffix| format!("{name} ({suffix})")),
                         geometry: part.geometry,
-                        placement: part.object_from_part.then(&world_from_object),
-                        book_world_from_object: world_from_object,
-                        material,
+                        // Where glint's shape goes in the world (a cone segment's shift along y included).
+                        world_from_object: part.object_from_part.then(&world_from_object),
+                        material: ObjectMaterial::Listed(material),
+                        // The book evaluates patterns in its object space.
+                        pattern_world_from_object: Some(world_from_object),
                         casts_shadow: casts_shadow.unwrap_or(true),
+                        place: place.clone(),
                     });
                 }
             }
@@ -311,9 +320,10 @@ impl<'doc> Decoder<'doc> {
             Value::String(name) => {
                 let (index, keys) = self.defines.material(name, &node.span, diagnostics)?;
                 let name = self.defines.name(index).to_string();
+                let place = Some(diagnostics.place(self.defines.name_span(index)));
                 let materials = &mut self.scene.materials;
                 Some(*self.define_materials.entry(index).or_insert_with(|| {
-                    materials.push((name, keys.material()));
+                    materials.push(NamedMaterial::new(name, keys.material(), place));
                     materials.len() - 1
                 }))
             }
@@ -321,7 +331,12 @@ impl<'doc> Decoder<'doc> {
                 let context = format!("the material of {object}");
                 let keys = material::decode_keys(node, &context, &mut self.defines, diagnostics)?;
                 let line = self.line(entry(item, "material").map_or(node.span.start, |entry| entry.key_span.start));
-                self.scene.materials.push((format!("material (line {line})"), keys.material()));
+                let place = Some(diagnostics.place(node.span.clone()));
+                self.scene.materials.push(NamedMaterial::new(
+                    format!("material (line {line})"),
+                    keys.material(),
+                    place,
+                ));
                 Some(self.scene.materials.len() - 1)
             }
             other => {
@@ -337,7 +352,7 @@ impl<'doc> Decoder<'doc> {
     fn default_material(&mut self) -> usize {
         let materials = &mut self.scene.materials;
         *self.default_material.get_or_insert_with(|| {
-            materials.push(("default".to_string(), MaterialKeys::default().material()));
+            materials.push(NamedMaterial::new("default", MaterialKeys::default().material(), None));
             materials.len() - 1
         })
     }

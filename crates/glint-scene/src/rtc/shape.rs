@@ -3,11 +3,12 @@
 //! around y, and OBJ files. A shape becomes one glint object or, for a cone through its
 //! apex, two.
 
+use crate::assets::Assets;
 use crate::decode::Fields;
 use crate::decode::values::{boolean, string};
+use crate::description::{Geometry, MeshNormals};
 use crate::diagnostic::{Diagnostics, Span};
 use crate::document::{Node, Value};
-use crate::schema::{GeometryDto, MeshNormals};
 use glint_core::geometry::{AxisBox, Cone, Cylinder, Plane, Shape, Sphere};
 use glint_core::math::{Transform, Vec3A};
 
@@ -52,18 +53,25 @@ impl ShapeKind {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Part {
     pub suffix: Option<&'static str>,
-    pub geometry: GeometryDto,
+    pub geometry: Geometry,
     pub object_from_part: Transform,
 }
 
 impl Part {
     fn whole(shape: Shape) -> Part {
-        Part { suffix: None, geometry: GeometryDto::Shape(shape), object_from_part: Transform::IDENTITY }
+        Part { suffix: None, geometry: Geometry::Shape(shape), object_from_part: Transform::IDENTITY }
     }
 }
 
-/// The parts of a shape item; `anchor` is where the item is reported (its `add`).
-pub fn decode(kind: ShapeKind, fields: &mut Fields, anchor: &Span, diagnostics: &mut Diagnostics) -> Option<Vec<Part>> {
+/// The parts of a shape item; `anchor` is where the item is reported (its `add`). An OBJ
+/// file is named in `assets`.
+pub fn decode(
+    kind: ShapeKind,
+    fields: &mut Fields,
+    anchor: &Span,
+    assets: &mut Assets,
+    diagnostics: &mut Diagnostics,
+) -> Option<Vec<Part>> {
     match kind {
         ShapeKind::Sphere => Some(vec![Part::whole(Shape::Sphere(Sphere::new(Vec3A::ZERO, 1.0)))]),
         ShapeKind::Plane => Some(vec![Part::whole(Shape::Plane(Plane))]),
@@ -82,8 +90,9 @@ pub fn decode(kind: ShapeKind, fields: &mut Fields, anchor: &Span, diagnostics: 
         ShapeKind::Obj => {
             let file = fields.required("file", diagnostics)?;
             let path = string(file, diagnostics)?;
-            let geometry =
-                GeometryDto::Mesh { file: path.to_string(), span: file.span.clone(), normals: MeshNormals::FromFile };
+            let place = diagnostics.place(file.span.clone());
+            let asset = assets.file(path, Some(place.clone()));
+            let geometry = Geometry::Mesh { asset, normals: MeshNormals::FromFile, place };
             Some(vec![Part { suffix: None, geometry, object_from_part: Transform::IDENTITY }])
         }
     }
@@ -166,7 +175,7 @@ fn cone(
     let (Some((low, _)), Some((high, _)), true) = (min, max, ok) else { return None };
     let segment = |suffix, y0: f32, y1: f32| Part {
         suffix,
-        geometry: GeometryDto::Shape(Shape::Cone(Cone {
+        geometry: Geometry::Shape(Shape::Cone(Cone {
             bottom_radius: y0.abs(),
             top_radius: y1.abs(),
             height: y1 - y0,

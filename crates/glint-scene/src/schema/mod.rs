@@ -4,8 +4,11 @@
 
 mod animation;
 mod camera;
+mod frame;
 mod light;
+mod lower;
 mod material;
+mod materials;
 mod object;
 mod render;
 mod shapes;
@@ -15,13 +18,32 @@ mod transform;
 pub use animation::{AnimationDto, CameraKey, MotionKey, ObjectTrack};
 pub use camera::CameraDto;
 pub use material::{MaterialBase, MaterialDto};
-pub use object::{GeometryDto, MaterialRef, MeshNormals, ObjectDto};
+pub use object::{MaterialRef, ObjectDto};
 pub use render::RenderDto;
 
+use crate::assets::Assets;
 use crate::decode::Fields;
+use crate::description::{LightDescription, SceneDescription};
 use crate::diagnostic::{Diagnostics, Span};
-use crate::document::{Node, Value};
-use glint_core::light::Light;
+use crate::document::Node;
+use crate::document::Value;
+use std::path::Path;
+
+/// Reads frame `frame` of a glint scene (TOML or JSON, parsed into `root`) into the scene
+/// description. Every error is recorded; with errors, the file as written is lowered so
+/// the builder finds the rest of them.
+pub fn read(root: &Node, directory: &Path, frame: u32, diagnostics: &mut Diagnostics) -> SceneDescription {
+    let mut dto = decode_scene(root, directory, diagnostics);
+    frame::check(&dto, diagnostics);
+    let frames = dto.animation.as_ref().map(|animation| animation.frames);
+    // The frame is made from keyframes known to be good.
+    if diagnostics.is_empty() {
+        frame::apply(&mut dto, frame, diagnostics);
+    }
+    let mut description = lower::lower(dto, diagnostics);
+    description.frames = frames;
+    description
+}
 
 /// A `[materials.NAME]` section.
 #[derive(Clone, Debug)]
@@ -37,15 +59,19 @@ pub struct SceneDto {
     pub render: RenderDto,
     pub camera: Option<CameraDto>,
     pub materials: Vec<MaterialDefinition>,
-    pub lights: Vec<Light>,
+    pub lights: Vec<LightDescription>,
     pub objects: Vec<ObjectDto>,
+    /// The mesh files the objects name.
+    pub assets: Assets,
     /// `[animation]`, if the scene has one.
     pub animation: Option<AnimationDto>,
 }
 
 /// Decodes the top level. Every error is recorded; what could be decoded is returned.
-pub fn decode_scene(root: &Node, diagnostics: &mut Diagnostics) -> SceneDto {
+/// Mesh names are found from `directory`.
+pub fn decode_scene(root: &Node, directory: &Path, diagnostics: &mut Diagnostics) -> SceneDto {
     let mut scene = SceneDto {
+        assets: Assets::in_directory(directory),
         render: RenderDto::default(),
         camera: None,
         materials: Vec::new(),
@@ -70,12 +96,14 @@ pub fn decode_scene(root: &Node, diagnostics: &mut Diagnostics) -> SceneDto {
     }
     if let Some(node) = fields.optional("light") {
         for (index, item) in each_table(node, "light", diagnostics).into_iter().enumerate() {
-            scene.lights.extend(light::decode(item, index, diagnostics));
+            let light = light::decode(item, index, diagnostics);
+            let place = Some(diagnostics.place(item.span.clone()));
+            scene.lights.extend(light.map(|light| LightDescription { light, place }));
         }
     }
     if let Some(node) = fields.optional("object") {
         for (index, item) in each_table(node, "object", diagnostics).into_iter().enumerate() {
-            object::decode(item, index, diagnostics, &mut scene.objects);
+            object::decode(item, index, &mut scene.assets, diagnostics, &mut scene.objects);
         }
     }
     if let Some(node) = fields.optional("animation") {

@@ -3,11 +3,14 @@
 
 use super::shapes::{self, ShapeKind};
 use super::{material, transform};
+use crate::assets::Assets;
 use crate::decode::Fields;
 use crate::decode::values::{boolean, choice, string};
+use crate::description::{Geometry, MeshNormals};
 use crate::diagnostic::{Diagnostics, Span};
 use crate::document::{Node, Value};
-use glint_core::geometry::{CsgOperation, Shape};
+use crate::source::Place;
+use glint_core::geometry::CsgOperation;
 use glint_core::math::Transform;
 use std::sync::LazyLock;
 
@@ -22,44 +25,16 @@ pub enum MaterialRef {
     Inline(Box<material::MaterialDto>),
 }
 
-/// How a mesh file's triangles are shaded.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum MeshNormals {
-    /// Smooth: the file's vertex normals, computed where it has none (`smooth = true`).
-    Smooth,
-    /// Flat: each triangle's own normal (`smooth = false`).
-    Flat,
-    /// Smooth where the file gives normals, flat where it does not, as The Ray Tracer
-    /// Challenge's OBJ reader does (chapter 15, "Smooth Triangles").
-    FromFile,
-}
-
-/// What an object is made of, before meshes are loaded.
-#[derive(Clone, Debug, PartialEq)]
-pub enum GeometryDto {
-    Shape(Shape),
-    /// A mesh file, relative to the scene file.
-    Mesh {
-        file: String,
-        span: Span,
-        normals: MeshNormals,
-    },
-    /// Closed parts, each with its placement in the CSG's space.
-    Csg {
-        operation: CsgOperation,
-        parts: Vec<(GeometryDto, Transform)>,
-        span: Span,
-    },
-}
-
 #[derive(Clone, Debug, PartialEq)]
 pub struct ObjectDto {
     pub name: String,
     /// The geometry and its placement in the world; `None` when it had errors, in which
     /// case the material is still checked.
-    pub geometry: Option<(GeometryDto, Transform)>,
+    pub geometry: Option<(Geometry, Transform)>,
     pub material: MaterialRef,
     pub casts_shadow: bool,
+    /// Its table in the file.
+    pub place: Place,
 }
 
 /// What `type` may name.
@@ -117,8 +92,14 @@ const OPERATIONS: [(&str, CsgOperation); 3] = [
 ];
 
 /// Decodes one `[[object]]` table; a group adds each of its members.
-pub fn decode(node: &Node, index: usize, diagnostics: &mut Diagnostics, objects: &mut Vec<ObjectDto>) {
-    decode_object(node, format!("object {}", index + 1), None, diagnostics, objects);
+pub fn decode(
+    node: &Node,
+    index: usize,
+    assets: &mut Assets,
+    diagnostics: &mut Diagnostics,
+    objects: &mut Vec<ObjectDto>,
+) {
+    decode_object(node, format!("object {}", index + 1), None, assets, diagnostics, objects);
 }
 
 /// What a group passes to its members: its placement, its material (for members without
@@ -133,6 +114,7 @@ fn decode_object(
     node: &Node,
     context: String,
     group: Option<&Inherited>,
+    assets: &mut Assets,
     diagnostics: &mut Diagnostics,
     objects: &mut Vec<ObjectDto>,
 ) {
@@ -165,6 +147,7 @@ fn decode_object(
                 member,
                 format!("{context}, member {}", position + 1),
                 Some(&inherited),
+                assets,
                 diagnostics,
                 objects,
             );
@@ -172,13 +155,14 @@ fn decode_object(
         return;
     }
 
-    let geometry = kind.and_then(|kind| decode_geometry(kind, &mut fields, &context, node, diagnostics));
+    let geometry = kind.and_then(|kind| decode_geometry(kind, &mut fields, &context, node, assets, diagnostics));
     fields.finish(diagnostics);
     let (Some(material), Some(casts_shadow)) = (material, casts_shadow) else { return };
     let geometry = geometry
         .zip(user)
         .map(|((geometry, placement), user)| (geometry, placement.then(&user).then(&world_from_group)));
-    objects.push(ObjectDto { name, geometry, material, casts_shadow });
+    let place = diagnostics.place(node.span.clone());
+    objects.push(ObjectDto { name, geometry, material, casts_shadow, place });
 }
 
 fn decode_material_ref(node: &Node, context: &str, diagnostics: &mut Diagnostics) -> Option<MaterialRef> {
@@ -199,11 +183,12 @@ fn decode_geometry(
     fields: &mut Fields,
     context: &str,
     node: &Node,
+    assets: &mut Assets,
     diagnostics: &mut Diagnostics,
-) -> Option<(GeometryDto, Transform)> {
+) -> Option<(Geometry, Transform)> {
     let geometry = match kind {
         Kind::Shape(shape) => {
-            shapes::decode(shape, fields, diagnostics).map(|(shape, at)| (GeometryDto::Shape(shape), at))
+            shapes::decode(shape, fields, diagnostics).map(|(shape, at)| (Geometry::Shape(shape), at))
         }
         Kind::Mesh => {
             let file = fields.required("file", diagnostics);
@@ -211,17 +196,24 @@ fn decode_geometry(
             let path = file.and_then(|n| string(n, diagnostics).map(|path| (path.to_string(), n.span.clone())));
             path.zip(smooth).map(|((file, span), smooth)| {
                 let normals = if smooth { MeshNormals::Smooth } else { MeshNormals::Flat };
-                (GeometryDto::Mesh { file, span, normals }, Transform::IDENTITY)
+                let place = diagnostics.place(span);
+                let asset = assets.file(&file, Some(place.clone()));
+                (Geometry::Mesh { asset, normals, place }, Transform::IDENTITY)
             })
         }
-        Kind::Csg => decode_csg(fields, context, diagnostics).map(|csg| (csg, Transform::IDENTITY)),
+        Kind::Csg => decode_csg(fields, context, assets, diagnostics).map(|csg| (csg, Transform::IDENTITY)),
         Kind::Group => None,
     };
     report_foreign_keys(fields, kind, node, diagnostics);
     geometry
 }
 
-fn decode_csg(fields: &mut Fields, context: &str, diagnostics: &mut Diagnostics) -> Option<GeometryDto> {
+fn decode_csg(
+    fields: &mut Fields,
+    context: &str,
+    assets: &mut Assets,
+    diagnostics: &mut Diagnostics,
+) -> Option<Geometry> {
     let operation = fields.required("operation", diagnostics).and_then(|n| choice(n, &OPERATIONS, diagnostics));
     let parts_node = fields.required("objects", diagnostics)?;
     let members = list(parts_node, "a CSG's `objects`", diagnostics);
@@ -235,16 +227,21 @@ fn decode_csg(fields: &mut Fields, context: &str, diagnostics: &mut Diagnostics)
     let mut parts = Vec::new();
     let mut all_ok = true;
     for (position, member) in members.iter().enumerate() {
-        match decode_part(member, format!("part {} of {context}", position + 1), diagnostics) {
+        match decode_part(member, format!("part {} of {context}", position + 1), assets, diagnostics) {
             Some(part) => parts.push(part),
             None => all_ok = false,
         }
     }
-    (all_ok).then_some(GeometryDto::Csg { operation: operation?, parts, span: fields.anchor() })
+    (all_ok).then_some(Geometry::Csg { operation: operation?, parts, place: diagnostics.place(fields.anchor()) })
 }
 
 /// A CSG part: a shape, mesh or CSG with its `transform`; it takes the CSG's material.
-fn decode_part(node: &Node, context: String, diagnostics: &mut Diagnostics) -> Option<(GeometryDto, Transform)> {
+fn decode_part(
+    node: &Node,
+    context: String,
+    assets: &mut Assets,
+    diagnostics: &mut Diagnostics,
+) -> Option<(Geometry, Transform)> {
     let mut fields = Fields::of(node, context.clone(), diagnostics)?;
     let kind = fields.required("type", diagnostics).and_then(|n| choice(n, &kinds(), diagnostics));
     for key in ["material", "shadow", "name"] {
@@ -260,7 +257,7 @@ fn decode_part(node: &Node, context: String, diagnostics: &mut Diagnostics) -> O
             diagnostics.error(node.span.clone(), "a CSG part cannot be a group").set_help("use a union instead");
             None
         }
-        Some(kind) => decode_geometry(kind, &mut fields, &context, node, diagnostics),
+        Some(kind) => decode_geometry(kind, &mut fields, &context, node, assets, diagnostics),
         None => None,
     };
     fields.finish(diagnostics);

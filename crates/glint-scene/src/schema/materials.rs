@@ -1,11 +1,12 @@
 //! Resolving material names: `[materials]` of the file first, then the ready materials;
-//! `extends` chains followed with cycle detection.
+//! `extends` chains followed with cycle detection. Each name an object uses is listed once
+//! in the scene description's materials.
 
+use crate::description::NamedMaterial;
 use crate::diagnostic::{Diagnostics, Span};
 use crate::schema::{MaterialBase, MaterialDefinition, MaterialDto};
 use crate::suggest;
 use glint_core::material::{Material, ReadyMaterial};
-use glint_core::scene::{MaterialId, SceneBuilder};
 use std::collections::HashMap;
 
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -15,13 +16,13 @@ enum State {
     Failed,
 }
 
-/// The file's materials, resolved on demand and registered with the scene once each.
+/// The file's materials, resolved on demand and listed in the description once each.
 pub struct Materials<'dto> {
     definitions: &'dto [MaterialDefinition],
     resolved: Vec<Option<Material>>,
     state: Vec<State>,
-    ids: HashMap<String, MaterialId>,
-    default_id: Option<MaterialId>,
+    /// Where each name used so far is in the description's list.
+    listed: HashMap<String, usize>,
 }
 
 impl<'dto> Materials<'dto> {
@@ -30,8 +31,7 @@ impl<'dto> Materials<'dto> {
             definitions,
             resolved: vec![None; definitions.len()],
             state: vec![State::Unresolved; definitions.len()],
-            ids: HashMap::new(),
-            default_id: None,
+            listed: HashMap::new(),
         }
     }
 
@@ -42,35 +42,33 @@ impl<'dto> Materials<'dto> {
         }
     }
 
-    /// The id of the material `name`, registering it on first use.
-    pub fn id_of(
+    /// The index in `list` of the material `name`, listing it on first use.
+    pub fn index_of(
         &mut self,
         name: &str,
         span: &Span,
-        builder: &mut SceneBuilder,
+        list: &mut Vec<NamedMaterial>,
         diagnostics: &mut Diagnostics,
-    ) -> Option<MaterialId> {
-        if let Some(id) = self.ids.get(name) {
-            return Some(*id);
+    ) -> Option<usize> {
+        if let Some(index) = self.listed.get(name) {
+            return Some(*index);
         }
-        let material = match self.definitions.iter().position(|definition| definition.name == name) {
-            Some(index) => self.definition(index, diagnostics)?,
+        let (material, place) = match self.definitions.iter().position(|definition| definition.name == name) {
+            Some(index) => {
+                let place = diagnostics.place(self.definitions[index].name_span.clone());
+                (self.definition(index, diagnostics)?, Some(place))
+            }
             None => match ReadyMaterial::from_name(name) {
-                Some(ready) => ready.material(),
+                Some(ready) => (ready.material(), None),
                 None => {
                     self.unknown(name, span, diagnostics);
                     return None;
                 }
             },
         };
-        let id = builder.add_named_material(name, material);
-        self.ids.insert(name.to_string(), id);
-        Some(id)
-    }
-
-    /// The material of an object that names none.
-    pub fn default_id(&mut self, builder: &mut SceneBuilder) -> MaterialId {
-        *self.default_id.get_or_insert_with(|| builder.add_named_material("default", Material::default()))
+        list.push(NamedMaterial::new(name, material, place));
+        self.listed.insert(name.to_string(), list.len() - 1);
+        Some(list.len() - 1)
     }
 
     /// An inline material: its base resolved, its keys applied.
