@@ -13,8 +13,9 @@
 //! checksum     u64      FNV-1a of every byte before it
 //! ```
 
-use crate::render_identity::{RenderIdentity, fnv1a64};
+use crate::render_identity::RenderIdentity;
 use glint_core::math::Color;
+use glint_scene::assets::fnv1a64;
 
 const MAGIC: &[u8; 8] = b"GLINTCKP";
 const VERSION: u32 = 1;
@@ -151,7 +152,8 @@ mod tests {
     use glint_core::render::RenderSettings;
 
     fn checkpoint() -> Checkpoint {
-        let identity = RenderIdentity::new(b"scene", &RenderSettings::default());
+        let identity =
+            RenderIdentity::new(&[glint_scene::InputDigest::of("scene", b"scene")], &RenderSettings::default());
         // Values whose bits a text round trip could lose: a subnormal, -0, the largest f32.
         let tile = vec![Color::new(1.0e-40, -0.0, f32::MAX), Color::new(0.1, 0.2, 0.3)];
         Checkpoint { identity, tiles: vec![Some(tile), None, Some(vec![Color::gray(0.5)])] }

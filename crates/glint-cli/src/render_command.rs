@@ -12,7 +12,7 @@ use crate::{Failure, builtin, dask_command, memory_check, render_frames, resume,
 use glint_core::film::{Film, tiles};
 use glint_core::render::{RenderSettings, RenderStats, TileOutcome, on_threads, render_layers};
 use glint_io::layers_file::{write_layer_pngs, write_layers_exr};
-use glint_io::{DisplayEncoding, ImageFormat, WriteError, write_image_releasing};
+use glint_io::{ImageFormat, WriteError, write_image_releasing};
 use glint_report::stats as stats_report;
 use glint_scene::{LoadedScene, SceneFormat};
 use std::path::{Path, PathBuf};
@@ -78,7 +78,7 @@ pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
     } else {
         Keeping::Images
     };
-    memory_check::check(&settings, keeping, ImageAssembly::kind_for(format, display_encoding(loaded.format)))?;
+    memory_check::check(&settings, keeping, ImageAssembly::kind_for(format, loaded.format.display_encoding()))?;
     let watchers = Watchers { stop: &stop, startup };
     if args.layers.is_some() && (args.checkpoint.is_some() || args.resume.is_some()) {
         return Err(Failure::Input(
@@ -165,7 +165,7 @@ fn render_image(
     let mut writer = None;
     if let Some(path) = &checkpoint_path {
         let every = checkpoint_interval(args.checkpoint_every)?;
-        let identity = RenderIdentity::new(&scene_text(args.scene.as_deref())?, settings);
+        let identity = RenderIdentity::new(&loaded.inputs, settings);
         let start = match &args.resume {
             Some(resume_path) => resume::load(resume_path, &identity, &all_tiles)?,
             None => Checkpoint { identity, tiles: vec![None; all_tiles.len()] },
@@ -181,7 +181,8 @@ fn render_image(
     let progress = TileProgress::new(all_tiles.len() - resumed_count, args.quiet);
     let Watchers { stop, startup } = watchers;
     let watch = RenderWatch { progress: &progress, stop, checkpoint: writer.as_ref(), startup };
-    let mut image = ImageAssembly::for_output(format, display_encoding(loaded.format), settings.width, settings.height);
+    let mut image =
+        ImageAssembly::for_output(format, loaded.format.display_encoding(), settings.width, settings.height);
     let rendered = image
         .render(&loaded.built.scene, settings, &watch, &|index| have.get(index).copied().unwrap_or(false))
         .map_err(|error| Failure::Runtime(error.to_string()))?;
@@ -287,15 +288,6 @@ fn checkpoint_interval(seconds: f64) -> Result<Duration, Failure> {
     })
 }
 
-/// The bytes of the scene file (the built-in scene's text without one), for the identity.
-fn scene_text(scene: Option<&Path>) -> Result<Vec<u8>, Failure> {
-    match scene {
-        None => Ok(builtin::TEXT.as_bytes().to_vec()),
-        Some(path) => std::fs::read(path)
-            .map_err(|error| Failure::Input(format!("glint: error: cannot read `{}`: {error}", path.display()))),
-    }
-}
-
 /// Writes the image on as many threads as the render had (`--threads`): converting the film
 /// to 8-bit codes is most of the time an image takes to write. The film is given back while
 /// the file is written (`write_image_releasing`).
@@ -305,7 +297,7 @@ pub fn write_on_render_threads(
     format: SceneFormat,
     settings: &RenderSettings,
 ) -> Result<(), Failure> {
-    on_threads(settings.threads, || write_image_releasing(output, film, display_encoding(format)))
+    on_threads(settings.threads, || write_image_releasing(output, film, format.display_encoding()))
         .map_err(|error| Failure::Runtime(error.to_string()))?
         .map_err(write_failure)?;
     Ok(())
@@ -326,15 +318,6 @@ pub fn write_failure(error: WriteError) -> Failure {
         ))
     } else {
         Failure::Runtime(error.to_string())
-    }
-}
-
-/// The Ray Tracer Challenge's scenes are written as the book writes its canvas (8-bit codes
-/// without gamma, ASCII PPM), so a student's own tracer and glint give the same files.
-pub fn display_encoding(format: SceneFormat) -> DisplayEncoding {
-    match format {
-        SceneFormat::RtcYaml => DisplayEncoding::RayTracerChallenge,
-        SceneFormat::Toml | SceneFormat::Json => DisplayEncoding::Srgb,
     }
 }
 

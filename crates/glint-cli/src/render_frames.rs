@@ -6,7 +6,6 @@
 use crate::cli::RenderArgs;
 use crate::image_assembly::ImageAssembly;
 use crate::progress::TileProgress;
-use crate::render_command::display_encoding;
 use crate::render_watch::RenderWatch;
 use crate::startup::Startup;
 use crate::stop_signals::StopRequest;
@@ -86,7 +85,7 @@ impl Frames<'_> {
             };
             let mut settings = scene_input::settings(&loaded, &args.image)?;
             settings.threads = args.threads;
-            let encoding = display_encoding(loaded.format);
+            let encoding = loaded.format.display_encoding();
             memory_check::check(&settings, memory_check::Keeping::Images, ImageAssembly::kind_for(format, encoding))?;
             let progress =
                 TileProgress::new(tiles(settings.width, settings.height, settings.tile_size).len(), args.quiet);

@@ -1,8 +1,9 @@
-//! What identifies a render for a checkpoint: the scene file's content and every setting
-//! that changes a pixel or the tile layout. A resume refuses a checkpoint whose identity
-//! differs, naming what changed.
+//! What identifies a render for a checkpoint: the content of the scene file and of every
+//! file it names (meshes), and every setting that changes a pixel or the tile layout. A
+//! resume refuses a checkpoint whose identity differs, naming what changed.
 
 use glint_core::render::RenderSettings;
+use glint_scene::InputDigest;
 
 /// `key = value` pairs, in a fixed order.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -11,23 +12,35 @@ pub struct RenderIdentity {
 }
 
 impl RenderIdentity {
-    /// The identity of rendering the scene whose file holds `scene_text` with `settings`.
+    /// The identity of rendering the scene made of `inputs` (the scene's own text first, then
+    /// each file it named, as [`glint_scene::LoadedScene::inputs`]) with `settings`.
     /// Threads and statistics are left out: they never change a pixel (principle 9).
-    pub fn new(scene_text: &[u8], settings: &RenderSettings) -> Self {
+    pub fn new(inputs: &[InputDigest], settings: &RenderSettings) -> Self {
         let entry = |key: &str, value: String| (key.to_string(), value);
+        let digest = |input: &InputDigest| format!("{:016x}", input.fnv1a64);
+        let (scene, assets) = inputs.split_first().map_or((None, &[][..]), |(scene, assets)| (Some(scene), assets));
+        let mut entries = vec![
+            // A newer glint may compute different pixels.
+            entry("glint", env!("CARGO_PKG_VERSION").to_string()),
+            entry("scene_fnv1a64", scene.map_or_else(String::new, digest)),
+        ];
+        // Every file the scene named, by the path it was read from: an edited mesh is not
+        // resumed as if it were the one the tiles were made of.
+        entries.extend(assets.iter().map(|asset| entry(&format!("asset {}", asset.name), digest(asset))));
         Self {
-            entries: vec![
-                // A newer glint may compute different pixels.
-                entry("glint", env!("CARGO_PKG_VERSION").to_string()),
-                entry("scene_fnv1a64", format!("{:016x}", fnv1a64(scene_text))),
-                entry("width", settings.width.to_string()),
-                entry("height", settings.height.to_string()),
-                entry("tile_size", settings.tile_size.to_string()),
-                entry("samples_per_axis", settings.samples_per_axis.to_string()),
-                // Debug prints every field, so an option added later is covered; it writes an
-                // f32 as the shortest text that reads back to the same bits.
-                entry("tracer", format!("{:?}", settings.tracer)),
-            ],
+            entries: [
+                entries,
+                vec![
+                    entry("width", settings.width.to_string()),
+                    entry("height", settings.height.to_string()),
+                    entry("tile_size", settings.tile_size.to_string()),
+                    entry("samples_per_axis", settings.samples_per_axis.to_string()),
+                    // Debug prints every field, so an option added later is covered; it writes an
+                    // f32 as the shortest text that reads back to the same bits.
+                    entry("tracer", format!("{:?}", settings.tracer)),
+                ],
+            ]
+            .concat(),
         }
     }
 
@@ -36,11 +49,12 @@ impl RenderIdentity {
         self.entries.iter().map(|(key, value)| format!("{key} = {value}\n")).collect()
     }
 
-    /// Reads [`Self::to_text`]'s lines; `None` for a line that is not `key = value`.
+    /// Reads [`Self::to_text`]'s lines; `None` for a line that is not `key = value`. The
+    /// value is after the last ` = `: an asset's path, in the key, may hold one.
     pub fn from_text(text: &str) -> Option<Self> {
         let entries = text
             .lines()
-            .map(|line| line.split_once(" = ").map(|(key, value)| (key.to_string(), value.to_string())))
+            .map(|line| line.rsplit_once(" = ").map(|(key, value)| (key.to_string(), value.to_string())))
             .collect::<Option<Vec<_>>>()?;
         Some(Self { entries })
     }
@@ -60,8 +74,11 @@ impl RenderIdentity {
             .filter(|key| value(self, key) != value(current, key))
             .map(|key| {
                 let name = match key {
-                    "scene_fnv1a64" => "the scene file's content",
-                    other => other,
+                    "scene_fnv1a64" => "the scene file's content".to_string(),
+                    other => match other.strip_prefix("asset ") {
+                        Some(path) => format!("the content of `{path}`"),
+                        None => other.to_string(),
+                    },
                 };
                 format!("{name}: was {}, is {}", value(self, key), value(current, key))
             })
@@ -69,34 +86,32 @@ impl RenderIdentity {
     }
 }
 
-/// 64-bit FNV-1a (Fowler, Noll and Vo; the offset basis and prime of the published
-/// parameters): enough to tell an edited scene file from the one a checkpoint was made of,
-/// which is not an adversary's forgery.
-pub fn fnv1a64(bytes: &[u8]) -> u64 {
-    const OFFSET_BASIS: u64 = 0xcbf2_9ce4_8422_2325;
-    const PRIME: u64 = 0x0000_0100_0000_01b3;
-    bytes.iter().fold(OFFSET_BASIS, |hash, byte| (hash ^ u64::from(*byte)).wrapping_mul(PRIME))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn fnv1a64_matches_the_published_test_vectors() {
-        assert_eq!(fnv1a64(b""), 0xcbf2_9ce4_8422_2325);
-        assert_eq!(fnv1a64(b"a"), 0xaf63_dc4c_8601_ec8c);
+    fn the_text_reads_back_and_a_changed_setting_is_named() {
+        let settings = RenderSettings::default();
+        let scene = [InputDigest::of("scene.toml", b"[render]\n")];
+        let identity = RenderIdentity::new(&scene, &settings);
+        assert_eq!(RenderIdentity::from_text(&identity.to_text()), Some(identity.clone()));
+        assert!(identity.differences(&identity).is_empty());
+        let wider = RenderIdentity::new(&scene, &RenderSettings { width: 801, ..settings.clone() });
+        assert_eq!(identity.differences(&wider), vec!["width: was 800, is 801".to_string()]);
+        let threads = RenderIdentity::new(&scene, &RenderSettings { threads: Some(3), ..settings });
+        assert!(identity.differences(&threads).is_empty(), "threads never change a pixel");
     }
 
     #[test]
-    fn the_text_reads_back_and_a_changed_setting_is_named() {
+    fn an_edited_mesh_is_named_by_its_path() {
         let settings = RenderSettings::default();
-        let identity = RenderIdentity::new(b"[render]\n", &settings);
-        assert_eq!(RenderIdentity::from_text(&identity.to_text()), Some(identity.clone()));
-        assert!(identity.differences(&identity).is_empty());
-        let wider = RenderIdentity::new(b"[render]\n", &RenderSettings { width: 801, ..settings.clone() });
-        assert_eq!(identity.differences(&wider), vec!["width: was 800, is 801".to_string()]);
-        let threads = RenderIdentity::new(b"[render]\n", &RenderSettings { threads: Some(3), ..settings });
-        assert!(identity.differences(&threads).is_empty(), "threads never change a pixel");
+        let scene = InputDigest::of("scene.toml", b"[[object]]\nmesh = \"a = b.obj\"\n");
+        let before = RenderIdentity::new(&[scene.clone(), InputDigest::of("./a = b.obj", b"v 0 0 0\n")], &settings);
+        let after = RenderIdentity::new(&[scene, InputDigest::of("./a = b.obj", b"v 0 0 1\n")], &settings);
+        assert_eq!(RenderIdentity::from_text(&before.to_text()), Some(before.clone()));
+        let changed = before.differences(&after);
+        assert_eq!(changed.len(), 1, "{changed:?}");
+        assert!(changed[0].starts_with("the content of `./a = b.obj`: was "), "{changed:?}");
     }
 }

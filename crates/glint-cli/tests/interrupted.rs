@@ -128,6 +128,42 @@ fn a_killed_render_resumed_from_its_checkpoint_matches_an_uninterrupted_one_bit_
 }
 
 #[test]
+fn a_checkpoint_of_a_scene_whose_mesh_was_edited_is_refused_naming_the_mesh() {
+    let dir = tempfile::tempdir().unwrap();
+    let examples = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    std::fs::copy(examples.join("diamond.toml"), dir.path().join("diamond.toml")).unwrap();
+    std::fs::create_dir(dir.path().join("meshes")).unwrap();
+    let mesh = dir.path().join("meshes/brilliant.obj");
+    std::fs::copy(examples.join("meshes/brilliant.obj"), &mesh).unwrap();
+    let render = |arguments: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_glint"))
+            .args(["render", "diamond.toml", "-o", "diamond.exr"])
+            .args(arguments)
+            .current_dir(dir.path())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let child = render(&[&FULL_HD[..], &["--checkpoint", "diamond.checkpoint", "--checkpoint-every", "0.05"]].concat());
+    wait_for(&dir.path().join("diamond.checkpoint"));
+    send(&child, "INT");
+    let output = child.wait_with_output().unwrap();
+    assert_eq!(output.status.code(), Some(130), "the render ended before the signal: {}", stderr(&output));
+
+    // The same scene file, the same options; one comment more in the mesh.
+    let mut text = std::fs::read_to_string(&mesh).unwrap();
+    text.push_str("# edited\n");
+    std::fs::write(&mesh, text).unwrap();
+    let refused = render(&[&FULL_HD[..], &["--resume", "diamond.checkpoint"]].concat()).wait_with_output().unwrap();
+    let message = stderr(&refused);
+    assert_eq!(refused.status.code(), Some(2), "{message}");
+    assert!(message.contains("the content of `./meshes/brilliant.obj`: was "), "{message}");
+    assert!(!message.contains("the scene file's content"), "{message}");
+    assert!(dir.path().join("diamond.checkpoint").exists(), "a refused checkpoint is kept");
+}
+
+#[test]
 fn a_write_past_the_file_size_limit_fails_cleanly_and_leaves_no_file() {
     let dir = tempfile::tempdir().unwrap();
     // SIGXFSZ is ignored (an ignored signal stays ignored across exec), so the write returns
