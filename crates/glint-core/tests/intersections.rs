@@ -99,7 +99,7 @@ fn world_bounds_contain_every_hit() {
 
 #[test]
 fn a_record_without_uv_differs_from_the_full_one_in_uv_alone() {
-    use glint_core::geometry::{Capsule, Cone, Csg, CsgOperation, Cylinder, SurfaceHit, Torus, UvNeed};
+    use glint_core::geometry::{Capsule, Cone, Csg, CsgOperation, Cylinder, Disk, SurfaceHit, Torus, UvNeed};
     // A tumbler: a cylinder minus a narrower one moved up, whose hits are its children's.
     let outer = Primitive::new(
         Shape::Cylinder(Cylinder { radius: 0.8, bottom: -1.0, top: 1.0, capped: true }),
@@ -117,12 +117,15 @@ fn a_record_without_uv_differs_from_the_full_one_in_uv_alone() {
         Shape::Cone(Cone { bottom_radius: 1.0, top_radius: 0.3, height: 1.5, capped: true }),
         Shape::Capsule(Capsule { radius: 0.5, length: 1.0 }),
         Shape::Torus(Torus { major_radius: 1.0, minor_radius: 0.3 }),
+        Shape::Box(AxisBox::new(Vec3A::new(-0.9, -1.0, -0.7), Vec3A::new(0.8, 1.1, 0.6))),
+        Shape::Disk(Disk { radius: 3.0, inner_radius: 0.2 }),
     ];
     for shape in shapes {
         let name = shape.kind_name();
         let primitive = Primitive::new(shape, Transform::rotation_y(0.3));
         let mut hits = 0;
         let mut varied_uv = std::collections::HashSet::new();
+        let mut varied_points = std::collections::HashSet::new();
         for step in 0..400 {
             // Rays from a ring around the shape, aimed at points scattered through it.
             let angle = step as f32 * 0.37;
@@ -132,14 +135,22 @@ fn a_record_without_uv_differs_from_the_full_one_in_uv_alone() {
             let Some(candidate) = primitive.intersect(&ray, f32::INFINITY) else { continue };
             let full = primitive.surface_hit(&ray, &candidate, 0);
             let without = primitive.surface_hit_with(&ray, &candidate, 0, UvNeed::Unneeded);
-            assert_eq!(SurfaceHit { uv: full.uv, ..without }, full, "{name}, ray {step}");
+            assert_eq!(SurfaceHit { uv: full.uv, pattern_uv: full.pattern_uv, ..without }, full, "{name}, ray {step}");
             assert_eq!(full, primitive.surface_hit_with(&ray, &candidate, 0, UvNeed::Needed));
             varied_uv.insert((full.uv.x.to_bits(), full.uv.y.to_bits()));
+            varied_points.insert(full.point.to_array().map(f32::to_bits));
             hits += 1;
         }
         assert!(hits > 100, "{name}: only {hits} hits");
-        // The full records really carry coordinates, all different.
-        assert_eq!(varied_uv.len(), hits, "{name}");
+        // The full records really carry coordinates, different nearly wherever the points
+        // are (rays aimed at a target on the disk's plane all meet it there, and a division
+        // by the disk's width can round two neighbouring points to one fraction).
+        assert!(
+            varied_uv.len() * 10 >= varied_points.len() * 9,
+            "{name}: {} of {}",
+            varied_uv.len(),
+            varied_points.len()
+        );
     }
 }
 
@@ -176,7 +187,15 @@ fn a_scene_computes_surface_coordinates_only_for_objects_whose_material_reads_th
         assert_eq!(ObjectId(hit.primitive), ObjectId(index));
         let full = scene.primitives()[index as usize].surface_hit(&ray, &Candidate::at(hit.t), index);
         assert_relative_eq!(full.uv.x, 0.625, epsilon = 1e-6);
-        let expected_uv = if index == 0 { full.uv } else { glint_core::math::Vec2::ZERO };
-        assert_eq!(hit, glint_core::geometry::SurfaceHit { uv: expected_uv, ..full }, "ball {index}");
+        let (expected_uv, expected_pattern_uv) = if index == 0 {
+            (full.uv, full.pattern_uv)
+        } else {
+            (glint_core::math::Vec2::ZERO, glint_core::math::Vec2::ZERO)
+        };
+        assert_eq!(
+            hit,
+            glint_core::geometry::SurfaceHit { uv: expected_uv, pattern_uv: expected_pattern_uv, ..full },
+            "ball {index}"
+        );
     }
 }

@@ -10,7 +10,7 @@ use glint_core::camera::FieldOfView;
 use glint_core::geometry::{Cone, Cylinder, Primitive, Shape};
 use glint_core::integrator::ShadingModel;
 use glint_core::light::{Falloff, Light, PointLight};
-use glint_core::math::{Affine3A, Bounds3, Color, Ray, Vec2, Vec3A};
+use glint_core::math::{Affine3A, Bounds3, Color, Ray, Vec3A};
 use glint_core::scene::{ObjectId, Scene};
 use glint_core::texture::TextureContext;
 use glint_scene::{LoadError, LoadedScene, SceneFormat, SourceFile, load_file, load_str};
@@ -54,7 +54,7 @@ fn material_name(scene: &Scene, index: usize) -> &str {
 /// The colour of object `index`'s material at a world point, looked up as the tracer does.
 fn color_at(scene: &Scene, index: usize, world: Vec3A) -> Color {
     let object_point = scene.primitives()[index].world_from_object().inverse_point(world);
-    scene.material_of(ObjectId(index as u32)).color.evaluate(&TextureContext { object_point, uv: Vec2::ZERO })
+    scene.material_of(ObjectId(index as u32)).color.evaluate(&TextureContext::at_object_point(object_point))
 }
 
 fn assert_point(actual: Vec3A, expected: Vec3A) {

@@ -1,4 +1,4 @@
-use super::{Candidate, Intersect, LocalHit, visit_pair};
+use super::{Candidate, Intersect, LocalHit, unit_fraction, visit_pair};
 use crate::math::float::gamma;
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::ops::ControlFlow;
@@ -13,6 +13,16 @@ pub struct AxisBox {
 /// Faces are numbered `2 * axis + side`, side 0 for the `min` face and 1 for `max`.
 fn face(axis: usize, is_max_side: bool) -> u32 {
     (2 * axis + usize::from(is_max_side)) as u32
+}
+
+/// The axes that `u` and `v` run along on the faces across `axis`: `(z, y)` on the x faces,
+/// `(x, z)` on the y faces (as on the plane), `(x, y)` on the z faces.
+fn face_axes(axis: usize) -> (usize, usize) {
+    match axis {
+        0 => (2, 1),
+        1 => (0, 2),
+        _ => (0, 1),
+    }
 }
 
 impl AxisBox {
@@ -76,6 +86,23 @@ impl Intersect for AxisBox {
     }
 
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        let hit = self.surface_without_uv(ray, candidate);
+        let axis = (candidate.part / 2) as usize;
+        let (u_axis, v_axis) = face_axes(axis);
+        let point = hit.point;
+        // (u, v) run across the face in [0, 1] so that, seen from outside, u grows to the
+        // right and v upwards (`LocalHit::uv`): along the face's axes on the +x, +y and -z
+        // faces, with u reversed on the three opposite faces. Surface patterns read the
+        // point's own coordinates across the face, alike on both faces of a slab.
+        let along_u = unit_fraction(point[u_axis], self.min[u_axis], self.max[u_axis]);
+        let is_max_side = candidate.part % 2 == 1;
+        let reversed = if axis == 2 { is_max_side } else { !is_max_side };
+        let u = if reversed { 1.0 - along_u } else { along_u };
+        let uv = Vec2::new(u, unit_fraction(point[v_axis], self.min[v_axis], self.max[v_axis]));
+        LocalHit { uv, pattern_uv: Vec2::new(point[u_axis], point[v_axis]), ..hit }
+    }
+
+    fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let axis = (candidate.part / 2) as usize;
         let is_max_side = candidate.part % 2 == 1;
         let travel = ray.direction * candidate.t;
@@ -86,12 +113,7 @@ impl Intersect for AxisBox {
         point_error[axis] = 0.0;
         let mut normal = Vec3A::ZERO;
         normal[axis] = if is_max_side { 1.0 } else { -1.0 };
-        let (u_axis, v_axis) = match axis {
-            0 => (2, 1),
-            1 => (0, 2),
-            _ => (0, 1),
-        };
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::new(point[u_axis], point[v_axis]) }
+        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO, pattern_uv: Vec2::ZERO }
     }
 
     fn bounds(&self) -> Bounds3 {

@@ -1,9 +1,8 @@
 use super::cylinder::{nearest, visit_all};
-use super::{Candidate, Intersect, LocalHit};
+use super::{Candidate, Intersect, LocalHit, around_y};
 use crate::math::float::gamma;
 use crate::math::roots::line_ball_roots;
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
-use std::f32::consts::TAU;
 use std::ops::ControlFlow;
 
 /// All points within `radius` of the object-space segment from the origin to
@@ -71,8 +70,11 @@ impl Intersect for Capsule {
 
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let hit = self.surface_without_uv(ray, candidate);
-        let u = hit.normal.z.atan2(hit.normal.x) / TAU + 0.5;
-        LocalHit { uv: Vec2::new(u, (hit.point.y + self.radius) / (self.length + 2.0 * self.radius)), ..hit }
+        // u runs around the y axis as a cylinder's does; v from the bottom pole (0) to the
+        // top pole (1).
+        let u = around_y(hit.normal.x, hit.normal.z);
+        let uv = Vec2::new(u, (hit.point.y + self.radius) / (self.length + 2.0 * self.radius));
+        LocalHit { uv, pattern_uv: uv, ..hit }
     }
 
     fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
@@ -85,7 +87,7 @@ impl Intersect for Capsule {
         let point = core + offset;
         let point_error = gamma(5) * offset.abs() + gamma(1) * point.abs();
         let normal = offset / self.radius;
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO }
+        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO, pattern_uv: Vec2::ZERO }
     }
 
     fn bounds(&self) -> Bounds3 {

@@ -1,8 +1,7 @@
-use super::cylinder::{cap, nearest, visit_all};
-use super::{Candidate, Intersect, LocalHit};
+use super::cylinder::{cap, cap_uv, nearest, visit_all};
+use super::{Candidate, Intersect, LocalHit, around_y};
 use crate::math::float::gamma;
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
-use std::f32::consts::TAU;
 use std::ops::ControlFlow;
 
 /// A finite cone (a frustum when both radii are positive) around the object-space y axis,
@@ -90,16 +89,22 @@ impl Intersect for Cone {
         visit_all(self.hits(ray), t_max, visit)
     }
 
+    /// The side's `u` runs around the y axis as a cylinder's does, and `v` from the bottom
+    /// (0) to the top (1); a cap's `(u, v)` are [`cap_uv`](super::cylinder::cap_uv)'s,
+    /// for its own radius.
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let hit = self.surface_without_uv(ray, candidate);
-        if candidate.part != SIDE {
-            return hit;
+        match candidate.part {
+            SIDE => {
+                let u = around_y(hit.point.x, hit.point.z);
+                let uv = Vec2::new(u, hit.point.y / self.height);
+                LocalHit { uv, pattern_uv: uv, ..hit }
+            }
+            TOP => cap_uv(hit, self.top_radius),
+            _ => cap_uv(hit, self.bottom_radius),
         }
-        let u = hit.point.z.atan2(hit.point.x) / TAU + 0.5;
-        LocalHit { uv: Vec2::new(u, hit.point.y / self.height), ..hit }
     }
 
-    /// The side's `uv` is left zero; a cap's is its `(x, z)`.
     fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let travel = ray.direction * candidate.t;
         let point = ray.origin + travel;
@@ -109,7 +114,14 @@ impl Intersect for Cone {
         if candidate.part == SIDE {
             // The gradient of x^2 + z^2 - r(y)^2: (x, -k r(y), z).
             let normal = Vec3A::new(point.x, -self.slope() * self.radius_at(point.y), point.z);
-            return LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO };
+            return LocalHit {
+                point,
+                point_error,
+                normal,
+                shading_normal: normal,
+                uv: Vec2::ZERO,
+                pattern_uv: Vec2::ZERO,
+            };
         }
         let y = if candidate.part == TOP { self.height } else { 0.0 };
         cap(point, point_error, candidate.part == TOP, y)

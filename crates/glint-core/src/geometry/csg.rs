@@ -202,6 +202,7 @@ impl Csg {
             normal: hit.geometric_normal * sign,
             shading_normal: hit.shading_normal * sign,
             uv: hit.uv,
+            pattern_uv: hit.pattern_uv,
         }
     }
 

@@ -1,7 +1,6 @@
-use super::{Candidate, Intersect, LocalHit};
+use super::{Candidate, Intersect, LocalHit, around_y, round_face_uv};
 use crate::math::float::gamma;
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
-use std::f32::consts::TAU;
 use std::ops::ControlFlow;
 use wide::f32x4;
 
@@ -182,16 +181,19 @@ impl Intersect for Cylinder {
         self.hits(ray).visit(t_max, visit)
     }
 
+    /// The side's `u` runs once around the y axis, from -x (0) through -z (0.25), +x and +z
+    /// back to -x (1), and `v` from the bottom (0) to the top (1), or is `y` itself where an
+    /// end is infinite; a cap's `(u, v)` are [`cap_uv`]'s.
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let hit = self.surface_without_uv(ray, candidate);
         if candidate.part != SIDE {
-            return hit;
+            return cap_uv(hit, self.radius);
         }
-        let u = hit.point.z.atan2(hit.point.x) / TAU + 0.5;
-        LocalHit { uv: Vec2::new(u, self.along(hit.point.y)), ..hit }
+        let u = around_y(hit.point.x, hit.point.z);
+        let uv = Vec2::new(u, self.along(hit.point.y));
+        LocalHit { uv, pattern_uv: uv, ..hit }
     }
 
-    /// The side's `uv` is left zero; a cap's is its `(x, z)`.
     fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let travel = ray.direction * candidate.t;
         let mut point = ray.origin + travel;
@@ -206,7 +208,14 @@ impl Intersect for Cylinder {
             point_error.x = gamma(5) * point.x.abs();
             point_error.z = gamma(5) * point.z.abs();
             let normal = Vec3A::new(point.x, 0.0, point.z) / self.radius;
-            return LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO };
+            return LocalHit {
+                point,
+                point_error,
+                normal,
+                shading_normal: normal,
+                uv: Vec2::ZERO,
+                pattern_uv: Vec2::ZERO,
+            };
         }
         let y = if candidate.part == TOP { self.top } else { self.bottom };
         cap(point, point_error, candidate.part == TOP, y)
@@ -238,13 +247,26 @@ impl Cylinder {
 }
 
 /// The surface of an end cap at height `y` of a shape around the y axis, the top one facing
-/// +y: the point snapped onto the cap's plane, which removes its error along y.
+/// +y: the point snapped onto the cap's plane, which removes its error along y. Its surface
+/// coordinates are left zero ([`cap_uv`] adds them).
 #[inline]
 pub(super) fn cap(mut point: Vec3A, mut point_error: Vec3A, top: bool, y: f32) -> LocalHit {
     let normal = if top { Vec3A::Y } else { -Vec3A::Y };
     point.y = y;
     point_error.y = 0.0;
-    LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::new(point.x, point.z) }
+    LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO, pattern_uv: Vec2::ZERO }
+}
+
+/// A cap's record with its surface coordinates: [`round_face_uv`] of its `radius`, with `u`
+/// reversed on a bottom cap so that it too grows to the right seen from outside (from
+/// below), and the point's `(x, z)` for surface patterns, as on a disk.
+#[inline]
+pub(super) fn cap_uv(hit: LocalHit, radius: f32) -> LocalHit {
+    let mut uv = round_face_uv(hit.point, radius);
+    if hit.normal.y < 0.0 {
+        uv.x = 1.0 - uv.x;
+    }
+    LocalHit { uv, pattern_uv: Vec2::new(hit.point.x, hit.point.z), ..hit }
 }
 
 /// The nearest of a shape's hits with `0 < t < t_max`.

@@ -1,4 +1,4 @@
-use super::{Candidate, Intersect, LocalHit, visit_one};
+use super::{Candidate, Intersect, LocalHit, round_face_uv, visit_one};
 use crate::math::float::gamma;
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::ops::ControlFlow;
@@ -35,12 +35,25 @@ impl Intersect for Disk {
     }
 
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
+        let hit = self.surface_without_uv(ray, candidate);
+        // Surface patterns read the point's (x, z), as on the plane.
+        LocalHit { uv: round_face_uv(hit.point, self.radius), pattern_uv: Vec2::new(hit.point.x, hit.point.z), ..hit }
+    }
+
+    fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let travel = ray.direction * candidate.t;
         let mut point = ray.origin + travel;
         point.y = 0.0;
         let mut point_error = gamma(3) * (ray.origin.abs() + travel.abs());
         point_error.y = 0.0;
-        LocalHit { point, point_error, normal: Vec3A::Y, shading_normal: Vec3A::Y, uv: Vec2::new(point.x, point.z) }
+        LocalHit {
+            point,
+            point_error,
+            normal: Vec3A::Y,
+            shading_normal: Vec3A::Y,
+            uv: Vec2::ZERO,
+            pattern_uv: Vec2::ZERO,
+        }
     }
 
     fn bounds(&self) -> Bounds3 {

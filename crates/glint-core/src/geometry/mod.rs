@@ -44,6 +44,7 @@ pub use triangle::Triangle;
 pub use watertight::WatertightRay;
 
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
+use std::f32::consts::TAU;
 use std::ops::ControlFlow;
 use std::sync::Arc;
 
@@ -96,8 +97,74 @@ pub struct LocalHit {
     pub normal: Vec3A,
     /// Normal for shading (interpolated on smooth triangles); on the same side as `normal`.
     pub shading_normal: Vec3A,
-    /// Surface coordinates for 2D patterns.
+    /// The surface coordinates `(u, v)`, in the one convention every shape keeps, so that
+    /// an image map (a glTF mesh's `TEXCOORD_0`, a POV-Ray `uv_mapping`) can rely on them:
+    ///
+    /// - **Range.** A bounded shape gives `(u, v)` in `[0, 1]^2` (as pbrt-v4 parametrises
+    ///   its shapes, chapter 6); an unbounded extent cannot be normalised and is given in
+    ///   object units (the plane, an infinite cylinder's `v`).
+    /// - **Orientation.** Seen from outside (the side the normal points to), `u` grows to
+    ///   the right and `v` upwards in glint's left-handed view, so an image laid on by
+    ///   `(u, v)` reads unmirrored: `dp/du x dp/dv` points against the normal. Every shape
+    ///   around the y axis turns `u` the same way ([`around_y`]): from -x (0) through -z
+    ///   (1/4), +x (1/2) and +z (3/4) back to -x (1).
+    /// - **Given coordinates.** A quad's and a triangle's are their author's (the edges, the
+    ///   file's texture coordinates), as given.
+    ///
+    /// Shape by shape:
+    ///
+    /// | shape | u | v |
+    /// |---|---|---|
+    /// | sphere | around y | south pole (0) to north pole (1) |
+    /// | plane (unbounded) | x, object units | z, object units |
+    /// | box face | `(p - min) / (max - min)` along z on the x faces, x on the others; reversed (`1 - u`) on the -x, -y and +z faces | along y on the x and z faces, z on the y faces |
+    /// | disk, cylinder's or cone's top cap | `(x + r) / 2r` across the bounding square | `(z + r) / 2r` |
+    /// | cylinder's or cone's bottom cap | `(r - x) / 2r` | `(z + r) / 2r` |
+    /// | cylinder's side | around y | bottom (0) to top (1); `y` itself if an end is infinite |
+    /// | cone's side | around y | `y / height` |
+    /// | capsule | around y | bottom pole (0) to top pole (1) |
+    /// | torus | around y | around the tube from the inner equator (0) through the bottom (1/4), the outer equator (1/2) and the top (3/4) |
+    /// | quad | `a`, along `edge_u` from `corner` | `b`, along `edge_v` |
+    /// | triangle, mesh | the file's texture coordinates (an OBJ's `vt`, a PLY's `u`/`s`), interpolated and as given; without them barycentric `b1`, towards the second vertex | likewise; `b2`, towards the third |
+    /// | CSG | its hit child's | its hit child's |
+    ///
+    /// A bounded shape's flat faces clamp into `[0, 1]`, which a hit point's rounding could
+    /// leave by a step.
     pub uv: Vec2,
+    /// Where surface patterns ([`crate::texture::PatternSpace::Surface`], the scene
+    /// format's `checker`) lay their cells: the coordinates they have always read, kept so
+    /// that no pattern moves. On the flat faces that lie in an axis plane of object space
+    /// and have no edges of their own to measure by (a box's faces, a disk, a cylinder's or
+    /// cone's caps, the plane): the point's two coordinates across the face, in object
+    /// units and alike on both faces of a slab, so that a cell keeps its size whatever the
+    /// shape's size. On a sphere: `u` turned its own way, from -z (0) through -x (1/4), +z
+    /// (1/2) and +x (3/4), and `v` as `uv`'s. On every other surface: `uv`.
+    pub pattern_uv: Vec2,
+}
+
+/// The fraction of a turn around the y axis at `(x, z)`, the `u` of every shape around
+/// that axis: from -x (0) through -z (1/4), +x (1/2) and +z (3/4) back to -x (1), which in
+/// glint's left-handed view is to the right as one looks at the axis from outside.
+#[inline]
+pub(super) fn around_y(x: f32, z: f32) -> f32 {
+    z.atan2(x) / TAU + 0.5
+}
+
+/// Where `value` lies between `low` and `high`, as a fraction in `[0, 1]` (clamped, since
+/// a hit point's rounding can take it a little past an edge); 0 for an empty range.
+#[inline]
+pub(super) fn unit_fraction(value: f32, low: f32, high: f32) -> f32 {
+    let extent = high - low;
+    if extent > 0.0 { ((value - low) / extent).clamp(0.0, 1.0) } else { 0.0 }
+}
+
+/// The `(u, v)` of a round flat face of `radius` in a plane `y = const`, centred on the y
+/// axis (a disk, a cylinder's or cone's cap): across the square that bounds it, `u` along x
+/// and `v` along z, from `(0, 0)` at `(-radius, -radius)` to `(1, 1)` at `(radius, radius)`,
+/// as the plane's `(x, z)` run.
+#[inline]
+pub(super) fn round_face_uv(point: Vec3A, radius: f32) -> Vec2 {
+    Vec2::new(unit_fraction(point.x, -radius, radius), unit_fraction(point.z, -radius, radius))
 }
 
 /// The contract of a shape. All arguments and results are in the shape's object space;
@@ -119,9 +186,10 @@ pub trait Intersect {
     /// The surface record of a candidate this shape returned for `ray`.
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit;
 
-    /// [`Intersect::surface`], except that `uv` may be left zero: for hits whose material
-    /// reads no surface coordinates. Shapes that find them by angles (a sphere's `atan2` and
-    /// `acos`) skip that work here; the rest of the record is the same to the bit.
+    /// [`Intersect::surface`], except that `uv` and `pattern_uv` may be left zero: for hits
+    /// whose material reads no surface coordinates. Shapes that find them by angles (a
+    /// sphere's `atan2` and `acos`) or by dividing by an extent (a box's face) skip that work
+    /// here; the rest of the record is the same to the bit.
     fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         self.surface(ray, candidate)
     }

@@ -35,7 +35,10 @@ impl Intersect for Plane {
         point.y = 0.0;
         let mut point_error = gamma(3) * (ray.origin.abs() + travel.abs());
         point_error.y = 0.0;
-        LocalHit { point, point_error, normal: Vec3A::Y, shading_normal: Vec3A::Y, uv: Vec2::new(point.x, point.z) }
+        // Unbounded, so its coordinates cannot be normalised: (u, v) are the point's (x, z)
+        // in object units, and surface patterns read the same.
+        let uv = Vec2::new(point.x, point.z);
+        LocalHit { point, point_error, normal: Vec3A::Y, shading_normal: Vec3A::Y, uv, pattern_uv: uv }
     }
 
     fn bounds(&self) -> Bounds3 {
@@ -63,6 +66,7 @@ mod tests {
         let hit = Plane.surface(&ray, &candidate);
         assert_eq!(hit.point, Vec3A::new(1.0, 0.0, 2.0));
         assert_eq!(hit.uv, Vec2::new(1.0, 2.0));
+        assert_eq!(hit.pattern_uv, hit.uv);
     }
 
     #[test]

@@ -25,8 +25,12 @@ pub struct SurfaceHit {
     pub geometric_normal: Vec3A,
     /// Unit shading normal, on the same side as the geometric normal.
     pub shading_normal: Vec3A,
-    /// Surface coordinates; zero where they were not asked for ([`UvNeed::Unneeded`]).
+    /// Surface coordinates in the one convention ([`super::LocalHit::uv`]); zero where they
+    /// were not asked for ([`UvNeed::Unneeded`]).
     pub uv: Vec2,
+    /// Where surface patterns lay their cells ([`super::LocalHit::pattern_uv`]); zero where
+    /// surface coordinates were not asked for.
+    pub pattern_uv: Vec2,
     /// The hit point in object space, where solid patterns are evaluated.
     pub object_point: Vec3A,
     /// Index of the primitive in its scene.
@@ -40,7 +44,7 @@ pub struct SurfaceHit {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum UvNeed {
     Needed,
-    /// `uv` may be left zero.
+    /// `uv` and `pattern_uv` may be left zero.
     Unneeded,
 }
 
@@ -206,6 +210,7 @@ impl Primitive {
                 geometric_normal: local.normal.normalize(),
                 shading_normal: local.shading_normal.normalize(),
                 uv: local.uv,
+                pattern_uv: local.pattern_uv,
                 object_point: self.world_from_object.inverse_point(local.point),
                 primitive,
                 part: candidate.part,
@@ -219,6 +224,7 @@ impl Primitive {
             geometric_normal: self.world_from_object.normal(local.normal).normalize(),
             shading_normal: self.world_from_object.normal(local.shading_normal).normalize(),
             uv: local.uv,
+            pattern_uv: local.pattern_uv,
             object_point: local.point,
             primitive,
             part: candidate.part,

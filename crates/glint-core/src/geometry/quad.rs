@@ -53,7 +53,10 @@ impl Intersect for Quad {
         let point = self.corner + u + v;
         let point_error = gamma(6) * (self.corner.abs() + u.abs() + v.abs());
         let normal = self.normal();
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::new(a, b) }
+        // (u, v) are the point's coordinates along the edges, in [0, 1] by the test above:
+        // (0, 0) at the corner, (1, 0) at `corner + edge_u`.
+        let uv = Vec2::new(a, b);
+        LocalHit { point, point_error, normal, shading_normal: normal, uv, pattern_uv: uv }
     }
 
     fn bounds(&self) -> Bounds3 {

@@ -50,10 +50,16 @@ impl Intersect for Sphere {
 
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let hit = self.surface_without_uv(ray, candidate);
-        // u runs once around the y axis, v from the south pole (0) to the north pole (1).
-        let u = hit.normal.x.atan2(hit.normal.z) / TAU + 0.5;
+        // Surface patterns keep the sphere's own turn, from -z (0) through -x (1/4), +z (1/2)
+        // and +x (3/4), which runs the other way from `around_y` and a quarter behind it;
+        // v from the south pole (0) to the north pole (1).
+        let pattern_u = hit.normal.x.atan2(hit.normal.z) / TAU + 0.5;
         let v = 1.0 - hit.normal.y.clamp(-1.0, 1.0).acos() / PI;
-        LocalHit { uv: Vec2::new(u, v), ..hit }
+        // `around_y` of the normal, from the pattern's turn without a second atan2:
+        // atan2(z, x) = pi/2 - atan2(x, z), so u = 5/4 - pattern_u, wrapped into [0, 1).
+        let turned = 1.25 - pattern_u;
+        let u = if turned >= 1.0 { turned - 1.0 } else { turned };
+        LocalHit { uv: Vec2::new(u, v), pattern_uv: Vec2::new(pattern_u, v), ..hit }
     }
 
     fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
@@ -66,7 +72,7 @@ impl Intersect for Sphere {
         let point = self.center + offset;
         let point_error = gamma(5) * offset.abs() + gamma(1) * point.abs();
         let normal = offset / self.radius;
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO }
+        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO, pattern_uv: Vec2::ZERO }
     }
 
     fn bounds(&self) -> Bounds3 {

@@ -1,5 +1,5 @@
 use super::cylinder::visit_all;
-use super::{Candidate, Intersect, LocalHit};
+use super::{Candidate, Intersect, LocalHit, around_y};
 use crate::math::roots::polynomial_roots;
 use crate::math::{Bounds3, Ray, Vec2, Vec3A};
 use std::f32::consts::TAU;
@@ -96,10 +96,13 @@ impl Intersect for Torus {
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let hit = self.surface_without_uv(ray, candidate);
         let point = hit.point;
-        let around = point.z.atan2(point.x) / TAU + 0.5;
+        // u runs around the y axis as a cylinder's does; v once around the tube, from its
+        // inner equator (0) through its bottom (0.25), outer equator (0.5) and top (0.75).
+        let around = around_y(point.x, point.z);
         let ring = (point.x * point.x + point.z * point.z).sqrt() - self.major_radius;
         let tube = point.y.atan2(ring) / TAU + 0.5;
-        LocalHit { uv: Vec2::new(around, tube), ..hit }
+        let uv = Vec2::new(around, tube);
+        LocalHit { uv, pattern_uv: uv, ..hit }
     }
 
     fn surface_without_uv(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
@@ -114,7 +117,7 @@ impl Intersect for Torus {
         let extent = f64::from(self.major_radius + self.minor_radius) + p.abs().max_element();
         let point_error = Vec3A::splat((16.0 * f64::from(f32::EPSILON) * extent) as f32);
         let normal = gradient.as_vec3a();
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO }
+        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO, pattern_uv: Vec2::ZERO }
     }
 
     fn bounds(&self) -> Bounds3 {

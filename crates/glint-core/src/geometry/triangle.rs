@@ -98,7 +98,7 @@ pub(super) fn barycentric_surface(
         Some([t0, t1, t2]) => b0 * t0 + b1 * t1 + b2 * t2,
         None => Vec2::new(b1, b2),
     };
-    LocalHit { point, point_error, normal, shading_normal, uv }
+    LocalHit { point, point_error, normal, shading_normal, uv, pattern_uv: uv }
 }
 
 #[cfg(test)]

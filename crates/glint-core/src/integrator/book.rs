@@ -98,7 +98,7 @@ impl Tracer<'_> {
         // the over point, in the object's space.
         let object_point =
             self.scene.primitives()[object.0 as usize].world_from_object().inverse_point(comps.over_point);
-        let surface_color = material.color.evaluate(&TextureContext { object_point, uv: hit.uv });
+        let surface_color = material.color.evaluate(&TextureContext { object_point, ..TextureContext::at(&hit) });
         recorder.local(true, surface_color, Color::BLACK);
         let mut color = self.book_lighting(material, surface_color, &comps, counters, recorder);
 

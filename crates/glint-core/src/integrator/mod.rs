@@ -204,7 +204,7 @@ impl<'scene> Tracer<'scene> {
         let mut color = Color::BLACK;
         let shaded = !(inside && material.is_transparent() && !self.options.shade_inside);
         if shaded {
-            let surface_color = material.color.evaluate(&TextureContext { object_point: hit.object_point, uv: hit.uv });
+            let surface_color = material.color.evaluate(&TextureContext::at(hit));
             // "Add emissive and ambient component to color."
             let emissive_and_ambient = self.emissive_and_ambient(material, surface_color);
             recorder.local(true, surface_color, emissive_and_ambient);

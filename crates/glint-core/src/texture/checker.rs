@@ -31,7 +31,7 @@ mod tests {
     }
 
     fn at_uv(u: f32, v: f32) -> TextureContext {
-        TextureContext { object_point: Vec3A::ZERO, uv: Vec2::new(u, v) }
+        TextureContext { pattern_uv: Vec2::new(u, v), ..TextureContext::at_object_point(Vec3A::ZERO) }
     }
 
     #[test]
@@ -45,6 +45,15 @@ mod tests {
     }
 
     #[test]
+    fn surface_squares_lie_on_the_pattern_coordinates_not_the_normalised_ones() {
+        // A box face's context: uv normalised across the face, pattern_uv in object units.
+        let board = checker(PatternSpace::Surface, Transform::IDENTITY);
+        let context = TextureContext { uv: Vec2::new(0.25, 0.5), ..at_uv(1.5, 0.5) };
+        assert_eq!(board.evaluate(&context), Color::BLACK);
+        assert_eq!(board.evaluate(&TextureContext { pattern_uv: Vec2::new(2.5, 0.5), ..context }), Color::WHITE);
+    }
+
+    #[test]
     fn a_scaled_frame_makes_larger_squares() {
         let pattern_from_object = Transform::scale(Vec3A::splat(0.5)).unwrap();
         let board = checker(PatternSpace::Surface, pattern_from_object);
@@ -55,7 +64,7 @@ mod tests {
     #[test]
     fn solid_cubes_alternate_along_every_axis() {
         let board = checker(PatternSpace::Solid, Transform::IDENTITY);
-        let at = |x, y, z| TextureContext { object_point: Vec3A::new(x, y, z), uv: Vec2::ZERO };
+        let at = |x, y, z| TextureContext::at_object_point(Vec3A::new(x, y, z));
         assert_eq!(board.evaluate(&at(0.5, 0.5, 0.5)), Color::WHITE);
         assert_eq!(board.evaluate(&at(0.5, 1.5, 0.5)), Color::BLACK);
         assert_eq!(board.evaluate(&at(0.5, 1.5, 1.5)), Color::WHITE);

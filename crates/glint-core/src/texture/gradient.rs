@@ -23,7 +23,7 @@ impl Gradient {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::{Transform, Vec2, Vec3A};
+    use crate::math::{Transform, Vec3A};
     use crate::texture::PatternSpace;
 
     #[test]
@@ -32,7 +32,7 @@ mod tests {
             colors: [Color::WHITE, Color::BLACK],
             frame: PatternFrame { space: PatternSpace::Solid, pattern_from_object: Transform::IDENTITY },
         };
-        let at = |x| TextureContext { object_point: Vec3A::new(x, 0.0, 0.0), uv: Vec2::ZERO };
+        let at = |x| TextureContext::at_object_point(Vec3A::new(x, 0.0, 0.0));
         assert_eq!(gradient.evaluate(&at(0.0)), Color::WHITE);
         assert_eq!(gradient.evaluate(&at(0.25)), Color::gray(0.75));
         assert_eq!(gradient.evaluate(&at(0.5)), Color::gray(0.5));

@@ -1,8 +1,9 @@
 //! Surface colour: a solid colour or a procedural pattern.
 //!
+//! A texture is evaluated at a [`TextureContext`]: what is known of the surface at a hit.
 //! Patterns are evaluated in pattern space, `pattern_from_object` applied to either the
-//! surface coordinates `(u, v, 0)` of the hit ([`PatternSpace::Surface`]) or its
-//! object-space point ([`PatternSpace::Solid`]).
+//! hit's pattern coordinates `(u, v, 0)` ([`PatternSpace::Surface`]) or its object-space
+//! point ([`PatternSpace::Solid`]).
 
 mod checker;
 mod gradient;
@@ -14,19 +15,89 @@ pub use gradient::Gradient;
 pub use rings::Rings;
 pub use stripes::Stripes;
 
+use crate::geometry::SurfaceHit;
 use crate::math::{Color, Transform, Vec2, Vec3A};
 
-/// What a texture is evaluated at.
+/// What a texture is evaluated at: the surface at one hit, as the shape and the tracer know
+/// it (in the spirit of pbrt-v4's `TextureEvalContext`, chapter 10).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TextureContext {
+    /// The point in the object's own space, where solid patterns are evaluated (for the
+    /// book's model, its over point: see `integrator/book.rs`).
     pub object_point: Vec3A,
+    /// The unit shading normal in world space, as the hit gives it (not yet turned towards
+    /// the ray).
+    pub normal: Vec3A,
+    /// The surface coordinates, in the one convention of [`crate::geometry::LocalHit::uv`]:
+    /// what an image map reads.
     pub uv: Vec2,
+    /// Where surface patterns lay their cells ([`crate::geometry::LocalHit::pattern_uv`]).
+    pub pattern_uv: Vec2,
+    /// How the surface and its coordinates change across the pixel: what a texture needs to
+    /// filter rather than point sample.
+    pub differentials: TextureDifferentials,
+}
+
+/// The derivatives a texture filter reads. Empty for now: every field is zero, which is a
+/// point sample, and no texture reads them yet. Ray differentials will fill them (pbrt-v4,
+/// section 10.1): the camera gives each ray the offsets of its neighbours one pixel over
+/// in x and in y, reflection and refraction carry them on (10.1.3), and at a hit they meet
+/// the tangent plane, which gives how far `(u, v)` moves a pixel (10.1.1).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TextureDifferentials {
+    /// The surface's partial derivatives `dp/du` and `dp/dv` at the hit, in world space:
+    /// the tangents along which `(u, v)` grow, from the shape.
+    pub dpdu: Vec3A,
+    pub dpdv: Vec3A,
+    /// The footprint of the pixel in surface coordinates: how `(u, v)` change for one
+    /// pixel's step in image x (`(du/dx, dv/dx)`) and in image y (`(du/dy, dv/dy)`).
+    pub footprint: UvFootprint,
+}
+
+/// A pixel's footprint in `(u, v)`: the change of the surface coordinates for a step of one
+/// pixel along each image axis (pbrt-v4, section 10.1.1, `dudx` .. `dvdy`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct UvFootprint {
+    pub along_x: Vec2,
+    pub along_y: Vec2,
+}
+
+impl TextureContext {
+    /// The context of a hit, as the tracer's local colour looks it up: its object-space
+    /// point, shading normal and coordinates, with no differentials yet.
+    #[inline]
+    pub fn at(hit: &SurfaceHit) -> Self {
+        Self {
+            object_point: hit.object_point,
+            normal: hit.shading_normal,
+            uv: hit.uv,
+            pattern_uv: hit.pattern_uv,
+            differentials: TextureDifferentials::default(),
+        }
+    }
+
+    /// A context that knows only an object-space point, for solid patterns evaluated away
+    /// from any hit (tests, and looking a colour up at a point): the rest is zero.
+    pub fn at_object_point(object_point: Vec3A) -> Self {
+        Self {
+            object_point,
+            normal: Vec3A::ZERO,
+            uv: Vec2::ZERO,
+            pattern_uv: Vec2::ZERO,
+            differentials: TextureDifferentials::default(),
+        }
+    }
 }
 
 /// Which coordinates a pattern reads.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PatternSpace {
-    /// The hit's surface coordinates `(u, v)`: follows the surface, no acne on planes.
+    /// The hit's pattern coordinates ([`TextureContext::pattern_uv`]): follows the surface,
+    /// no acne on planes. These are the coordinates patterns have always read, kept so that
+    /// no pixel moves: on a box's faces, disks and caps the point's coordinates across the
+    /// face in object units, not the normalised `uv` (a normalised coordinate scaled back
+    /// by the face's extent would differ from them in the last bits, and move cells'
+    /// edges); on a sphere its own turn around y, not `uv`'s.
     Surface,
     /// The hit's object-space point: the pattern is carved through the solid.
     Solid,
@@ -43,7 +114,7 @@ impl PatternFrame {
     #[inline]
     fn point(&self, context: &TextureContext) -> Vec3A {
         let source = match self.space {
-            PatternSpace::Surface => Vec3A::new(context.uv.x, context.uv.y, 0.0),
+            PatternSpace::Surface => Vec3A::new(context.pattern_uv.x, context.pattern_uv.y, 0.0),
             PatternSpace::Solid => context.object_point,
         };
         self.pattern_from_object.point(source)
@@ -75,8 +146,8 @@ impl Texture {
         }
     }
 
-    /// Whether the texture reads the hit's surface coordinates (`uv`), which not every
-    /// surface record computes (see [`crate::geometry::Intersect::surface_without_uv`]).
+    /// Whether the texture reads the hit's surface coordinates (`uv` or `pattern_uv`), which
+    /// not every surface record computes (see [`crate::geometry::Intersect::surface_without_uv`]).
     pub fn reads_uv(&self) -> bool {
         match self {
             Texture::Solid(_) => false,

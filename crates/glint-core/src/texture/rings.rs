@@ -21,7 +21,7 @@ impl Rings {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::{Transform, Vec2, Vec3A};
+    use crate::math::{Transform, Vec3A};
     use crate::texture::PatternSpace;
 
     #[test]
@@ -30,7 +30,7 @@ mod tests {
             colors: [Color::WHITE, Color::BLACK],
             frame: PatternFrame { space: PatternSpace::Solid, pattern_from_object: Transform::IDENTITY },
         };
-        let at = |x, z| TextureContext { object_point: Vec3A::new(x, 0.0, z), uv: Vec2::ZERO };
+        let at = |x, z| TextureContext::at_object_point(Vec3A::new(x, 0.0, z));
         assert_eq!(rings.evaluate(&at(0.0, 0.0)), Color::WHITE);
         assert_eq!(rings.evaluate(&at(1.0, 0.0)), Color::BLACK);
         assert_eq!(rings.evaluate(&at(0.0, 1.0)), Color::BLACK);

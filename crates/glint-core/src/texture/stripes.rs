@@ -20,7 +20,7 @@ impl Stripes {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::{Transform, Vec2, Vec3A};
+    use crate::math::{Transform, Vec3A};
     use crate::texture::PatternSpace;
 
     #[test]
@@ -29,7 +29,7 @@ mod tests {
             colors: [Color::WHITE, Color::BLACK],
             frame: PatternFrame { space: PatternSpace::Solid, pattern_from_object: Transform::IDENTITY },
         };
-        let at = |x, y| TextureContext { object_point: Vec3A::new(x, y, 0.0), uv: Vec2::ZERO };
+        let at = |x, y| TextureContext::at_object_point(Vec3A::new(x, y, 0.0));
         assert_eq!(stripes.evaluate(&at(0.2, 5.0)), Color::WHITE);
         assert_eq!(stripes.evaluate(&at(1.2, 0.0)), Color::BLACK);
         assert_eq!(stripes.evaluate(&at(-0.2, 0.0)), Color::BLACK);
