@@ -9,7 +9,8 @@
 (timed apart), then times what a user waits for per render: loading the scene, sending it,
 rendering the 135 tiles on the workers, assembling and writing the PNG. Each prints one JSON
 line with every run's seconds and their median. Use a release build of both; the machine
-should be otherwise idle (this project runs each under /work/shared/tools/quiet_run.py).
+should be otherwise idle (run each under the project's gate:
+`python3 bench/idle_gate.py --out runs.jsonl -- python3 bench/dask_overhead.py cli ...`).
 """
 
 import argparse

@@ -4,15 +4,15 @@
 #
 # Usage, from anywhere in the repository:
 #   bench/peers.sh [--quick] [--runs N] [--out DIR] [--no-embree] [--pgo]
-#     --quick      320x180, 1 run, no quiet_run gating, Embree on a small mesh with few rays:
+#     --quick      320x180, 1 run, no idle gating, Embree on a small mesh with few rays:
 #                  checks the whole harness end to end in about a minute. Its times mean nothing.
 #     --runs N     timed runs of each renderer per case (default 3, or $RUNS), alternating A B A B
 #     --out DIR    results folder (default /tmp/peers, or $OUT): raw records, images, tables
 #     --no-embree  skip the Embree comparison
 #     --pgo        time glint's profile-guided build (bench/pgo-build.sh, about 7 minutes more)
 # Environment: RUNS, OUT, THREADS (default: nproc; POV-Ray +WT$THREADS and glint -t $THREADS),
-# WIDTH/HEIGHT (default 1920x1080), QUIET_RUN (default /work/shared/tools/quiet_run.py),
-# QUIET_TRIES (default 8), CARGO_BUILD_JOBS (passed to cargo).
+# WIDTH/HEIGHT (default 1920x1080), GATE_TRIES (default 8: attempts of each timed run, see
+# bench/idle_gate.py), CARGO_BUILD_JOBS and CARGO_TARGET_DIR (passed to cargo).
 # Then, or again later: python3 bench/peers_table.py DIR (peers.sh runs it at the end).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -38,17 +38,13 @@ done
 threads=${THREADS:-$(nproc)}
 width=${WIDTH:-1920}
 height=${HEIGHT:-1080}
-quiet_run=${QUIET_RUN:-/work/shared/tools/quiet_run.py}
-tries=${QUIET_TRIES:-8}
+tries=${GATE_TRIES:-8}
 gate=1
 if [ "$quick" = 1 ]; then
   runs=1; width=${WIDTH:-320}; height=${HEIGHT:-180}; gate=0
 fi
-if [ "$gate" = 1 ] && [ ! -f "$quiet_run" ]; then
-  echo "peers: $quiet_run is missing: the runs are NOT gated" >&2
-  gate=0
-fi
-glint=target/release/glint
+# Where `cargo build --release` puts the binary: target/, or $CARGO_TARGET_DIR when set.
+glint=${CARGO_TARGET_DIR:-target}/release/glint
 
 log() { echo "peers: $*" >&2; }
 
@@ -77,38 +73,23 @@ trap 'rm -rf "$povtmp"' EXIT
 
 {
   echo "date: $(date -u '+%Y-%m-%d %H:%M:%S UTC')"
-  echo "mode: $([ "$quick" = 1 ] && echo quick || echo full), runs $runs, ${width}x${height}, threads $threads, gated by quiet_run: $([ "$gate" = 1 ] && echo yes || echo no)"
+  echo "mode: $([ "$quick" = 1 ] && echo quick || echo full), runs $runs, ${width}x${height}, threads $threads, gated by idle_gate: $([ "$gate" = 1 ] && echo yes || echo no)"
   echo "glint: $(ls -l --time-style=full-iso "$glint" | awk '{print $6, $7}') $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- crates Cargo.toml Cargo.lock || echo ' plus uncommitted changes') ($build)"
   echo "povray: $(povray --version 2>&1 | grep -m1 '^POV-Ray' || echo unknown)"
   echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//'), $(nproc) CPUs"
 } >"$out/meta.txt"
 cat "$out/meta.txt" >&2
 
-# timed NAME CMD...: one timed run, its record appended to raw/NAME.jsonl in quiet_run's format
-# (a JSON line, then the command's output). Gated, quiet_run waits for an idle machine and
-# retries a run that overlapped other load; a case with no accepted run is left out of the
-# tables, not fatal.
+# timed NAME CMD...: one timed run through bench/idle_gate.py, its record appended to
+# raw/NAME.jsonl (a JSON line, then the command's output). Gated, it waits for an idle machine
+# and retries a run that overlapped other load; a case with no accepted run is left out of the
+# tables, not fatal. Ungated (--quick), it runs once.
 timed() {
   local name=$1; shift
-  if [ "$gate" = 1 ]; then
-    python3 "$quiet_run" --out "$out/raw/$name.jsonl" --tries "$tries" -- "$@" 2>>"$out/raw/quiet_run.log" \
-      || log "quiet_run accepted none of $tries attempts of $name (see raw/quiet_run.log)"
-  else
-    python3 - "$out/raw/$name.jsonl" "$@" <<'PY' || log "$name failed"
-import json, resource, subprocess, sys, time
-path, cmd = sys.argv[1], sys.argv[2:]
-r0 = resource.getrusage(resource.RUSAGE_CHILDREN); t0 = time.time()
-p = subprocess.run(cmd, capture_output=True, text=True)
-wall = time.time() - t0; r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
-meta = {"quiet_run": {"cmd": " ".join(cmd), "attempt": 1, "waited_s": 0.0, "wall_s": round(wall, 2),
-                      "my_cpu_s": round(cpu, 2), "machine_busy_s": None, "foreign_cpus": None,
-                      "accepted": p.returncode == 0, "rc": p.returncode, "gated": False}}
-with open(path, "a") as f:
-    f.write(json.dumps(meta) + "\n" + p.stdout)
-sys.exit(p.returncode)
-PY
-  fi
+  local how=(--tries "$tries")
+  [ "$gate" = 1 ] || how=(--ungated)
+  python3 bench/idle_gate.py --out "$out/raw/$name.jsonl" "${how[@]}" -- "$@" 2>>"$out/raw/idle_gate.log" \
+    || log "no accepted run of $name (see raw/idle_gate.log)"
 }
 
 # One untimed run of each renderer first, so that the first timed run starts as the others do
@@ -148,8 +129,8 @@ for setting in 1spp 3x3; do
 done
 
 # --- 2. glint's thread scaling: -t 1 against -t THREADS, 1 sample per pixel -----------------
-# startup_probe.py times each run to the microsecond: quiet_run.py rounds wall times to 10 ms,
-# which for whitted's 0.15 s on 2 threads (2026-12-24) is 3 % of the speedup.
+# startup_probe.py times each run to the microsecond, from inside the gate's record: the
+# speedup of a run as short as whitted's on 2 threads needs the finer figure.
 for pair in $pairs; do
   scene=${pair%%:*}; depth=${pair##*:}
   for run in $(seq "$runs"); do
@@ -180,11 +161,9 @@ if [ "$embree" = 1 ]; then
   fi
   if [ -f bench/.cache/models/dragon.ply ]; then
     log "Embree comparison (bench/embree/compare.sh)"
-    embree_env=(OUT="$out/embree" RAYS="$out/embree-rays" QUIET_TRIES="$tries" GLINT="$glint")
+    embree_env=(OUT="$out/embree" RAYS="$out/embree-rays" GATE_TRIES="$tries" GLINT="$glint" GATED="$gate")
     if [ "$quick" = 1 ]; then
-      embree_env+=(QUIET_RUN=/nonexistent BENCH_ARGS="--mesh bench/.cache/models/dragon-4.ply --rays 100000 --width 320 --height 180 --repeat 1" EMBREE_ARGS="--repeat 1")
-    else
-      embree_env+=(QUIET_RUN="$quiet_run")
+      embree_env+=(BENCH_ARGS="--mesh bench/.cache/models/dragon-4.ply --rays 100000 --width 320 --height 180 --repeat 1" EMBREE_ARGS="--repeat 1")
     fi
     env "${embree_env[@]}" bash bench/embree/compare.sh >"$out/embree.log" 2>&1 \
       || log "compare.sh failed (see $out/embree.log)"

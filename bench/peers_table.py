@@ -9,7 +9,7 @@
 4. glint against Embree 4, from bench/embree/compare.sh's records.
 
 Usage: python3 bench/peers_table.py [DIR]
-The records are quiet_run.py's (bench/povray/summarize.py reads them)."""
+The records are bench/idle_gate.py's (bench/povray/summarize.py reads them)."""
 import json
 import re
 import statistics
@@ -79,8 +79,7 @@ def comparison(folder):
 
 def precise_walls(folder, name):
     """The wall time of each accepted run: startup_probe.py's, to the microsecond, where the run
-    went through it, and quiet_run.py's, to 10 ms, where it did not (records made before
-    2026-12-24)."""
+    went through it, and the gate's, to 0.1 ms, where it did not."""
     walls = []
     for run in accepted(folder, name):
         probe = next((json.loads(line)["startup_probe"] for line in run[2].splitlines()
@@ -178,9 +177,9 @@ def embree(folder, records="embree"):
         print(f"| {row['figure']} | " + " | ".join(cells) + " |")
     for t, hits in data["hits"].items():
         print(f"\nhit differences, {t} thread(s): " + ", ".join(f"{k} {v:+d}" for k, v in hits["difference"].items()))
-    rejected = {name: sum(1 for a in tries if not a["accepted"]) for name, tries in data["quiet_run"].items()}
+    rejected = {name: sum(1 for a in tries if not a["accepted"]) for name, tries in data["idle_gate"].items()}
     if any(rejected.values()):
-        print("quiet_run rejected: " + ", ".join(f"{name} {n}" for name, n in rejected.items() if n))
+        print("idle_gate rejected: " + ", ".join(f"{name} {n}" for name, n in rejected.items() if n))
 
 
 def main():

@@ -6,9 +6,10 @@ arrived, counted from just before the process was started.
 bench/peers.sh uses it for the start-up figures: POV-Ray reports each finished block on its
 console ("Rendered 1024 of 4096 pixels"), so the arrival of the first such line bounds from
 above when its first block finished; glint reports the moment itself (`--stats=json`,
-startup.first_tile_seconds) and the probe gives its wall time. quiet_run.py, which gates the
-run, rounds wall times to 10 ms: too coarse for a 64x64 render, and for the thread scaling's
-short renders, whose wall times peers.sh takes from this probe too.
+startup.first_tile_seconds) and the probe gives its wall time. bench/idle_gate.py, which gates
+the run, times the probe's whole process, this interpreter's start included: too coarse for a
+64x64 render, and for the thread scaling's short renders, whose wall times peers.sh takes from
+this probe too.
 
 Usage: startup_probe.py CMD [ARG...]
 """

@@ -6,23 +6,23 @@
 #   3. glint bench --json --export-rays bench/.cache/rays (figures, and the rays it traced);
 #   4. embree_bench.py --worker for each of glint's thread counts, on those rays;
 #   5. one table: figure, glint, Embree, glint/Embree, per thread count.
-# Each timed run (3 and each of 4) goes through quiet_run.py, which waits for an idle machine and
-# rejects and retries a run that overlapped foreign CPU load; the table says which runs it rejected.
-# Environment: GLINT (default target/release/glint, not rebuilt here), QUIET_RUN (default
-# /work/shared/tools/quiet_run.py; when missing, the runs are not gated and the output says so),
-# QUIET_TRIES (default 8: attempts per run), OUT (default bench/.cache/embree-compare: the raw
-# results), RAYS (default bench/.cache/rays), BENCH_ARGS (more arguments for glint bench, e.g.
+# Each timed run (3 and each of 4) goes through bench/idle_gate.py, which waits for an idle
+# machine and rejects and retries a run that overlapped other CPU load; the table says which runs
+# it rejected. Environment: GLINT (default target/release/glint, or under $CARGO_TARGET_DIR;
+# not rebuilt here), GATED (default 1; 0 runs each once, ungated), GATE_TRIES (default 8:
+# attempts per run), OUT (default bench/.cache/embree-compare: the raw results), RAYS (default
+# bench/.cache/rays), BENCH_ARGS (more arguments for glint bench, e.g.
 # `--mesh bench/.cache/models/dragon-4.ply --rays 100000 --repeat 1` for a quick check; Embree
 # reads the mesh rays.json names), EMBREE_ARGS (more arguments for embree_bench.py, e.g.
 # `--repeat 1`).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
-glint=${GLINT:-target/release/glint}
-quiet=${QUIET_RUN:-/work/shared/tools/quiet_run.py}
+glint=${GLINT:-${CARGO_TARGET_DIR:-target}/release/glint}
+gate_mode=(--tries "${GATE_TRIES:-8}")
+[ "${GATED:-1}" = 1 ] || gate_mode=(--ungated)
 out=${OUT:-bench/.cache/embree-compare}
 rays=${RAYS:-bench/.cache/rays}
-tries=${QUIET_TRIES:-8}
 read -r -a bench_args <<<"${BENCH_ARGS:-}"
 read -r -a embree_args <<<"${EMBREE_ARGS:-}"
 python=bench/.cache/embree-venv/bin/python
@@ -39,22 +39,17 @@ fi
 mkdir -p "$out"
 rm -f "$out"/*.out "$out"/*.out.attempts "$out"/*.log "$out"/table.txt
 
-gated() { # gated NAME CMD...: runs CMD through quiet_run, its JSON into $out/NAME.out
+gated() { # gated NAME CMD...: runs CMD through bench/idle_gate.py, its JSON into $out/NAME.out
   local name=$1; shift
-  if [ -f "$quiet" ]; then
-    if ! python3 "$quiet" --out "$out/$name.out" --tries "$tries" -- "$@" 2>>"$out/$name.log"; then
-      echo "compare: quiet_run accepted none of $tries attempts of $name:" >&2
-      python3 -c 'import json,sys
+  if ! python3 bench/idle_gate.py --out "$out/$name.out" "${gate_mode[@]}" -- "$@" 2>>"$out/$name.log"; then
+    echo "compare: no accepted run of $name:" >&2
+    python3 -c 'import json,sys
 for line in open(sys.argv[1]):
-    a = json.loads(line)["quiet_run"]
-    print("  attempt %(attempt)s rejected: foreign load %(foreign_cpus).2f CPUs, rc %(rc)s" % a)' \
-        "$out/$name.out.attempts" >&2 || true
-      echo "compare: the machine is busy; try again later, or raise QUIET_TRIES (details: $out/$name.log)" >&2
-      return 1
-    fi
-  else
-    echo "compare: $quiet is missing: $name runs UNGATED" >&2
-    { echo '{"quiet_run": "missing: not gated"}'; "$@"; } >"$out/$name.out"
+    a = json.loads(line)["idle_gate"]
+    print("  attempt %(attempt)s rejected: other load %(other_cpus).2f CPUs, rc %(rc)s" % a)' \
+      "$out/$name.out.attempts" >&2 || true
+    echo "compare: the machine is busy or the run failed; try again later, or raise GATE_TRIES (details: $out/$name.log)" >&2
+    return 1
   fi
 }
 

@@ -2,7 +2,7 @@
 """Prints the glint-versus-Embree table from the files compare.sh leaves in its output folder.
 
 usage: compare_table.py DIR [--json]
-DIR holds glint.out and embree-N.out (written by quiet_run.py: one metadata line, then the program's JSON)
+DIR holds glint.out and embree-N.out (written by bench/idle_gate.py: one metadata line, then the program's JSON)
 and their .attempts files (every gated attempt, accepted or not)."""
 import glob
 import json
@@ -11,7 +11,7 @@ import sys
 
 
 def payload(path):
-    """The program's JSON in a quiet_run --out file (the last accepted run in it)."""
+    """The program's JSON in an idle_gate.py --out file (the last accepted run in it)."""
     lines = [line for line in open(path) if line.strip()]
     return json.loads(lines[-1])
 
@@ -19,7 +19,7 @@ def payload(path):
 def attempts(path):
     if not os.path.exists(path):
         return []
-    return [json.loads(line)["quiet_run"] for line in open(path) if line.strip()]
+    return [json.loads(line)["idle_gate"] for line in open(path) if line.strip()]
 
 
 def main():
@@ -77,7 +77,7 @@ def main():
                                                   for t, c in zip(counts, cells)]} for label, _, cells in table],
             "hits": {str(t): {"embree": embree[t]["hits"], "glint": glint["hits"],
                               "difference": embree[t]["hit_difference"]} for t in counts},
-            "quiet_run": gated,
+            "idle_gate": gated,
         }))
         return
 
@@ -112,9 +112,9 @@ def main():
         rejected = [a for a in tries if not a["accepted"]]
         accepted = [a for a in tries if a["accepted"]]
         verdict = f"accepted on attempt {accepted[-1]['attempt']}" if accepted else "no attempt accepted"
-        detail = "; ".join(f"attempt {a['attempt']} rejected (foreign load {a['foreign_cpus']:.2f} CPUs, rc {a['rc']})"
+        detail = "; ".join(f"attempt {a['attempt']} rejected (other load {a['other_cpus']:.2f} CPUs, rc {a['rc']})"
                            for a in rejected) or "nothing rejected"
-        print(f"quiet_run {name}: {verdict}; {detail}")
+        print(f"idle_gate {name}: {verdict}; {detail}")
 
 
 if __name__ == "__main__":

@@ -1,25 +1,25 @@
 #!/usr/bin/env bash
 # Times glint against POV-Ray 3.7 on whitted and many-spheres: 1920x1080, 1 sample per pixel,
-# max depth 8, both cores. Each run goes through /work/shared/tools/quiet_run.py (waits until the
-# machine is idle, discards runs disturbed by other load); glint and POV-Ray alternate.
-# Usage, from the repository root: bench/povray/bench.sh [RUNS=5] [RESULTS_DIR=/tmp/povbench]
+# max depth 8, both cores. Each run goes through bench/idle_gate.py (waits until the machine is
+# idle, discards runs disturbed by other load); glint and POV-Ray alternate.
+# Usage, from anywhere in the repository: bench/povray/bench.sh [RUNS=5] [RESULTS_DIR=/tmp/povbench]
 # Then: python3 bench/povray/summarize.py RESULTS_DIR
 set -euo pipefail
 RUNS=${1:-5}
-DIR=${2:-/tmp/povbench}
-GLINT=${GLINT:-target/release/glint}
-QUIET=/work/shared/tools/quiet_run.py
-mkdir -p "$DIR"
+DIR=$(mkdir -p "${2:-/tmp/povbench}" && cd "${2:-/tmp/povbench}" && pwd)
+cd "$(dirname "$0")/../.."
+GLINT=${GLINT:-${CARGO_TARGET_DIR:-target}/release/glint}
+GATE=bench/idle_gate.py
 command -v povray >/dev/null || { apt-get update -qq && apt-get install -y -qq povray; }
 [ -x "$GLINT" ] || cargo build --release --quiet
 ls -l --time-style=full-iso "$GLINT" > "$DIR/glint-binary.txt"
 povray --version 2>&1 | grep -m1 '^POV-Ray' > "$DIR/povray-version.txt" || true
 for scene in whitted many-spheres; do
   for run in $(seq "$RUNS"); do
-    python3 "$QUIET" --out "$DIR/glint-$scene.jsonl" -- sh -c \
+    python3 "$GATE" --out "$DIR/glint-$scene.jsonl" -- sh -c \
       "$GLINT render examples/$scene.toml -W 1920 -H 1080 -s 1 -d 8 -o /tmp/glint-$scene.png --stats 2>&1"
     # POV-Ray writes its statistics (Trace Time) to stderr: 2>&1 keeps them in the record.
-    python3 "$QUIET" --out "$DIR/pov-$scene.jsonl" -- sh -c \
+    python3 "$GATE" --out "$DIR/pov-$scene.jsonl" -- sh -c \
       "povray -D +WT2 -A +W1920 +H1080 +FN +Ibench/povray/$scene.pov +O/tmp/pov-$scene.png 2>&1"
   done
 done

@@ -11,12 +11,12 @@ from pathlib import Path
 
 
 def runs(path):
-    """(wall_s, cpu_s, stdout) of each accepted run in a quiet_run.py --out file."""
+    """(wall_s, cpu_s, stdout) of each accepted run in a bench/idle_gate.py --out file."""
     out, cur = [], None
     for line in path.read_text().splitlines():
-        if line.startswith('{"quiet_run"'):
-            q = json.loads(line)["quiet_run"]
-            cur = [q["wall_s"], q["my_cpu_s"], ""]
+        if line.startswith('{"idle_gate"'):
+            q = json.loads(line)["idle_gate"]
+            cur = [q["wall_s"], q["cpu_s"], ""]
             out.append(cur)
         elif cur is not None:
             cur[2] += line + "\n"
