@@ -116,6 +116,7 @@ proptest! {
 }
 
 /// Up to 64 rays from `origin`, fanned around the way to `target` like a tile of camera rays.
+#[cfg(feature = "packets")]
 fn fan() -> impl Strategy<Value = Vec<Ray>> {
     (point(40.0), point(10.0), proptest::collection::vec(point(0.05), 1..=64)).prop_map(|(origin, target, offsets)| {
         let axis = (target - origin).normalize_or(Vec3A::Z);
@@ -123,6 +124,7 @@ fn fan() -> impl Strategy<Value = Vec<Ray>> {
     })
 }
 
+#[cfg(feature = "packets")]
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 
@@ -291,6 +293,7 @@ fn of_hits_at_one_distance_the_nearest_is_the_lowest_part_alone_and_in_a_packet(
         expected.push(first);
     }
     assert!(ties > 100, "only {ties} rays of {} meet a tie", rays.len());
+    #[cfg(feature = "packets")]
     for (chunk, expected) in
         rays.chunks(glint_core::bvh::PACKET_RAYS).zip(expected.chunks(glint_core::bvh::PACKET_RAYS))
     {
@@ -316,25 +319,26 @@ fn scene_of(shapes: Vec<Shape>) -> glint_core::scene::Scene {
     builder.build()
 }
 
-/// Which object each ray from `origin` towards `targets` hits nearest, checked to be what
-/// the rays find in one packet too.
+/// Which object each ray from `origin` towards `targets` hits nearest, checked (with the
+/// `packets` feature) to be what the rays find in one packet too.
 fn nearest_objects_alone_and_in_a_packet(
     scene: &glint_core::scene::Scene,
     origin: Vec3A,
     targets: &[Vec3A],
 ) -> Vec<Option<u32>> {
     let rays: Vec<Ray> = targets.iter().map(|target| Ray::new(origin, (*target - origin).normalize())).collect();
-    assert!(glint_core::bvh::RayPacket::new(&rays).is_some(), "the rays make no packet");
-    let mut found = vec![None; rays.len()];
-    scene.nearest_in_packet(&rays, f32::INFINITY, &mut found);
-    rays.iter()
-        .zip(&found)
-        .map(|(ray, found)| {
-            let alone = scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default());
-            assert_eq!(*found, alone, "{ray:?}");
-            alone.map(|(object, _)| object.0)
-        })
-        .collect()
+    let alone: Vec<_> =
+        rays.iter().map(|ray| scene.nearest(ray, f32::INFINITY, &mut TraversalStats::default())).collect();
+    #[cfg(feature = "packets")]
+    {
+        assert!(glint_core::bvh::RayPacket::new(&rays).is_some(), "the rays make no packet");
+        let mut found = vec![None; rays.len()];
+        scene.nearest_in_packet(&rays, f32::INFINITY, &mut found);
+        for ((ray, found), alone) in rays.iter().zip(&found).zip(&alone) {
+            assert_eq!(found, alone, "{ray:?}");
+        }
+    }
+    alone.iter().map(|found| found.map(|(object, _)| object.0)).collect()
 }
 
 #[test]

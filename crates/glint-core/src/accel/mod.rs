@@ -10,13 +10,15 @@
 
 mod cell_lists;
 mod light_buffer;
+#[cfg(feature = "packets")]
+mod packet;
 mod parallel_buffer;
 
 pub use cell_lists::{CellOccluders, Occluder, RaySlabs};
 pub use light_buffer::LightBuffer;
 pub use parallel_buffer::ParallelBuffer;
 
-use crate::bvh::{BuildItem, BuildOptions, Bvh, PacketLimits, RayPacket, TraversalCounter};
+use crate::bvh::{BuildItem, BuildOptions, Bvh, TraversalCounter};
 use crate::geometry::{Candidate, Primitive};
 use crate::math::{Bounds3, Ray, Vec3A};
 use std::ops::ControlFlow;
@@ -146,25 +148,6 @@ impl Aggregate {
         let _ = self.bvh.traverse(ray, &mut t_nearest, true, stats, &mut test);
         stats.merge_from(&inner);
         nearest
-    }
-
-    /// [`Aggregate::nearest`] for each ray of `packet`, with `0 < t < limits[ray]`:
-    /// `found(ray, primitive, hit)` for hits within the ray's limit, which each lowers to
-    /// its [`Candidate::reach`]; the caller keeps, of those found for a ray, the one that
-    /// [`precedes`] the others. The hierarchy is walked once for the packet; the unbounded
-    /// primitives are tested first. The traversal is not counted.
-    pub fn nearest_in_packet<F>(&self, packet: &RayPacket, limits: &mut PacketLimits, found: &mut F)
-    where
-        F: FnMut(usize, u32, Candidate),
-    {
-        for &index in &self.unbounded {
-            self.primitives[index as usize]
-                .nearest_in_packet(packet, limits, &mut |ray, candidate| found(ray, index, candidate));
-        }
-        self.bvh.traverse_packet(packet, limits, &mut |index, limits: &mut PacketLimits| {
-            self.primitives[index as usize]
-                .nearest_in_packet(packet, limits, &mut |ray, candidate| found(ray, index, candidate));
-        });
     }
 
     /// [`Aggregate::nearest`] for a ray from the point of `buffer` (a camera ray from the

@@ -10,7 +10,9 @@ mod wide;
 
 pub use build::{BuildItem, BuildOptions, PADDING};
 pub use node::BvhNode;
-pub use wide::{PACKET_RAYS, PacketLimits, PacketMask, RayPacket, WIDTH, WideTree, for_each_ray};
+#[cfg(feature = "packets")]
+pub use wide::{PACKET_RAYS, PacketLimits, PacketMask, RayPacket, for_each_ray};
+pub use wide::{WIDTH, WideTree};
 
 /// What traversals cost: nodes visited and items tested (objects at the top level,
 /// triangles inside meshes). Summed per kind of ray into the render statistics.
@@ -159,32 +161,6 @@ impl Bvh {
     {
         debug_assert!(self.order.is_empty(), "leaf slots are items only once the leaf order is adopted");
         self.tree.traverse_leaves(ray, t_max, near_first, stats, prefetch_leaf, visit)
-    }
-
-    /// Visits, nearest first, the items of every leaf that some ray of `packet` may enter
-    /// before its limit: `visit(item, limits)` tests its rays itself (a ray with a negative
-    /// limit takes no part) and may lower their limits (see [`WideTree::traverse_packet`]).
-    pub fn traverse_packet<F>(&self, packet: &RayPacket, limits: &mut PacketLimits, visit: &mut F)
-    where
-        F: FnMut(u32, &mut PacketLimits),
-    {
-        let order = &self.order;
-        self.tree.traverse_packet::<false, _>(packet, limits, &mut |first, count, _, limits: &mut PacketLimits| {
-            for slot in first..first + count {
-                visit(order.get(slot as usize).copied().unwrap_or(slot), limits);
-            }
-        });
-    }
-
-    /// [`Bvh::traverse_packet`] a leaf at a time, for a caller that stores its items in leaf
-    /// order: `visit(first, count, rays, limits)` gets the leaf's slots `first..first + count`
-    /// and the rays that enter the leaf's box, each by its own test.
-    pub fn traverse_packet_leaves<F>(&self, packet: &RayPacket, limits: &mut PacketLimits, visit: &mut F)
-    where
-        F: FnMut(u32, u32, PacketMask, &mut PacketLimits),
-    {
-        debug_assert!(self.order.is_empty(), "leaf slots are items only once the leaf order is adopted");
-        self.tree.traverse_packet::<true, _>(packet, limits, visit);
     }
 }
 

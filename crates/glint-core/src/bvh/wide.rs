@@ -15,16 +15,17 @@ use crate::math::{Bounds3, Ray, Vec3A};
 use arrayvec::ArrayVec;
 use std::ops::ControlFlow;
 
+#[cfg(feature = "packets")]
 mod packet;
 
+#[cfg(feature = "packets")]
 pub use packet::{PACKET_RAYS, PacketLimits, PacketMask, RayPacket, for_each_ray};
 
 /// Children per node: four in the portable build (SSE2 on x86-64, NEON on aarch64), eight
 /// where the build targets a CPU with AVX (`RUSTFLAGS="-C target-cpu=x86-64-v3"`, see
 /// docs/performance.md), whose 256-bit registers test all eight in one slab test. Eight as
-/// two vectors of four measured worse overall (docs/performance.md, "What issue 6
-/// changed"): random rays gained 4 % and camera rays lost 5 %. With AVX, on the dragon:
-/// camera rays +10 %, random closest hits +9 to +14 %, occlusion +15 to +23 %.
+/// two vectors of four measured worse overall, and eight in one AVX vector better for
+/// every kind of ray (docs/performance.md, "What issue 6 changed").
 #[cfg(not(target_feature = "avx"))]
 pub const WIDTH: usize = 4;
 #[cfg(target_feature = "avx")]

@@ -2,6 +2,8 @@
 //! environment, and the three ray queries of DESIGN.md principle 4.
 
 mod builder;
+#[cfg(feature = "packets")]
+mod packet;
 mod queries;
 
 pub use builder::{SceneBuilder, SceneError};

@@ -2,7 +2,7 @@
 
 use super::{Interior, ObjectId, Scene, ShadowRole};
 use crate::accel::FeelerCells;
-use crate::bvh::{PACKET_RAYS, PacketLimits, RayPacket, TraversalCounter, Uncounted};
+use crate::bvh::TraversalCounter;
 use crate::geometry::{Candidate, Primitive, Reentry, SurfaceHit};
 use crate::math::{Color, Ray, Vec3A};
 use std::ops::ControlFlow;
@@ -44,34 +44,6 @@ impl Scene {
     #[inline]
     pub fn nearest<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<(ObjectId, f32)> {
         self.aggregate.nearest(ray, t_max, None, stats).map(|(index, candidate)| (ObjectId(index), candidate.t))
-    }
-
-    /// [`Scene::nearest`] for each of up to [`PACKET_RAYS`] rays at once, into `nearest`
-    /// (as long as `rays`): rays from one point, such as the camera rays of a tile of pixels,
-    /// walk the hierarchies as a packet ([`RayPacket`]); others, or more than [`PACKET_RAYS`],
-    /// are traced one at a time. Each ray finds what its own query finds, the object too: of
-    /// hits at one distance, both take the lowest object and part
-    /// ([`crate::accel::precedes`]). The traversal is not counted.
-    pub fn nearest_in_packet(&self, rays: &[Ray], t_max: f32, nearest: &mut [Option<(ObjectId, f32)>]) {
-        let Some(packet) = RayPacket::new(rays) else {
-            for (ray, found) in rays.iter().zip(nearest.iter_mut()) {
-                *found = self.nearest(ray, t_max, &mut Uncounted);
-            }
-            return;
-        };
-        let mut limits: PacketLimits = [-1.0; PACKET_RAYS];
-        limits[..rays.len()].fill(t_max);
-        nearest.fill(None);
-        self.aggregate.nearest_in_packet(&packet, &mut limits, &mut |ray, index, candidate| {
-            // `accel::precedes` by object alone: a mesh reports a ray's hit again only where
-            // the new one precedes its last, so one at the same distance on the same object
-            // comes first.
-            if let Some(slot) = nearest.get_mut(ray)
-                && slot.is_none_or(|(object, t)| candidate.t < t || (candidate.t == t && index <= object.0))
-            {
-                *slot = Some((ObjectId(index), candidate.t));
-            }
-        });
     }
 
     /// What fraction of light gets through along a shadow feeler, `0 < t < t_max`.

@@ -16,7 +16,12 @@
 //! the nodes above the leaves are shared by all the rays of a small tile of pixels, which is
 //! where a camera ray spends its walk; the many rays that miss the model altogether (the
 //! background) are culled a packet at a time near the root.
+//!
+//! Only the crate's `packets` feature compiles this module and the packet queries built on it
+//! (each in a `packet.rs` beside the single-ray one it mirrors): the renderer traces one ray at
+//! a time, and `glint bench` enables the feature to time camera rays in packets.
 
+use super::super::Bvh;
 use super::{Entry, Lanes, STACK_DEPTH, WIDTH, WideNode, WideTree, sort_farthest_first};
 use crate::math::float::SLAB_FAR_WIDENING;
 use crate::math::{Bounds3, Ray, Vec3A};
@@ -297,6 +302,35 @@ impl WideTree {
                 None => return,
             }
         }
+    }
+}
+
+/// The hierarchy's packet walks: [`WideTree::traverse_packet`] with the items in leaf order.
+impl Bvh {
+    /// Visits, nearest first, the items of every leaf that some ray of `packet` may enter
+    /// before its limit: `visit(item, limits)` tests its rays itself (a ray with a negative
+    /// limit takes no part) and may lower their limits (see [`WideTree::traverse_packet`]).
+    pub fn traverse_packet<F>(&self, packet: &RayPacket, limits: &mut PacketLimits, visit: &mut F)
+    where
+        F: FnMut(u32, &mut PacketLimits),
+    {
+        let order = &self.order;
+        self.tree.traverse_packet::<false, _>(packet, limits, &mut |first, count, _, limits: &mut PacketLimits| {
+            for slot in first..first + count {
+                visit(order.get(slot as usize).copied().unwrap_or(slot), limits);
+            }
+        });
+    }
+
+    /// [`Bvh::traverse_packet`] a leaf at a time, for a caller that stores its items in leaf
+    /// order: `visit(first, count, rays, limits)` gets the leaf's slots `first..first + count`
+    /// and the rays that enter the leaf's box, each by its own test.
+    pub fn traverse_packet_leaves<F>(&self, packet: &RayPacket, limits: &mut PacketLimits, visit: &mut F)
+    where
+        F: FnMut(u32, u32, PacketMask, &mut PacketLimits),
+    {
+        debug_assert!(self.order.is_empty(), "leaf slots are items only once the leaf order is adopted");
+        self.tree.traverse_packet::<true, _>(packet, limits, visit);
     }
 }
 
