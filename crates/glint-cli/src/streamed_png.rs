@@ -3,9 +3,8 @@
 //! the last tile of a band compresses every band that is complete from the first one not yet
 //! compressed. What is left when the render ends (the last band or two, or, for a stopped or
 //! resumed render, everything from the first band it left incomplete) is compressed after
-//! it, from the finished image. Before, the whole image was compressed on one thread after
-//! the render: at 1920x1080 about 16 ms for many-spheres and 5 ms for whitted, with the other
-//! core idle (docs/performance.md).
+//! it, from the finished image. So most of the compression overlaps the render, instead of
+//! following it on one thread while the other cores idle (docs/performance.md).
 
 use glint_core::film::{Tile, TileBands};
 use glint_io::{PngRows, Rgb8Image};

@@ -44,8 +44,8 @@ fn wait_for(path: &Path) {
     }
 }
 
-/// 1920x1080 with 3 x 3 samples: about 8 s of a debug build on two cores, so a signal after
-/// a moment always arrives mid-render. 120 x 68 tiles of 16 pixels.
+/// 1920x1080 with 3 x 3 samples: seconds of a debug build, so a signal after a moment always
+/// arrives mid-render. 120 x 68 tiles of 16 pixels.
 const FULL_HD: [&str; 4] = ["-W", "1920", "-H", "1080"];
 
 #[test]

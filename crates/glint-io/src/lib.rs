@@ -112,8 +112,8 @@ pub fn write_image_as(path: &Path, film: &Film, encoding: DisplayEncoding) -> Re
 
 /// [`write_image_as`] for a film not needed after it. A PNG in sRGB, once its 8-bit codes are
 /// made (on the current rayon pool), is compressed and written on one thread while another
-/// gives the film's memory back: at 1920x1080 the film is 33 MB, whose release took about
-/// 5 ms on one thread after the PNG's 5 ms on the same thread (docs/performance.md).
+/// gives the film's memory back: a large film's release takes about as long as the PNG, and
+/// on the same thread it would follow it (docs/performance.md).
 pub fn write_image_releasing(path: &Path, film: Film, encoding: DisplayEncoding) -> Result<ImageFormat, WriteError> {
     let format = format_of(path)?;
     if (format, encoding) != (ImageFormat::Png, DisplayEncoding::Srgb) {

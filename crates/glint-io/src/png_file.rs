@@ -40,10 +40,9 @@ pub(crate) fn encode_with(film: &Film, code: fn(f32) -> u8) -> Result<Vec<u8>, S
 
 /// An 8-bit RGB image as PNG bytes, the codes as they are (no transfer curve applied).
 ///
-/// Fast deflate with the Sub filter ([`PngRows`]): on whitted at 1920x1080 the conversion and
-/// this encoding took 255 million instructions (callgrind) and 276 KB, against 702 million and
-/// 188 KB for the `image` crate's default (balanced deflate, adaptive filters); the deflate
-/// itself is about 4 ms of it (docs/performance.md).
+/// Fast deflate with the Sub filter ([`PngRows`]): a fraction of the instructions of the
+/// `image` crate's default (balanced deflate, adaptive filters), for a somewhat larger file
+/// (docs/performance.md).
 pub(crate) fn encode_rgb8(image: &Rgb8Image) -> Result<Vec<u8>, String> {
     let mut png = PngRows::new(image.width, image.height)?;
     png.push_rows(&image.pixels)?;

@@ -33,16 +33,16 @@ pub fn srgb8_from_linear(linear: f32) -> u8 {
 /// [`srgb8_from_linear`] never decreases (tested around every threshold; the ignored test
 /// `every_float_in_the_unit_interval` checks all 1,065,353,217 floats in [0, 1], and passed on
 /// glibc 2.36's `powf`). Being constants, they cost a render nothing to set up (the search
-/// took about 0.25 ms before every image) and give the same codes on every platform, whatever
-/// its `powf` rounds to.
+/// ran before every image's first tile: docs/performance.md) and give the same codes on every
+/// platform, whatever its `powf` rounds to.
 ///
 /// A value's code is then read from a table indexed by the top 16 bits of its float (its
 /// exponent and 7 bits of mantissa), which holds the code at the start of that range of
 /// floats, and one comparison with the next threshold: each range holds at most one threshold
 /// (the test `no_bucket_holds_two_thresholds` checks every range), since the ranges narrow
 /// towards 0 as the steps between codes do. That is a load and a compare a channel instead of
-/// a binary search (whitted 1920x1080, converting and writing the PNG: 241 M instructions down
-/// to 147 M). The table is made by the compiler (`bucket_codes`, a `const fn`).
+/// a binary search (docs/performance.md). The table is made by the compiler (`bucket_codes`,
+/// a `const fn`).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Srgb8Encoder;
 

@@ -67,8 +67,8 @@ const _: () = assert!((WIDTH == 4 || WIDTH == 8) && std::mem::size_of::<WideNode
 const STACK_DEPTH: usize = (WIDTH - 1) * (super::build::MEDIAN_DEPTH + 32) + 1;
 
 /// The smallest tree whose walks prefetch: 512 nodes, about 1,500 leaves. Below it the
-/// nodes stay in the caches, and the prefetches only add instructions (many-spheres' top
-/// level, 1,024 balls in 43 KB: 0.5 % more).
+/// nodes stay in the caches, and the prefetches only add instructions (docs/performance.md,
+/// the row on prefetching).
 const PREFETCH_MIN_BYTES: usize = 64 * 1024;
 
 impl WideNode {
@@ -376,8 +376,8 @@ impl WideTree {
         F: FnMut(u32, u32, &mut f32) -> ControlFlow<()>,
     {
         // Pending children and their entry distances. An `ArrayVec` leaves its array
-        // uninitialised until pushed to: zeroing a plain array of 64 entries for every ray was
-        // a `memset` call, about 3 % of a random ray's instructions.
+        // uninitialised until pushed to: zeroing a plain array for every ray is a `memset`
+        // call a walk, which costs more than its instructions suggest (docs/performance.md).
         let mut stack: ArrayVec<Pending, STACK_DEPTH> = ArrayVec::new();
         // Counted in locals, which stay in registers, and added to `stats` once.
         let (mut nodes, mut items) = (0u64, 0u64);

@@ -1,9 +1,9 @@
 //! An image's pixels shared by the threads of a render: cut into bands of rows, each behind
 //! its own lock, so that the thread that finishes a tile copies it straight into place.
 //!
-//! Before, every tile kept its pixels until the render ended and the film was then cleared
-//! and filled from them: at 1920x1080 that was a second 33 MB of memory, first touched
-//! (page by page) during the render, and about 15 ms after it (docs/performance.md).
+//! So no tile keeps its pixels until the render ends, and no second image-sized buffer is
+//! cleared and filled from them after it, on one thread while the others wait
+//! (docs/performance.md).
 
 use super::Tile;
 use std::sync::{Mutex, PoisonError};

@@ -22,7 +22,8 @@ pub struct Film {
 impl Film {
     /// A black film, of zeroed memory from the allocator: large, it is pages the system
     /// zeroes as they are first touched, which a render does tile by tile on all its
-    /// threads, where clearing it first was 12 ms of whitted at 1920x1080 on 2 threads.
+    /// threads, where clearing it first would be one thread's work before the render
+    /// (docs/performance.md).
     pub fn new(width: u32, height: u32) -> Self {
         Self { width, height, pixels: bytemuck::zeroed_vec(width as usize * height as usize) }
     }

@@ -31,8 +31,8 @@ impl Cylinder {
     /// ([`Cylinder::hits_one_by_one`], kept as the tests' reference) does for its slot, in
     /// the same order, so every distance and every decision is the same bit for bit, and the
     /// hits are visited in the same order (the test `the_lanes_find_what_the_slots_found`).
-    /// glass-stack, whose tumbler is a CSG of two cylinders: 2,204.0 M -> 2,149.3 M
-    /// instructions (480x270, 1 thread).
+    /// Every ray into a cylinder's bounds pays for this test, as glass-stack's tumbler, a CSG
+    /// of two cylinders, shows (docs/performance.md).
     #[inline]
     fn hits(&self, ray: &Ray) -> FourHits {
         let (o, d) = (ray.origin, ray.direction);
@@ -250,9 +250,10 @@ pub(super) fn cap(mut point: Vec3A, mut point_error: Vec3A, top: bool, y: f32) -
 /// The nearest of a shape's hits with `0 < t < t_max`.
 #[inline]
 pub(super) fn nearest<const N: usize>(hits: [Option<Candidate>; N], t_max: f32) -> Option<Candidate> {
-    // The hits `visit_all` passes, not `flatten().filter().min_by()`: glass-stack, 0.9 % fewer
-    // instructions. Of equal distances the first is kept, as `min_by` keeps it; `t > 0` leaves
-    // no zero or NaN for `<` to order differently from `total_cmp`.
+    // The hits `visit_all` passes, not `flatten().filter().min_by()`, whose flattening costs
+    // more than the loop (docs/performance.md). Of equal distances the first is kept, as
+    // `min_by` keeps it; `t > 0` leaves no zero or NaN for `<` to order differently from
+    // `total_cmp`.
     let mut best: Option<Candidate> = None;
     let _ = visit_all(hits, t_max, &mut |candidate: Candidate| {
         if best.is_none_or(|best| candidate.t < best.t) {

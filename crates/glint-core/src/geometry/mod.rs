@@ -140,9 +140,9 @@ pub trait Intersect {
 ///
 /// Its tag is one explicit byte (`repr(u8)`): every match on a shape, and there is one in
 /// every test of a ray against an object, loads it and jumps, where the niche Rust would
-/// otherwise find in a variant's pointers took ten instructions to decode (whitted 300.4 M ->
-/// 293.6 M instructions, glass-stack 2,149.3 M -> 2,090.2 M, many-spheres 702.0 M -> 688.4 M;
-/// a primitive grows from 336 to 352 bytes).
+/// otherwise find in a variant's pointers took ten instructions to decode
+/// (docs/performance.md, "an explicit one-byte tag"; a primitive grows from 336 to 352
+/// bytes).
 #[derive(Clone, Debug, PartialEq)]
 #[repr(u8)]
 pub enum Shape {

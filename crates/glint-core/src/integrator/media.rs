@@ -19,9 +19,8 @@ pub const MEDIA_STACK_CAPACITY: usize = 8;
 
 /// The interiors a ray is inside, in the order it entered them, by their objects: a ray
 /// carries its stack by value into every child, so it is kept small (36 bytes, not the 100
-/// of whole [`Interior`]s: whitted 480x270 313.5 M -> 307.9 M instructions, glass-stack
-/// 2,262.5 M -> 2,250.2 M), and each object's medium is looked up in the scene
-/// (`interior_of`) where a surface is crossed.
+/// of whole [`Interior`]s, whose copies every render paid for: docs/performance.md), and
+/// each object's medium is looked up in the scene (`interior_of`) where a surface is crossed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MediaStack {
     objects: [ObjectId; MEDIA_STACK_CAPACITY],

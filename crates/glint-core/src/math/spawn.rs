@@ -30,8 +30,7 @@ pub fn offset_ray_origin(point: Vec3A, error: Vec3A, normal: Vec3A, direction: V
 /// they do not. Zeros step to the smallest subnormal of the direction's sign; a step past an
 /// infinity, and any step of a NaN, give the value back. Bit for bit [`f32::next_up`] and
 /// [`f32::next_down`] (the test `the_vector_step_is_next_up_and_next_down`), without their
-/// branches: whitted 3x3 at 240x135 709.3 M -> 705.3 M instructions, glass-stack at 480x270
-/// 2,317.0 M -> 2,272.0 M.
+/// branches, which every spawned ray would take lane by lane (docs/performance.md).
 #[inline]
 fn round_away_lanes(value: Vec3A, offset: Vec3A) -> Vec3A {
     let lanes = |v: Vec3A| f32x4::new([v.x, v.y, v.z, 0.0]);

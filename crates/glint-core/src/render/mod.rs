@@ -269,8 +269,8 @@ pub fn render_tiles(
 /// per core) for `None`: how a render keeps to `--threads`, and how the work after it (such
 /// as encoding the image) can keep to the same number. Called from a pool of `threads`
 /// threads, it runs `work` there: a caller that renders and then writes the image on one
-/// pool starts its threads once (the threads of a pool started for the writing alone were
-/// sometimes late to join it: whitted's sRGB codes at 1920x1080 took 7 ms or 14 ms).
+/// pool starts its threads once (the threads of a pool started for the writing alone are
+/// sometimes late to join it, docs/performance.md).
 pub fn on_threads<T: Send>(threads: Option<usize>, work: impl FnOnce() -> T + Send) -> Result<T, RenderError> {
     match threads {
         None => Ok(work()),
@@ -382,8 +382,8 @@ impl TracedTiles {
 /// down, and no thread idles while a tile is left (a thread that meets a run of costly tiles,
 /// glass-stack's tumbler, holds up no other). Each thread sums its own tiles' counters; they
 /// are integers (counts and maxima), so the total is the same in any order, and as
-/// reproducible as the pixels. Before, every tile returned its own counters (1.3 KB), kept
-/// until the render ended: 10 MB at 1920x1080, written and read back.
+/// reproducible as the pixels. No tile's counters are kept until the render ends, to be
+/// written and read back (docs/performance.md).
 pub(crate) fn trace_tiles<P, F, R>(
     settings: &RenderSettings,
     observer: &dyn RenderObserver,

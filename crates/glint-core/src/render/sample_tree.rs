@@ -29,8 +29,7 @@ pub fn combine_means(left: Color, left_count: u32, right: Color, right_count: u3
 /// combinations of two runs ([`combine_means`]) follow it. Evaluating it with a stack of
 /// (mean, count) entries makes the same combinations in the same order as recursing over
 /// [`sample_halves`], so the bits are the same, without a call for every node of the tree
-/// (whitted 3x3 at 240x135: 705.3 M -> 693.2 M instructions; at one sample a pixel, which
-/// skips the stack, whitted 480x270 318.4 M -> 313.5 M).
+/// (docs/performance.md). One sample a pixel skips the stack.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SamplePlan {
     combinations_after: Vec<u8>,

@@ -149,8 +149,8 @@ impl SceneBuilder {
         let reentries = self.primitives.iter().map(|primitive| primitive.shape.reentry()).collect();
         let aggregate = Aggregate::new(self.primitives);
         // Each buffer is built on its own: on all cores, they are as they would be on one.
-        // many-spheres' four (three lights and the camera) are 17.5 M of its 66 M
-        // instructions of loading, before any ray.
+        // In a scene of many objects they are a large part of the loading, before any ray
+        // (docs/performance.md).
         let (light_buffers, vista_buffer) = rayon::join(
             || {
                 self.lights

@@ -102,7 +102,8 @@ impl Texture {
 /// `floor` as an integer, saturating far from the origin instead of overflowing (and 0 for
 /// NaN): `coordinate.floor() as i64` for every input. Written with the truncating
 /// conversion, since on the baseline x86-64 target (SSE2, no `roundss`) `f32::floor` is a
-/// call into the runtime library: 1.8 % of whitted's instructions, all in its checkerboard.
+/// call into the runtime library, which a checkerboard would make for every point it
+/// shades (docs/performance.md).
 #[inline]
 fn cell(coordinate: f32) -> i64 {
     let truncated = coordinate as i64;

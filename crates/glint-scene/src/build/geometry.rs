@@ -181,8 +181,8 @@ impl<'a> GeometryBuilder<'a> {
     }
 }
 
-/// What a mesh takes with its hierarchy, per triangle: 65.6 bytes measured on the Stanford
-/// dragon (docs/performance.md), rounded up.
+/// What a mesh takes with its hierarchy, per triangle: as measured on the Stanford dragon
+/// (docs/performance.md), rounded up.
 const MESH_BYTES_PER_TRIANGLE: u64 = 66;
 
 /// An error if building a mesh of `triangles` (one copy, whether it is used once or shared)

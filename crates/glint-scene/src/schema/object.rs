@@ -99,8 +99,8 @@ impl Kind {
 }
 
 /// Every kind's own keys, sorted: one kind's key on another gets "does not apply", not
-/// "unknown". Made once: many-spheres' 1,025 objects each made and sorted it, a quarter of
-/// the instructions of loading that scene (docs/performance.md).
+/// "unknown". Made once, not for each object: in a scene of many objects, making and sorting
+/// it again for each was a large part of the loading (docs/performance.md).
 static ALL_KIND_KEYS: LazyLock<Vec<&'static str>> = LazyLock::new(all_kind_keys);
 
 fn all_kind_keys() -> Vec<&'static str> {
