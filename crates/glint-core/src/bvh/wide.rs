@@ -15,16 +15,17 @@ use crate::math::{Bounds3, Ray, Vec3A};
 use arrayvec::ArrayVec;
 use std::ops::ControlFlow;
 
+#[cfg(feature = "packets")]
 mod packet;
 
+#[cfg(feature = "packets")]
 pub use packet::{PACKET_RAYS, PacketLimits, PacketMask, RayPacket, for_each_ray};
 
 /// Children per node: four in the portable build (SSE2 on x86-64, NEON on aarch64), eight
 /// where the build targets a CPU with AVX (`RUSTFLAGS="-C target-cpu=x86-64-v3"`, see
 /// docs/performance.md), whose 256-bit registers test all eight in one slab test. Eight as
-/// two vectors of four measured worse overall (docs/performance.md, "What issue 6
-/// changed"): random rays gained 4 % and camera rays lost 5 %. With AVX, on the dragon:
-/// camera rays +10 %, random closest hits +9 to +14 %, occlusion +15 to +23 %.
+/// two vectors of four measured worse overall, and eight in one AVX vector better for
+/// every kind of ray (docs/performance.md, "What issue 6 changed").
 #[cfg(not(target_feature = "avx"))]
 pub const WIDTH: usize = 4;
 #[cfg(target_feature = "avx")]
@@ -66,8 +67,8 @@ const _: () = assert!((WIDTH == 4 || WIDTH == 8) && std::mem::size_of::<WideNode
 const STACK_DEPTH: usize = (WIDTH - 1) * (super::build::MEDIAN_DEPTH + 32) + 1;
 
 /// The smallest tree whose walks prefetch: 512 nodes, about 1,500 leaves. Below it the
-/// nodes stay in the caches, and the prefetches only add instructions (many-spheres' top
-/// level, 1,024 balls in 43 KB: 0.5 % more).
+/// nodes stay in the caches, and the prefetches only add instructions (docs/performance.md,
+/// the row on prefetching).
 const PREFETCH_MIN_BYTES: usize = 64 * 1024;
 
 impl WideNode {
@@ -375,8 +376,8 @@ impl WideTree {
         F: FnMut(u32, u32, &mut f32) -> ControlFlow<()>,
     {
         // Pending children and their entry distances. An `ArrayVec` leaves its array
-        // uninitialised until pushed to: zeroing a plain array of 64 entries for every ray was
-        // a `memset` call, about 3 % of a random ray's instructions.
+        // uninitialised until pushed to: zeroing a plain array for every ray is a `memset`
+        // call a walk, which costs more than its instructions suggest (docs/performance.md).
         let mut stack: ArrayVec<Pending, STACK_DEPTH> = ArrayVec::new();
         // Counted in locals, which stay in registers, and added to `stats` once.
         let (mut nodes, mut items) = (0u64, 0u64);
