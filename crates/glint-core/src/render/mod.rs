@@ -7,6 +7,7 @@
 mod layers;
 mod memory;
 mod part;
+mod pool;
 mod sample_tree;
 mod sampler;
 mod stats;
@@ -14,6 +15,7 @@ mod stats;
 pub use layers::{LayeredOutput, layer_pixel, render_layers};
 pub use memory::image_bytes;
 pub use part::{PartError, RenderPart, render_part};
+pub use pool::RenderPool;
 pub use sample_tree::{SamplePlan, combine_means, sample_halves};
 pub use sampler::sample_offset;
 pub use stats::RenderStats;
@@ -44,7 +46,8 @@ pub struct RenderSettings {
     pub tracer: TracerOptions,
     /// Tile edge in pixels.
     pub tile_size: u32,
-    /// Worker threads; `None` uses rayon's pool (one per core).
+    /// Worker threads; `None` uses the rayon pool the render is called on: rayon's global pool
+    /// (one thread per core), or a [`RenderPool`] that runs it.
     pub threads: Option<usize>,
     /// Count BVH nodes and items per kind of ray into the statistics (costs a few percent).
     pub count_traversal: bool,
