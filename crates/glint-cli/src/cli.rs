@@ -1,6 +1,7 @@
 //! The command line: `glint [render|explain|check|presets|diff|bench] ...`.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use glint_report::explain::View;
 use std::path::PathBuf;
 
 /// glint: a recursive (Whitted-style) ray tracer.
@@ -187,8 +188,8 @@ pub struct ExplainArgs {
     pub format: ExplainFormat,
 
     /// For --format svg: the plane the scene is drawn on.
-    #[arg(long, value_enum, default_value_t = crate::explain::svg::View::Top)]
-    pub view: crate::explain::svg::View,
+    #[arg(long, value_enum, default_value_t = ExplainView::Top)]
+    pub view: ExplainView,
 
     /// Write to this file instead of standard output.
     #[arg(short, long, value_name = "FILE")]
@@ -205,6 +206,27 @@ pub enum ExplainFormat {
     Dot,
     /// The rays drawn into a view of the scene (see --view).
     Svg,
+}
+
+/// `--view`: the names of glint-report's SVG views, with their help.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ExplainView {
+    /// From above: x to the right, z up the page (away from a camera that looks along +z).
+    Top,
+    /// From the side: z to the right, y up.
+    Side,
+    /// From the front, as a camera looking along +z sees it: x to the right, y up.
+    Front,
+}
+
+impl From<ExplainView> for View {
+    fn from(view: ExplainView) -> Self {
+        match view {
+            ExplainView::Top => View::Top,
+            ExplainView::Side => View::Side,
+            ExplainView::Front => View::Front,
+        }
+    }
 }
 
 /// `1-240` as (1, 240), `7` as (7, 7).
@@ -248,4 +270,22 @@ pub struct CheckArgs {
 pub enum StatsFormat {
     Table,
     Json,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_view_has_its_library_name_on_the_command_line() {
+        let names: Vec<&str> = ExplainView::value_variants()
+            .iter()
+            .map(|view| {
+                let name = view.to_possible_value().map(|value| value.get_name().to_string());
+                assert_eq!(name.as_deref(), Some(View::from(*view).name()));
+                View::from(*view).name()
+            })
+            .collect();
+        assert_eq!(names, View::ALL.map(View::name));
+    }
 }

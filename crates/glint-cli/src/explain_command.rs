@@ -2,9 +2,9 @@
 
 use crate::Failure;
 use crate::cli::{ExplainArgs, ExplainFormat};
-use crate::explain::{Explained, dot, svg, text};
 use crate::scene_input;
 use glint_core::explain::explain_pixel;
+use glint_report::explain::{Explained, dot, json, svg, text};
 use std::io::Write;
 
 pub fn run(args: &ExplainArgs) -> Result<(), Failure> {
@@ -27,10 +27,10 @@ pub fn run(args: &ExplainArgs) -> Result<(), Failure> {
     let explained =
         Explained { scene_name: &scene_name, scene, settings: &settings, explanation: &explanation, sample };
     let document = match args.format {
-        ExplainFormat::Text => text::text(&explained),
-        ExplainFormat::Json => format!("{:#}\n", glint_report::explain::json(&explained)),
-        ExplainFormat::Dot => dot::dot(&explained),
-        ExplainFormat::Svg => svg::svg(&explained, args.view),
+        ExplainFormat::Text => text(&explained),
+        ExplainFormat::Json => format!("{:#}\n", json(&explained)),
+        ExplainFormat::Dot => dot(&explained),
+        ExplainFormat::Svg => svg(&explained, args.view.into()),
     };
     match &args.output {
         Some(path) => glint_io::atomic::write_atomically(path, document.as_bytes())

@@ -8,7 +8,6 @@ mod checkpoint_writer;
 mod cli;
 mod dask_command;
 mod diff_command;
-mod explain;
 mod explain_command;
 mod image_assembly;
 mod memory_check;

@@ -2,26 +2,12 @@
 //! every number, for tools. The schema is documented in
 //! docs/explain-schema.md; bump [`SCHEMA_VERSION`] with any change a reader would notice.
 
-use glint_core::explain::{HitNode, PixelExplanation, RayEnd, RayNode};
+use super::Explained;
+use glint_core::explain::{HitNode, RayEnd, RayNode};
 use glint_core::integrator::{FeelerOutcome, Interface, LightContribution, RayKind};
 use glint_core::light::Light;
 use glint_core::math::{Color, Vec3A};
-use glint_core::render::RenderSettings;
-use glint_core::scene::Scene;
 use serde_json::{Value, json};
-
-/// What every description of one sample needs (the JSON here, and the command's text, DOT
-/// and SVG).
-#[derive(Clone, Copy, Debug)]
-pub struct Explained<'a> {
-    /// The scene file, as the user named it.
-    pub scene_name: &'a str,
-    pub scene: &'a Scene,
-    pub settings: &'a RenderSettings,
-    pub explanation: &'a PixelExplanation,
-    /// Which sample's tree is shown.
-    pub sample: usize,
-}
 
 /// The version of docs/explain-schema.md this writes.
 pub const SCHEMA_VERSION: u32 = 1;

@@ -1,29 +1,50 @@
-//! `glint explain`'s outputs: one sample's ray tree as text, JSON, Graphviz DOT or an SVG
-//! view of the scene.
+//! One sample's ray tree, in every form glint gives it: every number as JSON for tools
+//! (docs/explain-schema.md), indented text in the seed's words, Graphviz DOT as in the seed's
+//! figure, or the rays drawn into an SVG view of the scene. The `glint explain` command, the
+//! Python module and a web page show these same documents, so they cannot disagree.
 
-pub mod dot;
-pub mod svg;
-pub mod text;
+mod dot;
+mod json;
+mod svg;
+mod text;
 
+pub use dot::dot;
+pub use json::{SCHEMA_VERSION, json};
+pub use svg::{View, svg};
+pub use text::text;
+
+use glint_core::explain::PixelExplanation;
 use glint_core::integrator::{Interface, RayKind};
 use glint_core::light::Light;
 use glint_core::math::Color;
+use glint_core::render::RenderSettings;
+use glint_core::scene::Scene;
 
-pub use glint_report::explain::Explained;
+/// What every description of one sample needs (the JSON, the text, the DOT and the SVG).
+#[derive(Clone, Copy, Debug)]
+pub struct Explained<'a> {
+    /// The scene file, as the user named it.
+    pub scene_name: &'a str,
+    pub scene: &'a Scene,
+    pub settings: &'a RenderSettings,
+    pub explanation: &'a PixelExplanation,
+    /// Which sample's tree is shown.
+    pub sample: usize,
+}
 
 /// `(0.123 0.456 0.789)`.
-pub fn rgb(color: Color) -> String {
+pub(crate) fn rgb(color: Color) -> String {
     let [red, green, blue] = color.to_array();
     format!("({red:.3} {green:.3} {blue:.3})")
 }
 
 /// The seed's name for a ray kind: camera, R (reflected), T (transmitted).
-pub fn kind_label(kind: RayKind) -> &'static str {
+pub(crate) fn kind_label(kind: RayKind) -> &'static str {
     kind.letter()
 }
 
 /// How a light is placed, in words: `point at (1, 2, 3)`.
-pub fn light_description(light: &Light) -> String {
+pub(crate) fn light_description(light: &Light) -> String {
     let at = |position: glint_core::math::Vec3A| format!("({} {} {})", position.x, position.y, position.z);
     match light {
         Light::Point(point) => format!("point light at {}", at(point.position)),
@@ -33,7 +54,7 @@ pub fn light_description(light: &Light) -> String {
 }
 
 /// `refraction 1.00 -> 1.50`, `total internal reflection (1.50 -> 1.00)`, `thin sheet`.
-pub fn interface_description(interface: &Interface) -> String {
+pub(crate) fn interface_description(interface: &Interface) -> String {
     match interface {
         Interface::Refraction { mu1, mu2 } => format!("refraction {mu1:.2} -> {mu2:.2}"),
         Interface::TotalInternalReflection { mu1, mu2 } => {

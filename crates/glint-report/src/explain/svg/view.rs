@@ -3,7 +3,7 @@
 use glint_core::math::{Vec2, Vec3A};
 
 /// Which orthographic view of the scene the rays are drawn in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum View {
     /// From above: x to the right, z up the page (away from a camera that looks along +z).
     Top,
@@ -14,6 +14,14 @@ pub enum View {
 }
 
 impl View {
+    /// Every view, in the order the command lists them.
+    pub const ALL: [View; 3] = [View::Top, View::Side, View::Front];
+
+    /// The view called `name` (`top`, `side` or `front`, as [`View::name`] gives them).
+    pub fn from_name(name: &str) -> Option<View> {
+        View::ALL.into_iter().find(|view| view.name() == name)
+    }
+
     /// The world axes drawn to the right and up the page, then the one looked along.
     fn axes(self) -> [usize; 3] {
         match self {
@@ -142,6 +150,14 @@ mod tests {
         assert_eq!(View::Front.project(point), Vec2::new(1.0, 2.0));
         assert_eq!([View::Top, View::Side, View::Front].map(|view| view.depth(point)), [2.0, 1.0, 3.0]);
         assert_eq!(View::Top.axis_names(), ["x", "z", "y"]);
+    }
+
+    #[test]
+    fn each_view_is_found_by_its_name() {
+        for view in View::ALL {
+            assert_eq!(View::from_name(view.name()), Some(view));
+        }
+        assert_eq!(View::from_name("Top"), None);
     }
 
     #[test]
