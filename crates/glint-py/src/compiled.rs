@@ -3,6 +3,7 @@
 //! `Scene` can carry them to machines without the files (`glint.dask`).
 
 use crate::errors::{load_error, value_error};
+use crate::explain_format::ExplainFormat;
 use crate::image::film_bytes;
 use crate::interrupt::run_interruptibly;
 use crate::settings::{Overrides, settings};
@@ -195,9 +196,9 @@ impl CompiledScene {
         Ok((PyByteArray::new(py, &bytes), output.film.width(), output.film.height(), stats))
     }
 
-    /// The ray tree of sample `sample` of pixel `(x, y)`, as `glint explain --format json`
-    /// writes it (docs/explain-schema.md).
-    #[pyo3(signature = (x, y, sample=0, width=None, height=None, samples=None, max_depth=None, min_weight=None))]
+    /// The ray tree of sample `sample` of pixel `(x, y)`, as `glint explain --format
+    /// <format> --view <view>` writes it: json (docs/explain-schema.md), text, dot or svg.
+    #[pyo3(signature = (x, y, sample=0, width=None, height=None, samples=None, max_depth=None, min_weight=None, format="json", view="top"))]
     #[allow(clippy::too_many_arguments)] // Python keyword arguments.
     fn explain(
         &self,
@@ -210,7 +211,10 @@ impl CompiledScene {
         samples: Option<u32>,
         max_depth: Option<u32>,
         min_weight: Option<f32>,
+        format: &str,
+        view: &str,
     ) -> PyResult<String> {
+        let format = ExplainFormat::from_names(format, view)?;
         let overrides = Overrides { width, height, samples, max_depth, min_weight, threads: None };
         let settings = settings(&self.loaded.built.settings, &overrides)?;
         let scene = &self.loaded.built.scene;
@@ -224,6 +228,6 @@ impl CompiledScene {
         }
         let explained =
             Explained { scene_name: &self.name, scene, settings: &settings, explanation: &explanation, sample };
-        Ok(format!("{:#}", glint_report::explain::json(&explained)))
+        Ok(format.document(&explained))
     }
 }

@@ -9,6 +9,7 @@
 
 mod compiled;
 mod errors;
+mod explain_format;
 mod image;
 mod interrupt;
 mod settings;

@@ -1,4 +1,5 @@
-"""`Scene.explain` is `glint explain --format json`, as Python dicts."""
+"""`Scene.explain` is `glint explain`: its JSON as Python dicts, its text, DOT and SVG as the
+command writes them."""
 
 import json
 
@@ -31,3 +32,24 @@ def test_explain_refuses_pixels_and_samples_that_do_not_exist(small_scene_path):
         scene.explain(99, 0)
     with pytest.raises(ValueError, match="sample 9 does not exist"):
         scene.explain(0, 0, sample=9)
+
+
+@pytest.mark.parametrize(
+    "format, view",
+    [("text", "top"), ("dot", "top"), ("svg", "top"), ("svg", "side"), ("svg", "front")],
+)
+def test_explain_s_documents_are_the_command_s_bytes(run_glint, root, monkeypatch, format, view):
+    monkeypatch.chdir(root)
+    arguments = ("--pixel", "250,370", "--format", format, "--view", view, "-W", 500, "-H", 500)
+    command = run_glint("explain", "examples/whitted.toml", *arguments)
+    scene = glint.load("examples/whitted.toml")
+    document = scene.explain(250, 370, width=500, height=500, format=format, view=view)
+    assert document == command.stdout
+
+
+def test_explain_refuses_formats_and_views_it_does_not_have(small_scene_path):
+    scene = glint.load(small_scene_path)
+    with pytest.raises(ValueError, match="unknown format `png`: the formats are json, text, dot, svg"):
+        scene.explain(0, 0, format="png")
+    with pytest.raises(ValueError, match="unknown view `back`: the views are top, side, front"):
+        scene.explain(0, 0, format="svg", view="back")

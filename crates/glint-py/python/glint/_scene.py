@@ -167,12 +167,17 @@ class Scene:
         image = np.frombuffer(data, dtype=np.float32).reshape(out_height, out_width, 3)
         return image, json.loads(stats)
 
-    def explain(self, x, y, sample=0, *, width=None, height=None, samples=None, frame=None, max_depth=None, min_weight=None):
-        """The ray tree of one sample of pixel (x, y), as ``glint explain --format json``
-        writes it: a dict of docs/explain-schema.md."""
+    def explain(
+        self, x, y, sample=0, *, width=None, height=None, samples=None, frame=None, max_depth=None, min_weight=None,
+        format="json", view="top",
+    ):
+        """The ray tree of one sample of pixel (x, y), as ``glint explain --format FORMAT
+        --view VIEW`` writes it: for "json" a dict of docs/explain-schema.md; for "text",
+        "dot" (Graphviz) and "svg" (the rays drawn in the "top", "side" or "front" view)
+        the document as a str."""
         compiled = self.compiled(frame)
-        text = compiled.explain(x, y, sample, width, height, samples, max_depth, min_weight)
-        return json.loads(text)
+        document = compiled.explain(x, y, sample, width, height, samples, max_depth, min_weight, format, view)
+        return json.loads(document) if format == "json" else document
 
     # -- building ------------------------------------------------------------------------
 
