@@ -1,6 +1,6 @@
-//! `--format dot`: the tree for Graphviz, drawn as in the seed's figure: hit points are
-//! nodes, R and T edges lead to the reflected and transmitted rays' hits, L edges to the
-//! lights, and a ray that hits nothing ends in a background node.
+//! `glint explain --format dot`: the tree for Graphviz, drawn as in the seed's figure: hit
+//! points are nodes, R and T edges lead to the reflected and transmitted rays' hits, L edges to
+//! the lights, and a ray that hits nothing ends in a background node.
 
 use super::{Explained, interface_description, rgb};
 use glint_core::explain::{RayEnd, RayNode};

@@ -1,5 +1,5 @@
-//! The default output: the tree as indented text, one paragraph per ray, in the seed's
-//! vocabulary.
+//! `glint explain`'s default (`--format text`): the tree as indented text, one paragraph per
+//! ray, in the seed's vocabulary.
 
 use super::{Explained, interface_description, kind_label, light_description, rgb};
 use glint_core::explain::{HitNode, RayEnd, RayNode};

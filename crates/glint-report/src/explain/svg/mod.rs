@@ -1,8 +1,8 @@
-//! `--format svg`: one sample's rays drawn into an orthographic view of the scene (top, side
-//! or front), over the outlines of the objects, so a student sees the path the light takes:
-//! camera, R and T rays coloured by kind and as wide as the share of the sample they carry,
-//! hit points with their normals, mu1 -> mu2 at each refraction, "TIR" where the light was
-//! trapped, and the L edges to the lights styled free, attenuated or blocked.
+//! `glint explain --format svg`: one sample's rays drawn into an orthographic view of the scene
+//! (top, side or front), over the outlines of the objects, so a student sees the path the light
+//! takes: camera, R and T rays coloured by kind and as wide as the share of the sample they
+//! carry, hit points with their normals, mu1 -> mu2 at each refraction, "TIR" where the light
+//! was trapped, and the L edges to the lights styled free, attenuated or blocked.
 
 mod markup;
 mod outline;
