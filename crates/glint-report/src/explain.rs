@@ -143,12 +143,21 @@ fn light_contribution(light: &LightContribution) -> Value {
         Some(FeelerOutcome::Attenuated(through)) => (json!("attenuated"), rgb(through)),
         Some(FeelerOutcome::Blocked) => (json!("blocked"), rgb(Color::BLACK)),
     };
-    json!({
+    let mut value = json!({
         "light": light.light,
         "feeler": feeler,
         "transmittance": through,
         "ambient": rgb(light.ambient),
         "diffuse": rgb(light.diffuse),
         "specular": rgb(light.specular),
-    })
+    });
+    // A light sampled by several feelers names each one's sample; a light of one feeler
+    // (every point, spot and directional light) keeps the record as it always was.
+    if light.samples > 1
+        && let Value::Object(fields) = &mut value
+    {
+        fields.insert("sample".to_owned(), json!(light.sample));
+        fields.insert("samples".to_owned(), json!(light.samples));
+    }
+    value
 }

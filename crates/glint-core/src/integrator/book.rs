@@ -21,10 +21,10 @@
 
 use super::counters::RayCounters;
 use super::recorder::{FeelerOutcome, HitRecord, Interface, LightContribution, RayKind, TraceRecorder};
-use super::{RayState, Tracer};
+use super::{Arrival, Found, RayState, Tracer, at_depth_limit};
 use crate::bvh::Uncounted;
 use crate::geometry::Shape;
-use crate::light::LightTarget;
+use crate::light::{DELTA_SAMPLE, LightTarget};
 use crate::material::Material;
 use crate::math::optics::reflect;
 use crate::math::{Color, Ray, Vec3A};
@@ -56,19 +56,16 @@ impl Tracer<'_> {
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
-        counters.tree_ray(state.kind, state.depth);
-        recorder.ray(state.kind, state.depth, ray, state.coefficient);
-        let hit = self.closest_hit::<R>(ray, state.kind, None, counters);
         // "If there is no such intersection, return the color black."
-        let Some(hit) = hit else {
-            recorder.missed(Color::BLACK);
-            recorder.done(Color::BLACK);
-            return Color::BLACK;
+        let find = |counters: &mut RayCounters| {
+            let hit = self.closest_hit::<R>(ray, state.kind, None, counters)?;
+            Some(Found { hit, media: state.media, transition: None, false_hits: 0 })
         };
-        counters.hits += 1;
-        let object = ObjectId(hit.primitive);
-        let material_id = self.scene.material_id_at(object, hit.part);
-        let material = &self.scene.materials()[material_id.0 as usize];
+        let Arrival { found: Found { hit, .. }, object, material_id, material } =
+            match self.arrive(ray, state, Color::BLACK, counters, recorder, find) {
+                Ok(arrival) => arrival,
+                Err(black) => return black,
+            };
 
         // "prepare_computations": the point as the ray's position at t, the eye vector, and
         // the normal turned towards the eye ("inside") when it points away.
@@ -114,9 +111,7 @@ impl Tracer<'_> {
         }
         // "if remaining <= 0 return color(0, 0, 0)", for the reflected and refracted colours.
         if state.depth >= self.options.max_depth {
-            recorder.depth_limit();
-            recorder.done(color);
-            return color;
+            return at_depth_limit(color, recorder);
         }
         if total_internal_reflection {
             counters.total_internal_reflections += 1;
@@ -163,11 +158,14 @@ impl Tracer<'_> {
     ) -> Color {
         let mut color = Color::BLACK;
         for (index, light) in self.scene.lights().iter().enumerate() {
-            let Some(sample) = light.illuminate(comps.over_point) else { continue };
+            // The book's lights are points: one certain sample each.
+            let Some(sample) = light.sample_incident(comps.over_point, DELTA_SAMPLE) else { continue };
             let intensity = sample.radiance;
             let effective = surface_color * intensity;
             let mut contribution = LightContribution {
                 light: index,
+                sample: 0,
+                samples: 1,
                 feeler: Some(FeelerOutcome::Free),
                 ambient: effective * material.ambient,
                 diffuse: Color::BLACK,

@@ -4,12 +4,15 @@
 use super::Tracer;
 use super::counters::RayCounters;
 use super::recorder::{FeelerOutcome, LightContribution, TraceRecorder};
+use super::stream::{SamplePurpose, SampleStream};
 use crate::bvh::Uncounted;
-use crate::light::LightTarget;
+use crate::geometry::SurfaceHit;
+use crate::light::{DELTA_SAMPLE, LightTarget};
 use crate::material::{Material, SpecularModel};
 use crate::math::optics::reflect;
 use crate::math::{Color, Ray, Vec3A, spawn_ray, spawn_ray_to};
 use crate::scene::ObjectId;
+use crate::texture::TextureContext;
 
 /// A hit as shading sees it: normals already facing the incoming ray.
 #[derive(Clone, Copy, Debug)]
@@ -27,6 +30,38 @@ pub(super) struct ShadingPoint {
 }
 
 impl Tracer<'_> {
+    /// The seed's local colour at a hit: emissive and ambient, then each light's share, or
+    /// nothing at a hit from inside a transparent object ("normally do not add any local
+    /// color contribution"), unless the options ask for it.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub(super) fn local_color<R: TraceRecorder>(
+        &self,
+        at: &ShadingPoint,
+        hit: &SurfaceHit,
+        material: &Material,
+        inside: bool,
+        stream: &SampleStream,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
+        let shaded = !(inside && material.is_transparent() && !self.options.shade_inside);
+        if !shaded {
+            recorder.local(false, Color::BLACK, Color::BLACK);
+            return Color::BLACK;
+        }
+        let surface_color = material.color.evaluate(&TextureContext { object_point: hit.object_point, uv: hit.uv });
+        // "Add emissive and ambient component to color."
+        let emissive_and_ambient = self.emissive_and_ambient(material, surface_color);
+        recorder.local(true, surface_color, emissive_and_ambient);
+        let mut color = Color::BLACK;
+        color += emissive_and_ambient;
+        // "For each light source ... add ambient (due to light source), reflected and
+        // specular local illumination to color."
+        color += self.direct_light(at, material, surface_color, stream, counters, recorder);
+        color
+    }
+
     /// Emissive plus ambient: "add emissive and ambient component to color".
     #[inline]
     pub(super) fn emissive_and_ambient(&self, material: &Material, surface_color: Color) -> Color {
@@ -35,57 +70,82 @@ impl Tracer<'_> {
 
     /// "For each light source: if not in shadow (generate shadow ray to determine if in
     /// shadow), add ambient (due to light source), reflected and specular local illumination."
+    /// Each light is asked for [`crate::light::Light::feelers`] samples
+    /// ([`crate::light::Light::sample_incident`]), each a shadow feeler of its own with its
+    /// numbers from `stream`, and adds the mean of their estimates, `radiance / pdf`: for
+    /// today's lights, one certain sample, exactly the seed's one feeler.
     pub(super) fn direct_light<R: TraceRecorder>(
         &self,
         at: &ShadingPoint,
         material: &Material,
         surface_color: Color,
+        stream: &SampleStream,
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
         let mut color = Color::BLACK;
         for (index, light) in self.scene.lights().iter().enumerate() {
-            let Some(sample) = light.illuminate(at.point) else { continue };
-            let n_dot_l = at.shading_normal.dot(sample.to_light);
+            let feelers = light.feelers();
             let light_ambient = light.ambient() * material.ambient * surface_color;
-            let lights_surface = n_dot_l > 0.0 && !sample.radiance.is_black();
-            let mut contribution = LightContribution {
-                light: index,
-                feeler: None,
-                ambient: Color::BLACK,
-                diffuse: Color::BLACK,
-                specular: Color::BLACK,
-            };
-            if !lights_surface && light_ambient.is_black() {
-                // Nothing this light could add: save the feeler.
-                recorder.light(&contribution);
-                continue;
-            }
-            let through = self.shadow_feeler::<R>(index, at, sample.target, counters);
-            let outcome = if through.is_black() {
-                counters.shadow_blocked += 1;
-                FeelerOutcome::Blocked
-            } else if through == Color::WHITE {
-                counters.shadow_free += 1;
-                FeelerOutcome::Free
-            } else {
-                counters.shadow_attenuated += 1;
-                FeelerOutcome::Attenuated(through)
-            };
-            contribution.feeler = Some(outcome);
-            // In shadow only the ambient terms remain: the global one, added before.
-            if outcome != FeelerOutcome::Blocked {
-                contribution.ambient = through * light_ambient;
-                if lights_surface {
-                    let arriving = through * sample.radiance;
-                    contribution.diffuse = arriving * (surface_color * (material.diffuse * n_dot_l));
-                    contribution.specular = arriving * (material.specular * highlight(material, at, sample.to_light));
+            for feeler in 0..feelers {
+                // A delta light's one sample is certain: no number is drawn for it.
+                let (sample, share) = if light.is_delta() {
+                    let Some(sample) = light.sample_incident(at.point, DELTA_SAMPLE) else { continue };
+                    (sample, None)
+                } else {
+                    let numbers = stream.get_2d(SamplePurpose::Light { light: index as u32, feeler });
+                    let Some(sample) = light.sample_incident(at.point, numbers) else { continue };
+                    (sample, Some(1.0 / feelers as f32))
+                };
+                // The feeler's share of the estimate: the light's ambient averaged over the
+                // feelers, its radiance divided by the density as well.
+                let (radiance, light_ambient) = match share {
+                    None => (sample.radiance, light_ambient),
+                    Some(share) => (sample.radiance * (share / sample.pdf), light_ambient * share),
+                };
+                let n_dot_l = at.shading_normal.dot(sample.to_light);
+                let lights_surface = n_dot_l > 0.0 && !radiance.is_black();
+                let mut contribution = LightContribution {
+                    light: index,
+                    sample: feeler,
+                    samples: feelers,
+                    feeler: None,
+                    ambient: Color::BLACK,
+                    diffuse: Color::BLACK,
+                    specular: Color::BLACK,
+                };
+                if !lights_surface && light_ambient.is_black() {
+                    // Nothing this light could add: save the feeler.
+                    recorder.light(&contribution);
+                    continue;
                 }
-                color += contribution.ambient;
-                color += contribution.diffuse;
-                color += contribution.specular;
+                let through = self.shadow_feeler::<R>(index, at, sample.target, counters);
+                let outcome = if through.is_black() {
+                    counters.shadow_blocked += 1;
+                    FeelerOutcome::Blocked
+                } else if through == Color::WHITE {
+                    counters.shadow_free += 1;
+                    FeelerOutcome::Free
+                } else {
+                    counters.shadow_attenuated += 1;
+                    FeelerOutcome::Attenuated(through)
+                };
+                contribution.feeler = Some(outcome);
+                // In shadow only the ambient terms remain: the global one, added before.
+                if outcome != FeelerOutcome::Blocked {
+                    contribution.ambient = through * light_ambient;
+                    if lights_surface {
+                        let arriving = through * radiance;
+                        contribution.diffuse = arriving * (surface_color * (material.diffuse * n_dot_l));
+                        contribution.specular =
+                            arriving * (material.specular * highlight(material, at, sample.to_light));
+                    }
+                    color += contribution.ambient;
+                    color += contribution.diffuse;
+                    color += contribution.specular;
+                }
+                recorder.light(&contribution);
             }
-            recorder.light(&contribution);
         }
         color
     }

@@ -1,14 +1,18 @@
 //! TraceRay: the seed's recursive ray tracer.
 //!
-//! [`Tracer::trace`] follows the seed's pseudo code step by step; each step is marked with
-//! the seed's words. A ray carries its depth in the ray tree (camera rays are depth 0) and
-//! the stack of media it is inside.
+//! [`Tracer::trace`] follows the seed's pseudo code step by step, one function a step (the
+//! local colour in `local.rs`, the reflected and refracted rays in `secondary.rs`); each
+//! step is marked with the seed's words. A ray carries its depth in the ray tree (camera
+//! rays are depth 0), the stack of media it is inside, and its sample stream
+//! ([`SampleStream`]), from which every number drawn at its hit comes.
 
 mod book;
 mod counters;
 mod local;
 pub mod media;
 mod recorder;
+mod secondary;
+mod stream;
 
 pub use book::BOOK_EPSILON;
 pub use counters::{MAX_DEPTH_LIMIT, RayCounters};
@@ -16,13 +20,13 @@ pub use media::{MEDIA_STACK_CAPACITY, MediaStack, Transition};
 pub use recorder::{
     CountTraversal, FeelerOutcome, HitRecord, Interface, LightContribution, NoRecorder, RayKind, TraceRecorder,
 };
+pub use stream::{SamplePurpose, SampleStream};
 
 use crate::bvh::Uncounted;
 use crate::geometry::SurfaceHit;
-use crate::math::optics::{reflect, refract};
+use crate::material::Material;
 use crate::math::{Color, Ray, spawn_ray};
-use crate::scene::{ObjectId, Scene};
-use crate::texture::TextureContext;
+use crate::scene::{MaterialId, ObjectId, Scene};
 use local::ShadingPoint;
 
 /// What happens to the transmitted share of light under total internal reflection.
@@ -94,11 +98,13 @@ pub struct RayState {
     pub media: MediaStack,
     /// The object the ray starts on and cannot meet again ([`Scene::left_behind`]).
     pub left_behind: Option<ObjectId>,
+    /// Where the numbers drawn at the ray's hit come from: its sample's stream, at its path.
+    pub stream: SampleStream,
 }
 
 impl RayState {
-    /// A camera ray starting inside `media`.
-    pub fn camera(media: MediaStack) -> Self {
+    /// The camera ray of the sample whose stream is `stream`, starting inside `media`.
+    pub fn camera(media: MediaStack, stream: SampleStream) -> Self {
         Self {
             kind: RayKind::Camera,
             depth: 0,
@@ -106,6 +112,7 @@ impl RayState {
             weight: Color::WHITE,
             media,
             left_behind: None,
+            stream,
         }
     }
 }
@@ -131,6 +138,22 @@ struct Found {
     false_hits: u32,
 }
 
+/// A ray's hit as both models start from it, after the prologue ([`Tracer::arrive`]).
+struct Arrival<'scene> {
+    found: Found,
+    object: ObjectId,
+    material_id: MaterialId,
+    material: &'scene Material,
+}
+
+/// The end of a ray at the seed's maxRecursion: it returns its local colour.
+#[inline]
+fn at_depth_limit<R: TraceRecorder>(color: Color, recorder: &mut R) -> Color {
+    recorder.depth_limit();
+    recorder.done(color);
+    color
+}
+
 /// What the transparent part of a material does at a hit.
 enum Transmission {
     None,
@@ -148,7 +171,12 @@ impl<'scene> Tracer<'scene> {
         MediaStack::from_interiors(&self.scene.interiors_containing(self.scene.camera().position()))
     }
 
-    /// The colour seen along `ray`, reporting the ray tree to `recorder`.
+    /// The colour seen along `ray`, reporting the ray tree to `recorder`: the seed's
+    /// TraceRay, in its steps. After the prologue both models share ([`Tracer::arrive`]),
+    /// the local colour ([`Tracer::local_color`]), then at depths below the seed's
+    /// maxRecursion the reflected ray ([`Tracer::reflected`]) and the refracted one
+    /// ([`Tracer::refracted`]); each step is a function that the distribution and optics
+    /// work extends (a lobe drawn from the ray's [`SampleStream`], a wavelength).
     pub fn trace<R: TraceRecorder>(
         &self,
         ray: &Ray,
@@ -159,25 +187,17 @@ impl<'scene> Tracer<'scene> {
         if self.options.model == ShadingModel::RayTracerChallenge {
             return self.trace_book(ray, state, counters, recorder);
         }
-        let depth = state.depth;
-        counters.tree_ray(state.kind, depth);
-        recorder.ray(state.kind, depth, ray, state.coefficient);
-        let environment = self.scene.environment();
-
         // "Get the nearest positive intersection - populate hitInfo."
         // "Halt ... when the ray intersects no objects in the scene": the background.
-        let Some(found) = self.nearest_hit::<R>(ray, state, counters) else {
-            recorder.missed(environment.background);
-            recorder.done(environment.background);
-            return environment.background;
+        let background = self.scene.environment().background;
+        let arrival = match self
+            .arrive(ray, state, background, counters, recorder, |counters| self.nearest_hit::<R>(ray, state, counters))
+        {
+            Ok(arrival) => arrival,
+            Err(background) => return background,
         };
+        let Arrival { found, object, material_id, material } = &arrival;
         let hit = &found.hit;
-        counters.hits += 1;
-
-        // "Get the material definition for hit."
-        let object = ObjectId(hit.primitive);
-        let material_id = self.scene.material_id_at(object, hit.part);
-        let material = &self.scene.materials()[material_id.0 as usize];
 
         // Seed: "when the ray is inside the object, reverse the sign of the normal".
         let inside = !hit.is_front_face(ray.direction);
@@ -188,42 +208,26 @@ impl<'scene> Tracer<'scene> {
             geometric_normal: hit.geometric_normal * flip,
             shading_normal: hit.shading_normal * flip,
             to_viewer: -ray.direction,
-            object,
+            object: *object,
             outward_normal: hit.geometric_normal,
         };
         recorder.hit(&HitRecord {
             surface: hit,
-            object,
-            material: material_id,
+            object: *object,
+            material: *material_id,
             inside,
             normal: at.shading_normal,
             false_hits: found.false_hits,
         });
 
-        // Seed: "normally do not add any local color contribution" at a hit from inside.
-        let mut color = Color::BLACK;
-        let shaded = !(inside && material.is_transparent() && !self.options.shade_inside);
-        if shaded {
-            let surface_color = material.color.evaluate(&TextureContext { object_point: hit.object_point, uv: hit.uv });
-            // "Add emissive and ambient component to color."
-            let emissive_and_ambient = self.emissive_and_ambient(material, surface_color);
-            recorder.local(true, surface_color, emissive_and_ambient);
-            color += emissive_and_ambient;
-            // "For each light source ... add ambient (due to light source), reflected and
-            // specular local illumination to color."
-            color += self.direct_light(&at, material, surface_color, counters, recorder);
-        } else {
-            recorder.local(false, Color::BLACK, Color::BLACK);
-        }
+        let mut color = self.local_color(&at, hit, material, inside, &state.stream, counters, recorder);
 
         // "if (recursionLevel == maxRecursion) return color"
-        if depth >= self.options.max_depth {
-            recorder.depth_limit();
-            recorder.done(color);
-            return color;
+        if state.depth >= self.options.max_depth {
+            return at_depth_limit(color, recorder);
         }
 
-        let transmission = self.transmission(ray, &found, &at, material.is_transparent(), recorder);
+        let transmission = self.transmission(ray, found, &at, material.is_transparent(), recorder);
         let mut reflected_weight = material.reflective;
         if let Transmission::TotalInternalReflection = transmission {
             counters.total_internal_reflections += 1;
@@ -231,56 +235,45 @@ impl<'scene> Tracer<'scene> {
                 reflected_weight += material.transparency;
             }
         }
-
-        // "if (material is reflective): reflectedRay = build reflected ray;
-        //  color += material reflective coefficient * TraceRay(reflectedRay)"
-        if let Some(mut child) =
-            self.child(state, RayKind::Reflected, reflected_weight, found.media, counters, recorder)
-        {
-            let direction = reflect(ray.direction, at.shading_normal).normalize();
-            let reflected = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
-            child.left_behind = self.scene.left_behind(object, hit.geometric_normal, direction);
-            counters.reflected += 1;
-            color += reflected_weight * self.trace(&reflected, &child, counters, recorder);
+        if let Some(reflected) = self.reflected(ray, state, &at, found.media, reflected_weight, counters, recorder) {
+            color += reflected;
         }
-
-        // "if (material is transparent) if (not total internal reflection):
-        //  refractedRay = build refracted ray;
-        //  color += material transparency coefficient * TraceRay(refractedRay)"
         if let Transmission::Refracted { ray: refracted, media } = transmission
-            && let Some(mut child) =
-                self.child(state, RayKind::Refracted, material.transparency, media, counters, recorder)
+            && let Some(refracted) =
+                self.refracted(&refracted, media, state, &at, material.transparency, counters, recorder)
         {
-            child.left_behind = self.scene.left_behind(object, hit.geometric_normal, refracted.direction);
-            counters.refracted += 1;
-            color += material.transparency * self.trace(&refracted, &child, counters, recorder);
+            color += refracted;
         }
         recorder.done(color);
         color
     }
 
-    /// The state of a child ray of `kind` weighted by `coefficient`, or `None` when it could
-    /// add nothing visible: the coefficient is zero, or the weight has fallen below the cutoff.
-    #[inline]
-    fn child<R: TraceRecorder>(
+    /// The prologue of every ray of either model: the ray counted and reported, its hit found
+    /// by `find` and counted, and the hit's object and material. A ray that hits nothing ends
+    /// here, reported, with `miss` (the background, or the book's black), as `Err`.
+    #[inline(always)]
+    fn arrive<R: TraceRecorder>(
         &self,
-        parent: &RayState,
-        kind: RayKind,
-        coefficient: Color,
-        media: MediaStack,
+        ray: &Ray,
+        state: &RayState,
+        miss: Color,
         counters: &mut RayCounters,
         recorder: &mut R,
-    ) -> Option<RayState> {
-        if coefficient.is_black() {
-            return None;
-        }
-        let weight = parent.weight * coefficient;
-        if weight.max_channel() < self.options.min_weight {
-            counters.pruned += 1;
-            recorder.pruned(kind, weight);
-            return None;
-        }
-        Some(RayState { kind, depth: parent.depth + 1, coefficient, weight, media, left_behind: None })
+        find: impl FnOnce(&mut RayCounters) -> Option<Found>,
+    ) -> Result<Arrival<'scene>, Color> {
+        counters.tree_ray(state.kind, state.depth);
+        recorder.ray(state.kind, state.depth, ray, state.coefficient);
+        let Some(found) = find(counters) else {
+            recorder.missed(miss);
+            recorder.done(miss);
+            return Err(miss);
+        };
+        counters.hits += 1;
+        // "Get the material definition for hit."
+        let object = ObjectId(found.hit.primitive);
+        let material_id = self.scene.material_id_at(object, found.hit.part);
+        let material = &self.scene.materials()[material_id.0 as usize];
+        Ok(Arrival { found, object, material_id, material })
     }
 
     /// The scene's closest hit along `ray`, its traversal counted for `kind` when the
@@ -332,42 +325,5 @@ impl<'scene> Tracer<'scene> {
             left_behind = self.scene.left_behind(ObjectId(hit.primitive), hit.geometric_normal, ray.direction);
         }
         None
-    }
-
-    /// The refracted ray by the seed's formula, or total internal reflection. An open
-    /// surface (a triangle) bounds no medium: light passes it unbent, as through a film.
-    #[inline]
-    fn transmission<R: TraceRecorder>(
-        &self,
-        ray: &Ray,
-        found: &Found,
-        at: &ShadingPoint,
-        is_transparent: bool,
-        recorder: &mut R,
-    ) -> Transmission {
-        if !is_transparent {
-            return Transmission::None;
-        }
-        let (direction, media) = match &found.transition {
-            Some(transition) => {
-                let (mu1, mu2) = (transition.mu1, transition.mu2);
-                match refract(ray.direction, at.shading_normal, mu1 / mu2) {
-                    Some(direction) => {
-                        recorder.interface(Interface::Refraction { mu1, mu2 });
-                        (direction.normalize(), transition.after)
-                    }
-                    None => {
-                        recorder.interface(Interface::TotalInternalReflection { mu1, mu2 });
-                        return Transmission::TotalInternalReflection;
-                    }
-                }
-            }
-            None => {
-                recorder.interface(Interface::ThinSheet);
-                (ray.direction, found.media)
-            }
-        };
-        let refracted = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
-        Transmission::Refracted { ray: refracted, media }
     }
 }

@@ -39,11 +39,19 @@ pub enum FeelerOutcome {
     Blocked,
 }
 
-/// What one light added at a hit.
+/// What one shadow feeler to a light added at a hit: a hit records one for each feeler it
+/// sends to each light, in the order of the lights and then of the feelers.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LightContribution {
     /// Index of the light in the scene.
     pub light: usize,
+    /// Which of the light's feelers from this hit this is, of [`LightContribution::samples`]:
+    /// each has its own sample of the light ([`crate::light::Light::sample_incident`]), and
+    /// its terms are its share of the light's mean. A delta light's one feeler is sample 0
+    /// of 1.
+    pub sample: u32,
+    /// How many feelers the hit sent to the light ([`crate::light::Light::feelers`]).
+    pub samples: u32,
     /// `None` when no feeler was sent (the light is behind the surface, or gives nothing).
     pub feeler: Option<FeelerOutcome>,
     /// The seed's "ambient due to light source", as added.

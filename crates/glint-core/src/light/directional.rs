@@ -12,12 +12,15 @@ pub struct DirectionalLight {
 }
 
 impl DirectionalLight {
+    /// The one sample of [`super::Light::sample_incident`]: the light's direction, certainly.
     #[inline]
-    pub fn illuminate(&self) -> LightSample {
+    pub fn sample_incident(&self) -> LightSample {
         LightSample {
             to_light: -self.direction,
+            distance: f32::INFINITY,
             target: LightTarget::Direction(-self.direction),
             radiance: self.color * self.intensity,
+            pdf: 1.0,
         }
     }
 }

@@ -1,5 +1,12 @@
-//! Light sources. Each tells, for a point being shaded, where the light is and how much of
-//! it arrives there before any shadowing.
+//! Light sources. Each answers one query, [`Light::sample_incident`]: for a point being
+//! shaded and a sample in `[0, 1)^2`, a point of the light (the direction and distance to it,
+//! and where its shadow feeler ends), how much light arrives from it before any shadowing,
+//! and the probability density with which the sample picked it. This is pbrt-v4's
+//! `Light::SampleLi` (section 12.1): an area light (a later issue) draws its point from the
+//! sample, and a hit sends it [`Light::feelers`] feelers, each with its own sample
+//! ([`crate::integrator::SamplePurpose::Light`]); the point, spot and directional lights of
+//! today are its one-sample case, a delta distribution that ignores the sample, with density 1
+//! and one feeler.
 
 mod directional;
 mod point;
@@ -40,15 +47,25 @@ pub enum LightTarget {
     Direction(Vec3A),
 }
 
-/// What one light gives one point.
+/// What one sample of a light gives one point: pbrt-v4's `LightLiSample`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LightSample {
-    /// Unit vector from the point towards the light (the seed's `L`).
+    /// Unit vector from the point towards the light's sampled point (the seed's `L`).
     pub to_light: Vec3A,
+    /// How far that point is: infinite for a light in a direction.
+    pub distance: f32,
+    /// Where the shadow feeler goes.
     pub target: LightTarget,
     /// Light arriving at the point if nothing is in the way.
     pub radiance: Color,
+    /// The density with which the sample chose this point, with respect to the measure the
+    /// light integrates over; 1 for a delta light, whose one point is certain. The estimate
+    /// of the light's contribution is `radiance / pdf`, averaged over the feelers.
+    pub pdf: f32,
 }
+
+/// The sample a delta light is given: it ignores it, so none is drawn from the stream.
+pub const DELTA_SAMPLE: [f32; 2] = [0.5, 0.5];
 
 /// Every light glint knows.
 ///
@@ -62,14 +79,34 @@ pub enum Light {
 }
 
 impl Light {
-    /// The light at `point`, or `None` where it gives nothing at all (the point is the
-    /// light's own position).
+    /// The light at `point` from the light's point that `sample` picks (pbrt-v4's
+    /// `SampleLi`), or `None` where it gives nothing at all (the point is the light's own
+    /// position). A delta light ([`Light::is_delta`]) ignores `sample`.
     #[inline]
-    pub fn illuminate(&self, point: Vec3A) -> Option<LightSample> {
+    pub fn sample_incident(&self, point: Vec3A, sample: [f32; 2]) -> Option<LightSample> {
+        let _ = sample;
         match self {
-            Light::Point(light) => light.illuminate(point),
-            Light::Directional(light) => Some(light.illuminate()),
-            Light::Spot(light) => light.illuminate(point),
+            Light::Point(light) => light.sample_incident(point),
+            Light::Directional(light) => Some(light.sample_incident()),
+            Light::Spot(light) => light.sample_incident(point),
+        }
+    }
+
+    /// Whether the light is a single point or direction (a delta distribution): its one
+    /// sample is certain, needs no numbers, and a shadow feeler to it is one fixed ray.
+    #[inline]
+    pub fn is_delta(&self) -> bool {
+        match self {
+            Light::Point(_) | Light::Directional(_) | Light::Spot(_) => true,
+        }
+    }
+
+    /// How many shadow feelers a hit sends to the light, each with its own sample: one for a
+    /// delta light, more for an area light's soft shadow.
+    #[inline]
+    pub fn feelers(&self) -> u32 {
+        match self {
+            Light::Point(_) | Light::Directional(_) | Light::Spot(_) => 1,
         }
     }
 

@@ -12,13 +12,16 @@ pub struct PointLight {
 }
 
 impl PointLight {
+    /// The one sample of [`super::Light::sample_incident`]: the light's position, certainly.
     #[inline]
-    pub fn illuminate(&self, point: Vec3A) -> Option<LightSample> {
+    pub fn sample_incident(&self, point: Vec3A) -> Option<LightSample> {
         let (to_light, distance) = towards(point, self.position)?;
         Some(LightSample {
             to_light,
+            distance,
             target: LightTarget::Point(self.position),
             radiance: self.color * (self.intensity * self.falloff.attenuation(distance)),
+            pdf: 1.0,
         })
     }
 }

@@ -18,15 +18,18 @@ pub struct SpotLight {
 }
 
 impl SpotLight {
+    /// The one sample of [`super::Light::sample_incident`]: the light's position, certainly.
     #[inline]
-    pub fn illuminate(&self, point: Vec3A) -> Option<LightSample> {
+    pub fn sample_incident(&self, point: Vec3A) -> Option<LightSample> {
         let (to_light, distance) = towards(point, self.position)?;
         let cos_angle = (-to_light).dot(self.direction);
         let strength = self.cone(cos_angle) * self.falloff.attenuation(distance);
         Some(LightSample {
             to_light,
+            distance,
             target: LightTarget::Point(self.position),
             radiance: self.color * (self.intensity * strength),
+            pdf: 1.0,
         })
     }
 
@@ -65,11 +68,11 @@ mod tests {
     #[test]
     fn full_inside_the_inner_cone_and_dark_outside_the_outer() {
         let light = spot();
-        assert_eq!(light.illuminate(Vec3A::ZERO).unwrap().radiance, Color::WHITE);
+        assert_eq!(light.sample_incident(Vec3A::ZERO).unwrap().radiance, Color::WHITE);
         let far_out = Vec3A::new(10.0, 0.0, 0.0); // 45 degrees off the axis
-        assert_eq!(light.illuminate(far_out).unwrap().radiance, Color::BLACK);
+        assert_eq!(light.sample_incident(far_out).unwrap().radiance, Color::BLACK);
         let between = Vec3A::new(10.0 * 25f32.to_radians().tan(), 0.0, 0.0);
-        let strength = light.illuminate(between).unwrap().radiance.red();
+        let strength = light.sample_incident(between).unwrap().radiance.red();
         assert!(strength > 0.3 && strength < 0.7, "{strength}");
     }
 }

@@ -15,14 +15,14 @@ pub use layers::{LayeredOutput, layer_pixel, render_layers};
 pub use memory::image_bytes;
 pub use part::{PartError, RenderPart, render_part};
 pub use sample_tree::{SamplePlan, combine_means, sample_halves};
-pub use sampler::sample_offset;
+pub use sampler::{pixel_position, sample_offset};
 pub use stats::RenderStats;
 
 use crate::camera::FilmRays;
 use crate::film::{Film, Tile, TileBands, tiles};
 use crate::integrator::{
-    CountTraversal, MAX_DEPTH_LIMIT, MediaStack, NoRecorder, RayCounters, RayState, TraceRecorder, Tracer,
-    TracerOptions,
+    CountTraversal, MAX_DEPTH_LIMIT, MediaStack, NoRecorder, RayCounters, RayState, SampleStream, TraceRecorder,
+    Tracer, TracerOptions,
 };
 use crate::math::Color;
 use crate::scene::Scene;
@@ -229,10 +229,14 @@ impl<'scene> PixelRenderer<'scene> {
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
-        let (dx, dy) = sample_offset(x, y, index, self.samples_per_axis);
+        // Every number the sample draws comes from its stream, keyed by the pixel and the
+        // sample alone (principle 9): here its place in the pixel (and, for a camera with a
+        // lens or a shutter, its point on the lens and its time), below at each hit.
+        let stream = SampleStream::new(x, y, index);
+        let (dx, dy) = pixel_position(&stream, index, self.samples_per_axis);
         let ray = self.rays.ray(x as f32 + dx, y as f32 + dy);
         counters.camera += 1;
-        let color = self.tracer.trace(&ray, &RayState::camera(self.camera_media), counters, recorder);
+        let color = self.tracer.trace(&ray, &RayState::camera(self.camera_media, stream), counters, recorder);
         if color.is_finite() {
             color
         } else {

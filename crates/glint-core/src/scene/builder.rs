@@ -149,8 +149,12 @@ impl SceneBuilder {
         let reentries = self.primitives.iter().map(|primitive| primitive.shape.reentry()).collect();
         let aggregate = Aggregate::new(self.primitives);
         // Each buffer is built on its own: on all cores, they are as they would be on one.
-        // many-spheres' four (three lights and the camera) are 17.5 M of its 66 M
-        // instructions of loading, before any ray.
+        // A buffer lists what stands between one point (or one direction) and the scene, so
+        // only a delta light gets one, and the camera's (the vista buffer) serves only rays
+        // from its one position: a light sampled over an area gets `None` here and its
+        // feelers walk the hierarchy, as the rays of a camera with a lens do
+        // (`Scene::closest_hit_past` takes the buffer only for a ray from the position).
+        // docs/performance.md measures what the buffers still win.
         let (light_buffers, vista_buffer) = rayon::join(
             || {
                 self.lights

@@ -1,0 +1,131 @@
+//! The seed's two secondary rays of a hit: "if (material is reflective)" the reflected ray,
+//! "if (material is transparent) if (not total internal reflection)" the refracted one, each
+//! traced by [`Tracer::trace`] and weighted by its coefficient. Each is its own step, so that
+//! glossy reflection and translucency (a lobe drawn from the ray's
+//! [`super::SampleStream`]) extend it rather than [`Tracer::trace`].
+
+use super::counters::RayCounters;
+use super::local::ShadingPoint;
+use super::media::MediaStack;
+use super::recorder::{Interface, RayKind, TraceRecorder};
+use super::{Found, RayState, Tracer, Transmission};
+use crate::math::optics::{reflect, refract};
+use crate::math::{Color, Ray, spawn_ray};
+
+impl Tracer<'_> {
+    /// "if (material is reflective): reflectedRay = build reflected ray;
+    /// color += material reflective coefficient * TraceRay(reflectedRay)": the reflected
+    /// ray's share of the colour, or `None` where none is traced (the weight is zero or
+    /// below the cutoff). `weight` is the material's reflective coefficient, with the
+    /// transparency added under total internal reflection ([`super::TirMode::Reflect`]).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub(super) fn reflected<R: TraceRecorder>(
+        &self,
+        ray: &Ray,
+        state: &RayState,
+        at: &ShadingPoint,
+        media: MediaStack,
+        weight: Color,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Option<Color> {
+        let mut child = self.child(state, RayKind::Reflected, weight, media, counters, recorder)?;
+        let direction = reflect(ray.direction, at.shading_normal).normalize();
+        let reflected = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
+        child.left_behind = self.scene.left_behind(at.object, at.outward_normal, direction);
+        counters.reflected += 1;
+        Some(weight * self.trace(&reflected, &child, counters, recorder))
+    }
+
+    /// "if (material is transparent) if (not total internal reflection): refractedRay =
+    /// build refracted ray; color += material transparency coefficient *
+    /// TraceRay(refractedRay)": the refracted ray's share of the colour (`refracted`, into
+    /// `media`, from [`Tracer::transmission`]), or `None` where none is traced.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub(super) fn refracted<R: TraceRecorder>(
+        &self,
+        refracted: &Ray,
+        media: MediaStack,
+        state: &RayState,
+        at: &ShadingPoint,
+        transparency: Color,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Option<Color> {
+        let mut child = self.child(state, RayKind::Refracted, transparency, media, counters, recorder)?;
+        child.left_behind = self.scene.left_behind(at.object, at.outward_normal, refracted.direction);
+        counters.refracted += 1;
+        Some(transparency * self.trace(refracted, &child, counters, recorder))
+    }
+
+    /// The state of a child ray of `kind` weighted by `coefficient`, or `None` when it could
+    /// add nothing visible: the coefficient is zero, or the weight has fallen below the cutoff.
+    #[inline]
+    pub(super) fn child<R: TraceRecorder>(
+        &self,
+        parent: &RayState,
+        kind: RayKind,
+        coefficient: Color,
+        media: MediaStack,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Option<RayState> {
+        if coefficient.is_black() {
+            return None;
+        }
+        let weight = parent.weight * coefficient;
+        if weight.max_channel() < self.options.min_weight {
+            counters.pruned += 1;
+            recorder.pruned(kind, weight);
+            return None;
+        }
+        Some(RayState {
+            kind,
+            depth: parent.depth + 1,
+            coefficient,
+            weight,
+            media,
+            left_behind: None,
+            stream: parent.stream.child(kind),
+        })
+    }
+
+    /// The refracted ray by the seed's formula, or total internal reflection. An open
+    /// surface (a triangle) bounds no medium: light passes it unbent, as through a film.
+    #[inline]
+    pub(super) fn transmission<R: TraceRecorder>(
+        &self,
+        ray: &Ray,
+        found: &Found,
+        at: &ShadingPoint,
+        is_transparent: bool,
+        recorder: &mut R,
+    ) -> Transmission {
+        if !is_transparent {
+            return Transmission::None;
+        }
+        let (direction, media) = match &found.transition {
+            Some(transition) => {
+                let (mu1, mu2) = (transition.mu1, transition.mu2);
+                match refract(ray.direction, at.shading_normal, mu1 / mu2) {
+                    Some(direction) => {
+                        recorder.interface(Interface::Refraction { mu1, mu2 });
+                        (direction.normalize(), transition.after)
+                    }
+                    None => {
+                        recorder.interface(Interface::TotalInternalReflection { mu1, mu2 });
+                        return Transmission::TotalInternalReflection;
+                    }
+                }
+            }
+            None => {
+                recorder.interface(Interface::ThinSheet);
+                (ray.direction, found.media)
+            }
+        };
+        let refracted = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
+        Transmission::Refracted { ray: refracted, media }
+    }
+}

@@ -1,0 +1,347 @@
+//! The sample stream: every number a render draws, as a pure function of where it is drawn.
+//!
+//! A number's key is the pixel `(x, y)`, the sample's index in the pixel, the ray's path down
+//! the tree (the R and T edges from the camera ray) and its dimension, which is fixed by what
+//! the number is for ([`SamplePurpose`]). Nothing else goes in: not the thread, the tile, the
+//! order of the work or the part of a split render, so any thread count, tile size, resume or
+//! Dask split draws the same numbers (DESIGN.md principle 9). This is the counter-based
+//! design of pbrt-v4's `IndependentSampler` (section 8.3, a hash of pixel, sample index and
+//! dimension), with the dimension named by purpose instead of counted, so that a feature that
+//! starts drawing numbers moves no other feature's numbers.
+//!
+//! Each number is the SplitMix64 finaliser (Steele, Lea and Flood 2014) of a 64-bit word.
+//! The finaliser is a bijection of 64-bit words, so two keys whose words differ get different
+//! bits. The words are:
+//!
+//! - the sample's own dimensions (the camera's: [`SamplePurpose::PixelPosition`],
+//!   [`SamplePurpose::Lens`], [`SamplePurpose::Time`], [`SamplePurpose::Wavelength`]):
+//!   `x << 40 ^ y << 16 ^ index << 4 ^ dimension`, with the dimension below 15. That packs
+//!   every key of a render exactly (x and y below 2^24, the index below 2^12), so these
+//!   numbers are distinct for distinct keys. Dimensions 0 and 1 are the pixel jitter glint has
+//!   drawn since its first stratified samples, bit for bit.
+//! - a hit's dimensions (a light's point, a lobe): the path's seed is the finaliser of the
+//!   finaliser of the sample's word with dimension 15, exclusive-or the path; the number is
+//!   the finaliser of that seed exclusive-or the dimension, a 64-bit word of its own
+//!   (`4 + 2 (light + 2^31 feeler)` and the next for feeler `feeler` to light `light`). Within
+//!   one path distinct dimensions give distinct bits; across paths and samples the seeds are
+//!   64-bit hashes.
+
+use super::RayKind;
+
+/// What a drawn number is for, which fixes its dimensions. The camera's purposes are the
+/// sample's, whatever ray asks for them; the others are the hit's at the end of the ray
+/// that asks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum SamplePurpose {
+    /// Where in the pixel the camera ray goes: the stratified jitter (sample dimensions 0
+    /// and 1).
+    PixelPosition,
+    /// Where on a thin lens the camera ray starts (sample dimensions 2 and 3).
+    Lens,
+    /// When in the shutter interval the sample is taken (sample dimension 4).
+    Time,
+    /// Which wavelength the sample carries (sample dimension 5).
+    Wavelength,
+    /// Which of the material's lobes a secondary ray at the hit follows, and where in it (hit
+    /// dimensions 0 to 2: the choice first, then a 2-D direction).
+    Lobe,
+    /// The point on light `light` (its index in the scene) that shadow feeler `feeler` of
+    /// those the hit sends it goes to: hit dimensions `4 + 2 (light + 2^31 feeler)` and the
+    /// next, distinct for every light and feeler below 2^31.
+    Light { light: u32, feeler: u32 },
+}
+
+/// The word's dimension reserved for a path's seed: never a sample dimension itself.
+const PATH_SEED_DIMENSION: u64 = 15;
+
+/// The first hit dimension of [`SamplePurpose::Light`]; those below are the lobe's.
+const FIRST_LIGHT_DIMENSION: u64 = 4;
+
+impl SamplePurpose {
+    /// The purpose's first dimension, and whether it is a dimension of the sample (rather
+    /// than of a hit).
+    #[inline]
+    fn first_dimension(self) -> (u64, bool) {
+        match self {
+            SamplePurpose::PixelPosition => (0, true),
+            SamplePurpose::Lens => (2, true),
+            SamplePurpose::Time => (4, true),
+            SamplePurpose::Wavelength => (5, true),
+            SamplePurpose::Lobe => (0, false),
+            SamplePurpose::Light { light, feeler } => {
+                (FIRST_LIGHT_DIMENSION + 2 * (u64::from(light) + (u64::from(feeler) << 31)), false)
+            }
+        }
+    }
+}
+
+/// The numbers of one ray: the key of its sample and its path. Copied down the tree with
+/// the ray ([`super::RayState::stream`]): 16 bytes, and nothing is hashed until a number is
+/// drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct SampleStream {
+    /// `x << 40 ^ y << 16 ^ index << 4`: the sample's key, its low four bits clear for the
+    /// dimension.
+    sample_word: u64,
+    /// The path from the camera ray: a leading 1, then two bits an edge (R 01, T 10).
+    path: u64,
+}
+
+impl SampleStream {
+    /// The stream of sample `index` of pixel `(x, y)`, at its camera ray. Keys are exact for
+    /// `x` and `y` below 2^24 and `index` below 2^12, more than a render allows
+    /// ([`crate::render::MAX_IMAGE_SIDE`], [`crate::render::MAX_SAMPLES_PER_AXIS`]).
+    #[inline]
+    pub fn new(x: u32, y: u32, index: u32) -> Self {
+        Self { sample_word: (u64::from(x) << 40) ^ (u64::from(y) << 16) ^ (u64::from(index) << 4), path: 1 }
+    }
+
+    /// The stream of this ray's child along an edge of `kind` (a camera kind names no edge
+    /// and is taken as a third). Up to 31 edges deep each path has its own bits; deeper, the
+    /// oldest edges wrap round onto the newest.
+    #[inline]
+    pub fn child(self, kind: RayKind) -> Self {
+        let edge = match kind {
+            RayKind::Reflected => 1,
+            RayKind::Refracted => 2,
+            RayKind::Camera => 3,
+        };
+        Self { path: self.path.rotate_left(2) ^ edge, ..self }
+    }
+
+    /// The path from the camera ray, as a number: 1 for the camera ray, then two bits an
+    /// edge, R `01` and T `10`, the newest lowest.
+    pub fn path(&self) -> u64 {
+        self.path
+    }
+
+    /// The first number of `purpose`, in `[0, 1)`.
+    #[inline]
+    pub fn get_1d(&self, purpose: SamplePurpose) -> f32 {
+        unit_float(self.bits(purpose, 0))
+    }
+
+    /// The first two numbers of `purpose`, in `[0, 1)^2`.
+    #[inline]
+    pub fn get_2d(&self, purpose: SamplePurpose) -> [f32; 2] {
+        [unit_float(self.bits(purpose, 0)), unit_float(self.bits(purpose, 1))]
+    }
+
+    /// The 64 bits of dimension `offset` of `purpose`, which the numbers are made from.
+    #[inline]
+    pub fn bits(&self, purpose: SamplePurpose, offset: u64) -> u64 {
+        let (first, of_sample) = purpose.first_dimension();
+        let dimension = first + offset;
+        if of_sample { split_mix(self.sample_word ^ dimension) } else { split_mix(self.path_seed() ^ dimension) }
+    }
+
+    /// The seed of this ray's hit dimensions.
+    #[inline]
+    fn path_seed(&self) -> u64 {
+        split_mix(split_mix(self.sample_word ^ PATH_SEED_DIMENSION) ^ self.path)
+    }
+}
+
+/// SplitMix64's step and finaliser (Steele, Lea and Flood 2014, "Fast splittable pseudorandom
+/// number generators", OOPSLA): the golden-ratio increment, then two xor-shift-multiplies. A
+/// bijection of 64-bit words.
+#[inline]
+fn split_mix(word: u64) -> u64 {
+    let mut z = word.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// The top 24 bits as a float in `[0, 1)`: every value is exact.
+#[inline]
+fn unit_float(bits: u64) -> f32 {
+    (bits >> 40) as f32 * (1.0 / (1u64 << 24) as f32)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+    use std::collections::HashSet;
+
+    #[test]
+    fn split_mix_of_zero_is_split_mix64s_first_output_from_seed_zero() {
+        // The published first value of SplitMix64 seeded with 0.
+        assert_eq!(split_mix(0), 0xE220_A839_7B1D_CDAF);
+    }
+
+    #[test]
+    fn the_pixel_position_is_the_jitter_of_before_bit_for_bit() {
+        // Hand-computed from `x << 40 ^ y << 16 ^ index << 4 ^ dimension` and the finaliser.
+        let stream = SampleStream::new(3, 7, 2);
+        assert_eq!(stream.bits(SamplePurpose::PixelPosition, 0), 0x825E_8E9C_91C5_4007);
+        assert_eq!(stream.bits(SamplePurpose::PixelPosition, 1), 0x67FA_3313_3337_C31B);
+        assert_eq!(
+            stream.get_2d(SamplePurpose::PixelPosition),
+            [8_543_886.0 / 16_777_216.0, 6_814_259.0 / 16_777_216.0]
+        );
+        let corner = SampleStream::new(479, 269, 8);
+        assert_eq!(
+            corner.get_2d(SamplePurpose::PixelPosition),
+            [6_640_603.0 / 16_777_216.0, 14_461_644.0 / 16_777_216.0]
+        );
+        // The path does not move the sample's own dimensions.
+        let deep = stream.child(RayKind::Reflected).child(RayKind::Refracted);
+        assert_eq!(deep.get_2d(SamplePurpose::PixelPosition), stream.get_2d(SamplePurpose::PixelPosition));
+        assert_eq!(deep.get_1d(SamplePurpose::Time), stream.get_1d(SamplePurpose::Time));
+    }
+
+    #[test]
+    fn paths_are_two_bits_an_edge_under_a_leading_one() {
+        let root = SampleStream::new(0, 0, 0);
+        assert_eq!(root.path(), 1);
+        let reflected_then_refracted = root.child(RayKind::Reflected).child(RayKind::Refracted);
+        assert_eq!(reflected_then_refracted.path(), 0b1_01_10);
+        assert_eq!(root.child(RayKind::Refracted).child(RayKind::Reflected).path(), 0b1_10_01);
+        let mut deep = root;
+        for _ in 0..31 {
+            deep = deep.child(RayKind::Refracted);
+        }
+        // A leading 1 at bit 62, then 31 times `10`.
+        assert_eq!(deep.path(), 0x6AAA_AAAA_AAAA_AAAA);
+        // The 32nd edge wraps the leading 1 round to the bottom.
+        assert_eq!(deep.child(RayKind::Reflected).path(), 0xAAAA_AAAA_AAAA_AAA8);
+    }
+
+    #[test]
+    fn a_hit_number_has_its_hand_computed_bits() {
+        let stream = SampleStream::new(3, 7, 2).child(RayKind::Reflected);
+        let seed = split_mix(split_mix(((3u64 << 40) ^ (7 << 16) ^ (2 << 4)) ^ 15) ^ 0b1_01);
+        assert_eq!(stream.bits(SamplePurpose::Light { light: 2, feeler: 0 }, 1), split_mix(seed ^ (4 + 2 * 2 + 1)));
+        let third_feeler = 4 + 2 * (2 + (2u64 << 31));
+        assert_eq!(stream.bits(SamplePurpose::Light { light: 2, feeler: 2 }, 0), split_mix(seed ^ third_feeler));
+        assert_eq!(stream.bits(SamplePurpose::Lobe, 2), split_mix(seed ^ 2));
+    }
+
+    #[test]
+    fn every_dimension_of_a_key_gets_its_own_bits() {
+        // The sample's own dimensions, every hit dimension up to 20 lights, on three paths.
+        let root = SampleStream::new(11, 5, 3);
+        let mut seen = HashSet::new();
+        for purpose in [SamplePurpose::PixelPosition, SamplePurpose::Lens] {
+            for offset in 0..2 {
+                assert!(seen.insert(root.bits(purpose, offset)));
+            }
+        }
+        assert!(seen.insert(root.bits(SamplePurpose::Time, 0)));
+        assert!(seen.insert(root.bits(SamplePurpose::Wavelength, 0)));
+        for path in [root, root.child(RayKind::Reflected), root.child(RayKind::Refracted)] {
+            for offset in 0..3 {
+                assert!(seen.insert(path.bits(SamplePurpose::Lobe, offset)));
+            }
+            for light in 0..20 {
+                for feeler in 0..4 {
+                    for offset in 0..2 {
+                        assert!(seen.insert(path.bits(SamplePurpose::Light { light, feeler }, offset)));
+                    }
+                }
+            }
+        }
+        assert_eq!(seen.len(), 6 + 3 * (3 + 20 * 4 * 2));
+    }
+
+    /// A path of up to 31 edges from its choices: false for R, true for T.
+    fn path_of(root: SampleStream, edges: &[bool]) -> SampleStream {
+        edges.iter().fold(root, |stream, &refracted| {
+            stream.child(if refracted { RayKind::Refracted } else { RayKind::Reflected })
+        })
+    }
+
+    fn key() -> impl Strategy<Value = (u32, u32, u32, Vec<bool>)> {
+        (0u32..16_384, 0u32..16_384, 0u32..4_096, prop::collection::vec(any::<bool>(), 0..31))
+    }
+
+    proptest! {
+        /// The same key gives the same bits, however the stream got there: built afresh, or
+        /// copied, and whatever was drawn before.
+        #[test]
+        fn the_same_key_gives_the_same_bits((x, y, index, edges) in key(), light in 0u32..64, feeler in 0u32..16) {
+            let first = path_of(SampleStream::new(x, y, index), &edges);
+            let _ = SampleStream::new(y, x, index ^ 1).get_2d(SamplePurpose::Light { light, feeler });
+            let again = path_of(SampleStream::new(x, y, index), &edges);
+            prop_assert_eq!(first, again);
+            prop_assert_eq!(
+                first.bits(SamplePurpose::Light { light, feeler }, 1),
+                again.bits(SamplePurpose::Light { light, feeler }, 1)
+            );
+            prop_assert_eq!(first.get_2d(SamplePurpose::Lobe), again.get_2d(SamplePurpose::Lobe));
+        }
+
+        /// Keys that differ in the pixel, the sample, the path or the dimension give
+        /// different bits.
+        #[test]
+        fn different_keys_give_different_bits(
+            (x, y, index, edges) in key(),
+            (other_x, other_y, other_index, other_edges) in key(),
+            light in 0u32..64,
+            other_light in 0u32..64,
+            feeler in 0u32..16,
+            other_feeler in 0u32..16,
+        ) {
+            let one = path_of(SampleStream::new(x, y, index), &edges);
+            let other = path_of(SampleStream::new(other_x, other_y, other_index), &other_edges);
+            let same_sample = (x, y, index) == (other_x, other_y, other_index);
+            if !same_sample {
+                prop_assert_ne!(
+                    one.bits(SamplePurpose::PixelPosition, 0),
+                    other.bits(SamplePurpose::PixelPosition, 0)
+                );
+            }
+            if !same_sample || edges != other_edges || (light, feeler) != (other_light, other_feeler) {
+                prop_assert_ne!(
+                    one.bits(SamplePurpose::Light { light, feeler }, 0),
+                    other.bits(SamplePurpose::Light { light: other_light, feeler: other_feeler }, 0)
+                );
+            }
+            prop_assert_ne!(one.bits(SamplePurpose::Light { light, feeler }, 0), one.bits(SamplePurpose::Light { light, feeler }, 1));
+        }
+
+        /// The numbers of any 4,096 neighbouring keys look uniform: the mean of each
+        /// dimension within 6 standard errors of 1/2 (a uniform variable's variance is 1/12,
+        /// so the error of a mean of n is `sqrt(1 / (12 n))`), and the mean of the product of
+        /// two dimensions within 6 of 1/4 (its variance is 7/144).
+        #[test]
+        fn numbers_look_uniform_and_independent(x0 in 0u32..16_000, y0 in 0u32..16_000, path_edges in prop::collection::vec(any::<bool>(), 0..8)) {
+            let n = 4096.0_f64;
+            let (mut sum_u, mut sum_v, mut sum_uv, mut sum_jitter) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
+            for index in 0..4096u32 {
+                let stream = path_of(SampleStream::new(x0 + index % 64, y0 + index / 64, 5), &path_edges);
+                let [u, v] = stream.get_2d(SamplePurpose::Light { light: 1, feeler: 0 });
+                prop_assert!((0.0..1.0).contains(&u) && (0.0..1.0).contains(&v));
+                sum_u += f64::from(u);
+                sum_v += f64::from(v);
+                sum_uv += f64::from(u) * f64::from(v);
+                sum_jitter += f64::from(stream.get_1d(SamplePurpose::PixelPosition));
+            }
+            let bound = 6.0 * (1.0 / (12.0 * n)).sqrt();
+            prop_assert!((sum_u / n - 0.5).abs() < bound, "{}", sum_u / n);
+            prop_assert!((sum_v / n - 0.5).abs() < bound, "{}", sum_v / n);
+            prop_assert!((sum_jitter / n - 0.5).abs() < bound, "{}", sum_jitter / n);
+            prop_assert!((sum_uv / n - 0.25).abs() < 6.0 * (7.0 / 144.0 / n).sqrt(), "{}", sum_uv / n);
+        }
+    }
+
+    #[test]
+    fn numbers_do_not_depend_on_the_thread_or_the_order_they_are_drawn_in() {
+        use rayon::prelude::*;
+        let keys: Vec<(u32, u32, u32)> = (0..2_000).map(|k| (k % 37, k / 37, k % 9)).collect();
+        let draw = |&(x, y, index): &(u32, u32, u32)| {
+            let stream = SampleStream::new(x, y, index).child(RayKind::Refracted);
+            (stream.get_2d(SamplePurpose::Light { light: 3, feeler: 1 }), stream.get_2d(SamplePurpose::PixelPosition))
+        };
+        let in_order: Vec<_> = keys.iter().map(draw).collect();
+        // On every thread of the pool, in chunks as a tile or a Dask part would take them,
+        // and backwards.
+        let on_threads: Vec<_> = keys.par_iter().with_max_len(7).map(draw).collect();
+        let mut backwards: Vec<_> = keys.iter().rev().map(draw).collect();
+        backwards.reverse();
+        assert_eq!(in_order, on_threads);
+        assert_eq!(in_order, backwards);
+    }
+}
