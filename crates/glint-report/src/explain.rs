@@ -161,3 +161,32 @@ fn light_contribution(light: &LightContribution) -> Value {
     }
     value
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn contribution(sample: u32, samples: u32) -> LightContribution {
+        LightContribution {
+            light: 2,
+            sample,
+            samples,
+            feeler: Some(FeelerOutcome::Free),
+            ambient: Color::BLACK,
+            diffuse: Color::WHITE,
+            specular: Color::BLACK,
+        }
+    }
+
+    #[test]
+    fn a_light_of_one_feeler_keeps_its_record_and_a_sampled_one_names_each_sample() {
+        let one = light_contribution(&contribution(0, 1));
+        let keys: Vec<&str> =
+            one.as_object().into_iter().flat_map(|fields| fields.keys()).map(String::as_str).collect();
+        assert_eq!(keys, ["ambient", "diffuse", "feeler", "light", "specular", "transmittance"]);
+        let third_of_four = light_contribution(&contribution(2, 4));
+        assert_eq!(third_of_four["sample"], json!(2));
+        assert_eq!(third_of_four["samples"], json!(4));
+        assert_eq!(third_of_four["light"], json!(2));
+    }
+}

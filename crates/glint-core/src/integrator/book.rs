@@ -21,7 +21,7 @@
 
 use super::counters::RayCounters;
 use super::recorder::{FeelerOutcome, HitRecord, Interface, LightContribution, RayKind, TraceRecorder};
-use super::{Arrival, Found, RayState, Tracer, at_depth_limit};
+use super::{Found, RayState, Tracer, at_depth_limit};
 use crate::bvh::Uncounted;
 use crate::geometry::Shape;
 use crate::light::{DELTA_SAMPLE, LightTarget};
@@ -61,11 +61,10 @@ impl Tracer<'_> {
             let hit = self.closest_hit::<R>(ray, state.kind, None, counters)?;
             Some(Found { hit, media: state.media, transition: None, false_hits: 0 })
         };
-        let Arrival { found: Found { hit, .. }, object, material_id, material } =
-            match self.arrive(ray, state, Color::BLACK, counters, recorder, find) {
-                Ok(arrival) => arrival,
-                Err(black) => return black,
-            };
+        let Some(Found { hit, .. }) = self.arrive(ray, state, Color::BLACK, counters, recorder, find) else {
+            return Color::BLACK;
+        };
+        let (object, material_id, material) = self.material_of(&hit);
 
         // "prepare_computations": the point as the ray's position at t, the eye vector, and
         // the normal turned towards the eye ("inside") when it points away.

@@ -34,7 +34,7 @@ impl Tracer<'_> {
     /// nothing at a hit from inside a transparent object ("normally do not add any local
     /// color contribution"), unless the options ask for it.
     #[allow(clippy::too_many_arguments)]
-    #[inline]
+    #[inline(always)]
     pub(super) fn local_color<R: TraceRecorder>(
         &self,
         at: &ShadingPoint,

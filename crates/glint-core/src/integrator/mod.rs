@@ -138,14 +138,6 @@ struct Found {
     false_hits: u32,
 }
 
-/// A ray's hit as both models start from it, after the prologue ([`Tracer::arrive`]).
-struct Arrival<'scene> {
-    found: Found,
-    object: ObjectId,
-    material_id: MaterialId,
-    material: &'scene Material,
-}
-
 /// The end of a ray at the seed's maxRecursion: it returns its local colour.
 #[inline]
 fn at_depth_limit<R: TraceRecorder>(color: Color, recorder: &mut R) -> Color {
@@ -190,13 +182,11 @@ impl<'scene> Tracer<'scene> {
         // "Get the nearest positive intersection - populate hitInfo."
         // "Halt ... when the ray intersects no objects in the scene": the background.
         let background = self.scene.environment().background;
-        let arrival = match self
-            .arrive(ray, state, background, counters, recorder, |counters| self.nearest_hit::<R>(ray, state, counters))
-        {
-            Ok(arrival) => arrival,
-            Err(background) => return background,
+        let find = |counters: &mut RayCounters| self.nearest_hit::<R>(ray, state, counters);
+        let Some(found) = self.arrive(ray, state, background, counters, recorder, find) else {
+            return background;
         };
-        let Arrival { found, object, material_id, material } = &arrival;
+        let (object, material_id, material) = self.material_of(&found.hit);
         let hit = &found.hit;
 
         // Seed: "when the ray is inside the object, reverse the sign of the normal".
@@ -208,13 +198,13 @@ impl<'scene> Tracer<'scene> {
             geometric_normal: hit.geometric_normal * flip,
             shading_normal: hit.shading_normal * flip,
             to_viewer: -ray.direction,
-            object: *object,
+            object,
             outward_normal: hit.geometric_normal,
         };
         recorder.hit(&HitRecord {
             surface: hit,
-            object: *object,
-            material: *material_id,
+            object,
+            material: material_id,
             inside,
             normal: at.shading_normal,
             false_hits: found.false_hits,
@@ -227,7 +217,7 @@ impl<'scene> Tracer<'scene> {
             return at_depth_limit(color, recorder);
         }
 
-        let transmission = self.transmission(ray, found, &at, material.is_transparent(), recorder);
+        let transmission = self.transmission(ray, &found, &at, material.is_transparent(), recorder);
         let mut reflected_weight = material.reflective;
         if let Transmission::TotalInternalReflection = transmission {
             counters.total_internal_reflections += 1;
@@ -248,9 +238,9 @@ impl<'scene> Tracer<'scene> {
         color
     }
 
-    /// The prologue of every ray of either model: the ray counted and reported, its hit found
-    /// by `find` and counted, and the hit's object and material. A ray that hits nothing ends
-    /// here, reported, with `miss` (the background, or the book's black), as `Err`.
+    /// The prologue of every ray of either model: the ray counted and reported, and its hit
+    /// found by `find` and counted. A ray that hits nothing ends here, reported, with `miss`
+    /// (the background, or the book's black), and the caller returns `miss`.
     #[inline(always)]
     fn arrive<R: TraceRecorder>(
         &self,
@@ -260,20 +250,24 @@ impl<'scene> Tracer<'scene> {
         counters: &mut RayCounters,
         recorder: &mut R,
         find: impl FnOnce(&mut RayCounters) -> Option<Found>,
-    ) -> Result<Arrival<'scene>, Color> {
+    ) -> Option<Found> {
         counters.tree_ray(state.kind, state.depth);
         recorder.ray(state.kind, state.depth, ray, state.coefficient);
         let Some(found) = find(counters) else {
             recorder.missed(miss);
             recorder.done(miss);
-            return Err(miss);
+            return None;
         };
         counters.hits += 1;
-        // "Get the material definition for hit."
-        let object = ObjectId(found.hit.primitive);
-        let material_id = self.scene.material_id_at(object, found.hit.part);
-        let material = &self.scene.materials()[material_id.0 as usize];
-        Ok(Arrival { found, object, material_id, material })
+        Some(found)
+    }
+
+    /// "Get the material definition for hit": the object hit, and its material there.
+    #[inline(always)]
+    fn material_of(&self, hit: &SurfaceHit) -> (ObjectId, MaterialId, &'scene Material) {
+        let object = ObjectId(hit.primitive);
+        let material_id = self.scene.material_id_at(object, hit.part);
+        (object, material_id, &self.scene.materials()[material_id.0 as usize])
     }
 
     /// The scene's closest hit along `ray`, its traversal counted for `kind` when the

@@ -19,7 +19,7 @@ impl Tracer<'_> {
     /// below the cutoff). `weight` is the material's reflective coefficient, with the
     /// transparency added under total internal reflection ([`super::TirMode::Reflect`]).
     #[allow(clippy::too_many_arguments)]
-    #[inline]
+    #[inline(always)]
     pub(super) fn reflected<R: TraceRecorder>(
         &self,
         ray: &Ray,
@@ -43,7 +43,7 @@ impl Tracer<'_> {
     /// TraceRay(refractedRay)": the refracted ray's share of the colour (`refracted`, into
     /// `media`, from [`Tracer::transmission`]), or `None` where none is traced.
     #[allow(clippy::too_many_arguments)]
-    #[inline]
+    #[inline(always)]
     pub(super) fn refracted<R: TraceRecorder>(
         &self,
         refracted: &Ray,
