@@ -180,7 +180,7 @@ impl Scene {
     /// object itself where its shape is flat, or convex and the ray leaves outwards
     /// ([`Reentry`]); `None` where the ray may cross it again. The queries skip it, which
     /// saves a test that could only miss.
-    #[inline]
+    #[inline(always)]
     pub fn left_behind(&self, object: ObjectId, outward_normal: Vec3A, direction: Vec3A) -> Option<ObjectId> {
         match self.reentries[object.0 as usize] {
             Reentry::Never => Some(object),
