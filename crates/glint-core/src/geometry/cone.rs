@@ -90,7 +90,7 @@ impl Intersect for Cone {
     }
 
     /// The side's `u` runs around the y axis as a cylinder's does, and `v` from the bottom
-    /// (0) to the top (1); a cap's `(u, v)` are [`cap_uv`](super::cylinder::cap_uv)'s,
+    /// (0) to the top (1); a cap's `(u, v)` are `cylinder::cap_uv`'s,
     /// for its own radius.
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let hit = self.surface_without_uv(ray, candidate);

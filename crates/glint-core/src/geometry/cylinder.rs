@@ -183,7 +183,7 @@ impl Intersect for Cylinder {
 
     /// The side's `u` runs once around the y axis, from -x (0) through -z (0.25), +x and +z
     /// back to -x (1), and `v` from the bottom (0) to the top (1), or is `y` itself where an
-    /// end is infinite; a cap's `(u, v)` are [`cap_uv`]'s.
+    /// end is infinite; a cap's `(u, v)` are `cap_uv`'s.
     fn surface(&self, ray: &Ray, candidate: &Candidate) -> LocalHit {
         let hit = self.surface_without_uv(ray, candidate);
         if candidate.part != SIDE {

@@ -106,7 +106,7 @@ pub struct LocalHit {
     /// - **Orientation.** Seen from outside (the side the normal points to), `u` grows to
     ///   the right and `v` upwards in glint's left-handed view, so an image laid on by
     ///   `(u, v)` reads unmirrored: `dp/du x dp/dv` points against the normal. Every shape
-    ///   around the y axis turns `u` the same way ([`around_y`]): from -x (0) through -z
+    ///   around the y axis turns `u` the same way (`around_y`): from -x (0) through -z
     ///   (1/4), +x (1/2) and +z (3/4) back to -x (1).
     /// - **Given coordinates.** A quad's and a triangle's are their author's (the edges, the
     ///   file's texture coordinates), as given.

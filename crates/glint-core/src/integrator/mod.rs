@@ -164,10 +164,10 @@ impl<'scene> Tracer<'scene> {
     }
 
     /// The colour seen along `ray`, reporting the ray tree to `recorder`: the seed's
-    /// TraceRay, in its steps. After the prologue both models share ([`Tracer::arrive`]),
-    /// the local colour ([`Tracer::local_color`]), then at depths below the seed's
-    /// maxRecursion the reflected ray ([`Tracer::reflected`]) and the refracted one
-    /// ([`Tracer::refracted`]); each step is a function that the distribution and optics
+    /// TraceRay, in its steps. After the prologue both models share (`Tracer::arrive`),
+    /// the local colour (`Tracer::local_color`), then at depths below the seed's
+    /// maxRecursion the reflected ray (`Tracer::reflected`) and the refracted one
+    /// (`Tracer::refracted`); each step is a function that the distribution and optics
     /// work extends (a lobe drawn from the ray's [`SampleStream`], a wavelength).
     pub fn trace<R: TraceRecorder>(
         &self,

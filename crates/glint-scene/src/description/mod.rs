@@ -1,5 +1,5 @@
 //! The one scene description every reader lowers into, and that one builder
-//! ([`crate::build`]) turns into a core [`glint_core::scene::Scene`].
+//! (`build/`) turns into a core [`glint_core::scene::Scene`].
 //!
 //! In the spirit of pbrt-v4's `BasicSceneBuilder` entities and Mitsuba 3's scene nodes: the
 //! readers keep their own syntax and their own attribute stacks (a group's placement and
