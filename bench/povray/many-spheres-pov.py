@@ -69,7 +69,7 @@ def colour(value, what):
 
 
 def resolve(name, definitions, seen=()):
-    """A glint material name, resolved like glint-scene/src/build/materials.rs."""
+    """A glint material name, resolved like glint-scene/src/schema/materials.rs."""
     if name in definitions:
         if name in seen:
             fail(f"material `{name}` extends itself")

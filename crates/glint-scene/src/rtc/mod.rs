@@ -2,9 +2,10 @@
 //! bonus chapters): a list of `- add: ...` items (a camera, lights, shapes, groups, OBJ files)
 //! and `- define: NAME` items (materials and transform lists that later items name).
 //!
-//! The list is decoded into glint's types, every mistake recorded with its place (items.rs,
-//! with one file per kind of item), and then built into a [`Scene`] that is shaded by the
-//! book's rules (`ShadingModel::RayTracerChallenge`). What glint reads, and where it differs
+//! The list is decoded, every mistake recorded with its place (items.rs, with one file per
+//! kind of item), into the scene description that glint's own format lowers into too; the
+//! one builder makes the scene, shaded by the book's rules (`ShadingModel::RayTracerChallenge`,
+//! a value of the description's settings). What glint reads, and where it differs
 //! from the book, is in `docs/scene-format.md` and `docs/rtc-compat.md`.
 
 mod camera;
