@@ -113,7 +113,7 @@ impl Intersect for AxisBox {
         point_error[axis] = 0.0;
         let mut normal = Vec3A::ZERO;
         normal[axis] = if is_max_side { 1.0 } else { -1.0 };
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO, pattern_uv: Vec2::ZERO }
+        LocalHit::without_uv(point, point_error, normal)
     }
 
     fn bounds(&self) -> Bounds3 {

@@ -114,14 +114,7 @@ impl Intersect for Cone {
         if candidate.part == SIDE {
             // The gradient of x^2 + z^2 - r(y)^2: (x, -k r(y), z).
             let normal = Vec3A::new(point.x, -self.slope() * self.radius_at(point.y), point.z);
-            return LocalHit {
-                point,
-                point_error,
-                normal,
-                shading_normal: normal,
-                uv: Vec2::ZERO,
-                pattern_uv: Vec2::ZERO,
-            };
+            return LocalHit::without_uv(point, point_error, normal);
         }
         let y = if candidate.part == TOP { self.height } else { 0.0 };
         cap(point, point_error, candidate.part == TOP, y)

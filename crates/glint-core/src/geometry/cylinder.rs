@@ -208,14 +208,7 @@ impl Intersect for Cylinder {
             point_error.x = gamma(5) * point.x.abs();
             point_error.z = gamma(5) * point.z.abs();
             let normal = Vec3A::new(point.x, 0.0, point.z) / self.radius;
-            return LocalHit {
-                point,
-                point_error,
-                normal,
-                shading_normal: normal,
-                uv: Vec2::ZERO,
-                pattern_uv: Vec2::ZERO,
-            };
+            return LocalHit::without_uv(point, point_error, normal);
         }
         let y = if candidate.part == TOP { self.top } else { self.bottom };
         cap(point, point_error, candidate.part == TOP, y)
@@ -254,7 +247,7 @@ pub(super) fn cap(mut point: Vec3A, mut point_error: Vec3A, top: bool, y: f32) -
     let normal = if top { Vec3A::Y } else { -Vec3A::Y };
     point.y = y;
     point_error.y = 0.0;
-    LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO, pattern_uv: Vec2::ZERO }
+    LocalHit::without_uv(point, point_error, normal)
 }
 
 /// A cap's record with its surface coordinates: [`round_face_uv`] of its `radius`, with `u`

@@ -46,14 +46,7 @@ impl Intersect for Disk {
         point.y = 0.0;
         let mut point_error = gamma(3) * (ray.origin.abs() + travel.abs());
         point_error.y = 0.0;
-        LocalHit {
-            point,
-            point_error,
-            normal: Vec3A::Y,
-            shading_normal: Vec3A::Y,
-            uv: Vec2::ZERO,
-            pattern_uv: Vec2::ZERO,
-        }
+        LocalHit::without_uv(point, point_error, Vec3A::Y)
     }
 
     fn bounds(&self) -> Bounds3 {

@@ -142,6 +142,16 @@ pub struct LocalHit {
     pub pattern_uv: Vec2,
 }
 
+impl LocalHit {
+    /// A hit whose surface coordinates are not computed (zero): what a shape's
+    /// `surface_without_uv` gives when the material reads none. The shading normal is the
+    /// geometric one.
+    #[inline]
+    pub fn without_uv(point: Vec3A, point_error: Vec3A, normal: Vec3A) -> Self {
+        Self { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO, pattern_uv: Vec2::ZERO }
+    }
+}
+
 /// The fraction of a turn around the y axis at `(x, z)`, the `u` of every shape around
 /// that axis: from -x (0) through -z (1/4), +x (1/2) and +z (3/4) back to -x (1), which in
 /// glint's left-handed view is to the right as one looks at the axis from outside.

@@ -72,7 +72,7 @@ impl Intersect for Sphere {
         let point = self.center + offset;
         let point_error = gamma(5) * offset.abs() + gamma(1) * point.abs();
         let normal = offset / self.radius;
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO, pattern_uv: Vec2::ZERO }
+        LocalHit::without_uv(point, point_error, normal)
     }
 
     fn bounds(&self) -> Bounds3 {

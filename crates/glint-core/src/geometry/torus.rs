@@ -117,7 +117,7 @@ impl Intersect for Torus {
         let extent = f64::from(self.major_radius + self.minor_radius) + p.abs().max_element();
         let point_error = Vec3A::splat((16.0 * f64::from(f32::EPSILON) * extent) as f32);
         let normal = gradient.as_vec3a();
-        LocalHit { point, point_error, normal, shading_normal: normal, uv: Vec2::ZERO, pattern_uv: Vec2::ZERO }
+        LocalHit::without_uv(point, point_error, normal)
     }
 
     fn bounds(&self) -> Bounds3 {
