@@ -5,6 +5,7 @@
 
 mod common;
 
+use common::film_bits;
 use common::scenes::glass_and_matte_balls;
 
 use glint_core::film::{Film, Tile};
@@ -17,10 +18,6 @@ fn settings() -> RenderSettings {
     RenderSettings { width: 23, height: 17, samples_per_axis: 3, tile_size: 8, ..RenderSettings::default() }
 }
 
-fn bits(film: &Film) -> Vec<[u32; 3]> {
-    film.pixels().iter().map(|color| color.to_array().map(f32::to_bits)).collect()
-}
-
 fn part(region: Tile, first_sample: u32, sample_count: u32) -> RenderPart {
     RenderPart { region, first_sample, sample_count }
 }
@@ -30,7 +27,7 @@ fn the_whole_part_is_the_render() {
     let (scene, settings) = (glass_and_matte_balls(), settings());
     let full = render(&scene, &settings, &Unobserved).unwrap();
     let whole = render_part(&scene, &settings, &RenderPart::whole(&settings), &Unobserved).unwrap();
-    assert_eq!(bits(&whole.film), bits(&full.film));
+    assert_eq!(film_bits(&whole.film), film_bits(&full.film));
     assert_eq!(whole.stats.rays, full.stats.rays);
 }
 
@@ -50,7 +47,7 @@ fn rectangles_not_on_the_tile_grid_assemble_to_the_render() {
             }
         }
     }
-    assert_eq!(bits(&assembled), bits(&full.film));
+    assert_eq!(film_bits(&assembled), film_bits(&full.film));
 }
 
 /// Renders the run `first..first + count` by rendering the leaves `depth` halvings down and
@@ -79,7 +76,11 @@ fn runs_of_samples_combined_by_halves_give_the_render_bit_for_bit() {
     let full = render(&scene, &settings, &Unobserved).unwrap();
     let region = Tile { x0: 0, y0: 0, x1: settings.width, y1: settings.height };
     for depth in 1..=4 {
-        assert_eq!(bits(&by_halves(&scene, &settings, region, 0, 9, depth)), bits(&full.film), "depth {depth}");
+        assert_eq!(
+            film_bits(&by_halves(&scene, &settings, region, 0, 9, depth)),
+            film_bits(&full.film),
+            "depth {depth}"
+        );
     }
 }
 

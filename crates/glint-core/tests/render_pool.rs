@@ -6,9 +6,10 @@
 
 mod common;
 
+use common::film_bits;
 use common::scenes::glass_and_matte_balls;
 
-use glint_core::film::{Film, Tile};
+use glint_core::film::Tile;
 use glint_core::render::{
     RenderError, RenderObserver, RenderPart, RenderPool, RenderSettings, TileOutcome, Unobserved, render,
 };
@@ -18,10 +19,6 @@ use std::thread::ThreadId;
 
 fn settings() -> RenderSettings {
     RenderSettings { width: 37, height: 29, samples_per_axis: 2, tile_size: 8, ..RenderSettings::default() }
-}
-
-fn bits(film: &Film) -> Vec<[u32; 3]> {
-    film.pixels().iter().map(|color| color.to_array().map(f32::to_bits)).collect()
 }
 
 /// Where each tile was finished: the thread, and what rayon says of the pool it is on.
@@ -67,7 +64,7 @@ fn pools_of_one_and_three_threads_give_the_default_render_s_bits() {
         assert_eq!(pool.threads(), size);
         let threads = Threads::default();
         let output = pool.render(&scene, &settings, &threads).unwrap();
-        assert!(bits(&output.film) == bits(&default.film), "a pool of {size} changed a pixel");
+        assert!(film_bits(&output.film) == film_bits(&default.film), "a pool of {size} changed a pixel");
         assert_eq!(output.stats.threads, size);
         assert_eq!(output.stats.rays.camera, default.stats.rays.camera);
         assert_ran_on(&pool, &threads, tiles);
@@ -75,7 +72,7 @@ fn pools_of_one_and_three_threads_give_the_default_render_s_bits() {
         let named = RenderSettings { threads: Some(size), ..settings.clone() };
         let threads = Threads::default();
         let output = pool.render(&scene, &named, &threads).unwrap();
-        assert!(bits(&output.film) == bits(&default.film));
+        assert!(film_bits(&output.film) == film_bits(&default.film));
         assert_ran_on(&pool, &threads, tiles);
     }
 }
@@ -113,7 +110,7 @@ fn two_renders_run_side_by_side_each_on_its_own_pool() {
         let second = scope.spawn(|| three.render(&scene, &settings, &on_three).unwrap());
         (first.join().unwrap(), second.join().unwrap())
     });
-    assert!(bits(&first.film) == bits(&default.film) && bits(&second.film) == bits(&default.film));
+    assert!(film_bits(&first.film) == film_bits(&default.film) && film_bits(&second.film) == film_bits(&default.film));
     let tiles = default.tile_outcomes.len();
     assert_ran_on(&one, &on_one, tiles);
     assert_ran_on(&three, &on_three, tiles);

@@ -1,12 +1,19 @@
-//! Random shapes for the property tests (spawn.rs, robustness.rs).
+//! Random shapes for the property tests (spawn.rs, robustness.rs), and the bits of a film
+//! for the tests that compare renders bit for bit (parts.rs, render_pool.rs).
 
 #![allow(dead_code)] // Each test file uses its own subset.
 
 pub mod scenes;
 
+use glint_core::film::Film;
 use glint_core::geometry::{AxisBox, Capsule, Cone, Cylinder, Disk, Plane, Quad, Shape, Sphere, Torus, Triangle};
 use glint_core::math::Vec3A;
 use proptest::prelude::*;
+
+/// Every pixel's channels as their float bits, to compare two renders exactly.
+pub fn film_bits(film: &Film) -> Vec<[u32; 3]> {
+    film.pixels().iter().map(|color| color.to_array().map(f32::to_bits)).collect()
+}
 
 pub fn vector(range: f32) -> impl Strategy<Value = Vec3A> {
     (-range..range, -range..range, -range..range).prop_map(|(x, y, z)| Vec3A::new(x, y, z))
