@@ -25,8 +25,7 @@ use crate::assets::Assets;
 use crate::decode::Fields;
 use crate::description::{LightDescription, SceneDescription};
 use crate::diagnostic::{Diagnostics, Span};
-use crate::document::Node;
-use crate::document::Value;
+use crate::document::{Node, Value};
 use std::path::Path;
 
 /// Reads frame `frame` of a glint scene (TOML or JSON, parsed into `root`) into the scene
