@@ -4,7 +4,7 @@
 
 mod tree;
 
-pub use tree::{HitNode, LocalColor, PrunedRay, RayEnd, RayNode, TreeRecorder};
+pub use tree::{Absorbed, HitNode, LocalColor, PrunedRay, RayEnd, RayNode, TreeRecorder};
 
 use crate::integrator::RayCounters;
 use crate::math::Color;

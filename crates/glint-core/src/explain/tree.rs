@@ -27,6 +27,20 @@ pub struct RayNode {
     pub pruned: Vec<PrunedRay>,
     /// The colour the ray returned to its parent.
     pub color: Color,
+    /// The one wavelength the ray carries, in nanometres, after a dispersive refraction.
+    pub wavelength: Option<f32>,
+    /// What the absorbing medium the ray travelled in kept of its light, and over what
+    /// length; [`RayNode::weight`] includes it.
+    pub absorption: Option<Absorbed>,
+}
+
+/// A ray's travel through an absorbing medium.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Absorbed {
+    /// The length travelled inside (infinite for a ray that hit nothing).
+    pub length: f32,
+    /// The share of its light that is left, per channel.
+    pub kept: Color,
 }
 
 /// Where a ray ended.
@@ -59,6 +73,9 @@ pub struct HitNode {
     pub lights: Vec<LightContribution>,
     /// What the surface did to the transmitted light, if the material is transparent.
     pub interface: Option<Interface>,
+    /// The Fresnel reflectance `F` the secondary rays were weighted by, for a material with
+    /// Fresnel on or a metal (per channel for a metal).
+    pub fresnel: Option<Color>,
     /// The hit was at the depth limit, so it spawned no children.
     pub at_depth_limit: bool,
 }
@@ -170,7 +187,28 @@ impl TraceRecorder for TreeRecorder {
             children: Vec::new(),
             pruned: Vec::new(),
             color: Color::BLACK,
+            wavelength: None,
+            absorption: None,
         });
+    }
+
+    fn spectrum(&mut self, wavelength_nm: f32) {
+        if let Some(node) = self.open.last_mut() {
+            node.wavelength = Some(wavelength_nm);
+        }
+    }
+
+    fn absorbed(&mut self, length: f32, kept: Color) {
+        if let Some(node) = self.open.last_mut() {
+            node.weight *= kept;
+            node.absorption = Some(Absorbed { length, kept });
+        }
+    }
+
+    fn fresnel(&mut self, reflectance: Color) {
+        if let Some(hit) = self.current_hit() {
+            hit.fresnel = Some(reflectance);
+        }
     }
 
     fn missed(&mut self, background: Color) {
@@ -192,6 +230,7 @@ impl TraceRecorder for TreeRecorder {
                 local: None,
                 lights: Vec::new(),
                 interface: None,
+                fresnel: None,
                 at_depth_limit: false,
             }));
         }

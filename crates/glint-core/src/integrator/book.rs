@@ -61,8 +61,9 @@ impl Tracer<'_> {
             let hit = self.closest_hit::<R>(ray, state.kind, None, counters)?;
             Some(Found { hit, media: state.media, transition: None, false_hits: 0 })
         };
-        let Some(Found { hit, .. }) = self.arrive(ray, state, Color::BLACK, counters, recorder, find) else {
-            return Color::BLACK;
+        let Found { hit, .. } = match self.arrive(ray, state, Color::BLACK, counters, recorder, find) {
+            Ok(found) => found,
+            Err(miss) => return miss,
         };
         let (object, material_id, material) = self.material_of(&hit);
 

@@ -3,12 +3,14 @@
 
 use super::Tracer;
 use super::counters::RayCounters;
+use super::media::MediaStack;
 use super::recorder::{FeelerOutcome, LightContribution, TraceRecorder};
 use super::stream::{SamplePurpose, SampleStream};
 use crate::bvh::Uncounted;
 use crate::geometry::SurfaceHit;
 use crate::light::{DELTA_SAMPLE, LightTarget};
 use crate::material::{Material, SpecularModel};
+use crate::math::fresnel::conductor_reflectance_rgb;
 use crate::math::optics::reflect;
 use crate::math::{Color, Ray, Vec3A, spawn_ray, spawn_ray_to};
 use crate::scene::ObjectId;
@@ -41,6 +43,7 @@ impl Tracer<'_> {
         hit: &SurfaceHit,
         material: &Material,
         inside: bool,
+        media: &MediaStack,
         stream: &SampleStream,
         counters: &mut RayCounters,
         recorder: &mut R,
@@ -58,7 +61,16 @@ impl Tracer<'_> {
         color += emissive_and_ambient;
         // "For each light source ... add ambient (due to light source), reflected and
         // specular local illumination to color."
-        color += self.direct_light(at, material, surface_color, stream, counters, recorder);
+        // A metal's highlight is tinted by its own Fresnel reflectance towards the viewer.
+        let specular = match material.conductor {
+            Some(conductor) => {
+                let cos_view = at.shading_normal.dot(at.to_viewer).clamp(0.0, 1.0);
+                material.specular
+                    * conductor_reflectance_rgb(cos_view, conductor.n, conductor.k, self.medium_ior(media))
+            }
+            None => material.specular,
+        };
+        color += self.direct_light(at, material, surface_color, specular, media, stream, counters, recorder);
         color
     }
 
@@ -73,12 +85,17 @@ impl Tracer<'_> {
     /// Each light is asked for [`crate::light::Light::feelers`] samples
     /// ([`crate::light::Light::sample_incident`]), each a shadow feeler of its own with its
     /// numbers from `stream`, and adds the mean of their estimates, `radiance / pdf`: for
-    /// today's lights, one certain sample, exactly the seed's one feeler.
+    /// today's lights, one certain sample, exactly the seed's one feeler. `specular` is the
+    /// material's highlight colour (a metal's tinted by its Fresnel reflectance), and `media`
+    /// those the hit is in, where the feelers start.
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn direct_light<R: TraceRecorder>(
         &self,
         at: &ShadingPoint,
         material: &Material,
         surface_color: Color,
+        specular: Color,
+        media: &MediaStack,
         stream: &SampleStream,
         counters: &mut RayCounters,
         recorder: &mut R,
@@ -119,7 +136,7 @@ impl Tracer<'_> {
                     recorder.light(&contribution);
                     continue;
                 }
-                let through = self.shadow_feeler::<R>(index, at, sample.target, counters);
+                let through = self.shadow_feeler::<R>(index, at, sample.target, media, counters);
                 let outcome = if through.is_black() {
                     counters.shadow_blocked += 1;
                     FeelerOutcome::Blocked
@@ -137,8 +154,7 @@ impl Tracer<'_> {
                     if lights_surface {
                         let arriving = through * radiance;
                         contribution.diffuse = arriving * (surface_color * (material.diffuse * n_dot_l));
-                        contribution.specular =
-                            arriving * (material.specular * highlight(material, at, sample.to_light));
+                        contribution.specular = arriving * (specular * highlight(material, at, sample.to_light));
                     }
                     color += contribution.ambient;
                     color += contribution.diffuse;
@@ -150,13 +166,14 @@ impl Tracer<'_> {
         color
     }
 
-    /// One shadow feeler to a light: what fraction of its light arrives.
+    /// One shadow feeler to a light, starting in `media`: what fraction of its light arrives.
     #[inline]
     fn shadow_feeler<R: TraceRecorder>(
         &self,
         light: usize,
         at: &ShadingPoint,
         target: LightTarget,
+        media: &MediaStack,
         counters: &mut RayCounters,
     ) -> Color {
         counters.shadow += 1;
@@ -170,9 +187,9 @@ impl Tracer<'_> {
         };
         let left_behind = self.scene.left_behind(at.object, at.outward_normal, feeler.direction);
         if R::COUNT_TRAVERSAL {
-            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, &mut counters.shadow_traversal)
+            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, media, &mut counters.shadow_traversal)
         } else {
-            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, &mut Uncounted)
+            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, media, &mut Uncounted)
         }
     }
 }

@@ -10,6 +10,7 @@ mod book;
 mod counters;
 mod local;
 pub mod media;
+mod optics;
 mod recorder;
 mod secondary;
 mod stream;
@@ -17,6 +18,7 @@ mod stream;
 pub use book::BOOK_EPSILON;
 pub use counters::{MAX_DEPTH_LIMIT, RayCounters};
 pub use media::{MEDIA_STACK_CAPACITY, MediaStack, Transition};
+pub use optics::{Spectrum, dielectric_reflectance_by};
 pub use recorder::{
     CountTraversal, FeelerOutcome, HitRecord, Interface, LightContribution, NoRecorder, RayKind, TraceRecorder,
 };
@@ -100,6 +102,8 @@ pub struct RayState {
     pub left_behind: Option<ObjectId>,
     /// Where the numbers drawn at the ray's hit come from: its sample's stream, at its path.
     pub stream: SampleStream,
+    /// All wavelengths, or the one a dispersive refraction gave it.
+    pub spectrum: Spectrum,
 }
 
 impl RayState {
@@ -113,6 +117,7 @@ impl RayState {
             media,
             left_behind: None,
             stream,
+            spectrum: Spectrum::White,
         }
     }
 }
@@ -125,6 +130,10 @@ const MAX_FALSE_HITS: u32 = 64;
 pub struct Tracer<'scene> {
     scene: &'scene Scene,
     options: TracerOptions,
+    /// Whether a dispersive split jitters its wavelengths within their bands (from the
+    /// stream's [`SamplePurpose::Wavelength`]): where a pixel has several samples. With one
+    /// each band's centre is traced, as the pixel's centre is.
+    jitter_wavelengths: bool,
 }
 
 /// The nearest real hit of a ray, after stepping through any false hits.
@@ -138,7 +147,7 @@ struct Found {
     false_hits: u32,
 }
 
-/// The end of a ray at the seed's maxRecursion: it returns its local colour.
+/// The end of a ray of the book's model at maxRecursion: it returns its local colour.
 #[inline]
 fn at_depth_limit<R: TraceRecorder>(color: Color, recorder: &mut R) -> Color {
     recorder.depth_limit();
@@ -149,13 +158,32 @@ fn at_depth_limit<R: TraceRecorder>(color: Color, recorder: &mut R) -> Color {
 /// What the transparent part of a material does at a hit.
 enum Transmission {
     None,
-    Refracted { ray: Ray, media: MediaStack },
+    Refracted {
+        ray: Ray,
+        media: MediaStack,
+    },
     TotalInternalReflection,
+    /// White light meets a dispersive interface: one refracted ray a wavelength band
+    /// ([`Tracer::dispersed`]).
+    Dispersed {
+        transition: Transition,
+    },
 }
 
 impl<'scene> Tracer<'scene> {
     pub fn new(scene: &'scene Scene, options: TracerOptions) -> Self {
-        Self { scene, options: TracerOptions { max_depth: options.max_depth.min(MAX_DEPTH_LIMIT), ..options } }
+        Self {
+            scene,
+            options: TracerOptions { max_depth: options.max_depth.min(MAX_DEPTH_LIMIT), ..options },
+            jitter_wavelengths: false,
+        }
+    }
+
+    /// This tracer, with dispersive splits jittered within their bands or not (see
+    /// [`Tracer::jitter_wavelengths`]): a renderer turns it on where pixels have several
+    /// samples.
+    pub fn with_wavelength_jitter(self, jitter_wavelengths: bool) -> Self {
+        Self { jitter_wavelengths, ..self }
     }
 
     /// The media a camera ray starts in: those containing the camera.
@@ -183,9 +211,41 @@ impl<'scene> Tracer<'scene> {
         // "Halt ... when the ray intersects no objects in the scene": the background.
         let background = self.scene.environment().background;
         let find = |counters: &mut RayCounters| self.nearest_hit::<R>(ray, state, counters);
-        let Some(found) = self.arrive(ray, state, background, counters, recorder, find) else {
-            return background;
+        let found = match self.arrive(ray, state, background, counters, recorder, find) {
+            Ok(found) => found,
+            Err(miss) => return miss,
         };
+        // Inside an absorbing medium the ray keeps a share of what it finds (Beer-Lambert),
+        // and so do its children's weights.
+        let absorbed = self.medium_transmittance(state, found.hit.t * ray.direction.length(), recorder);
+        let through_medium;
+        let state = match absorbed {
+            Some(kept) => {
+                through_medium = RayState { weight: state.weight * kept, ..*state };
+                &through_medium
+            }
+            None => state,
+        };
+        let color = self.shade(ray, state, &found, counters, recorder);
+        let color = match absorbed {
+            Some(kept) => color * kept,
+            None => color,
+        };
+        recorder.done(color);
+        color
+    }
+
+    /// The seed's steps at a ray's hit `found`: the local colour, and below maxRecursion the
+    /// reflected and refracted rays. Returns the colour before any absorption on the way.
+    #[inline(always)]
+    fn shade<R: TraceRecorder>(
+        &self,
+        ray: &Ray,
+        state: &RayState,
+        found: &Found,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
         let (object, material_id, material) = self.material_of(&found.hit);
         let hit = &found.hit;
 
@@ -210,37 +270,58 @@ impl<'scene> Tracer<'scene> {
             false_hits: found.false_hits,
         });
 
-        let mut color = self.local_color(&at, hit, material, inside, &state.stream, counters, recorder);
+        let mut color = self.local_color(&at, hit, material, inside, &found.media, &state.stream, counters, recorder);
 
         // "if (recursionLevel == maxRecursion) return color"
         if state.depth >= self.options.max_depth {
-            return at_depth_limit(color, recorder);
+            recorder.depth_limit();
+            return color;
         }
 
-        let transmission = self.transmission(ray, &found, &at, material.is_transparent(), recorder);
-        let mut reflected_weight = material.reflective;
-        if let Transmission::TotalInternalReflection = transmission {
+        let transmission = self.transmission(ray, found, &at, material.is_transparent(), state.spectrum, recorder);
+        let total_internal_reflection = matches!(transmission, Transmission::TotalInternalReflection);
+        if total_internal_reflection {
             counters.total_internal_reflections += 1;
-            if self.options.tir == TirMode::Reflect {
-                reflected_weight += material.transparency;
-            }
         }
+        let (reflected_weight, transmitted_weight) = if material.has_angular_weights() {
+            let weights = self.angular_weights(
+                ray.direction,
+                at.shading_normal,
+                found,
+                material,
+                state.spectrum,
+                total_internal_reflection,
+            );
+            recorder.fresnel(weights.reflectance);
+            (weights.reflected, weights.transmitted)
+        } else if total_internal_reflection && self.options.tir == TirMode::Reflect {
+            (material.reflective + material.transparency, material.transparency)
+        } else {
+            (material.reflective, material.transparency)
+        };
         if let Some(reflected) = self.reflected(ray, state, &at, found.media, reflected_weight, counters, recorder) {
             color += reflected;
         }
-        if let Transmission::Refracted { ray: refracted, media } = transmission
-            && let Some(refracted) =
-                self.refracted(&refracted, media, state, &at, material.transparency, counters, recorder)
-        {
-            color += refracted;
+        match transmission {
+            Transmission::Refracted { ray: refracted, media } => {
+                if let Some(refracted) =
+                    self.refracted(&refracted, media, state, &at, transmitted_weight, counters, recorder)
+                {
+                    color += refracted;
+                }
+            }
+            Transmission::Dispersed { transition } => {
+                color += self.dispersed(ray, &transition, state, &at, material, counters, recorder);
+            }
+            Transmission::None | Transmission::TotalInternalReflection => {}
         }
-        recorder.done(color);
         color
     }
 
     /// The prologue of every ray of either model: the ray counted and reported, and its hit
     /// found by `find` and counted. A ray that hits nothing ends here, reported, with `miss`
-    /// (the background, or the book's black), and the caller returns `miss`.
+    /// (the background, or the book's black) as what is left of it after the medium it is
+    /// in, which the caller returns.
     #[inline(always)]
     fn arrive<R: TraceRecorder>(
         &self,
@@ -250,16 +331,24 @@ impl<'scene> Tracer<'scene> {
         counters: &mut RayCounters,
         recorder: &mut R,
         find: impl FnOnce(&mut RayCounters) -> Option<Found>,
-    ) -> Option<Found> {
+    ) -> Result<Found, Color> {
         counters.tree_ray(state.kind, state.depth);
         recorder.ray(state.kind, state.depth, ray, state.coefficient);
+        if let Some(wavelength) = state.spectrum.wavelength() {
+            recorder.spectrum(wavelength);
+        }
         let Some(found) = find(counters) else {
             recorder.missed(miss);
+            // A ray lost inside an absorbing medium crosses it for ever.
+            let miss = match self.medium_transmittance(state, f32::INFINITY, recorder) {
+                Some(kept) => miss * kept,
+                None => miss,
+            };
             recorder.done(miss);
-            return None;
+            return Err(miss);
         };
         counters.hits += 1;
-        Some(found)
+        Ok(found)
     }
 
     /// "Get the material definition for hit": the object hit, and its material there.

@@ -89,7 +89,10 @@ pub enum Interface {
 
 /// Receives the events of one ray tree, depth first, in the order they happen: `ray`, then
 /// `missed`, or `hit`, `local`, a `light` per light, then `depth_limit` or (`interface`,
-/// `pruned` and the children's events), and `done` with what the ray returned.
+/// `pruned` and the children's events), and `done` with what the ray returned. A ray of one
+/// wavelength reports `spectrum` after `ray`; one through an absorbing medium reports
+/// `absorbed` before `hit` or after `missed`; a Fresnel hit reports `fresnel` after
+/// `interface`.
 pub trait TraceRecorder {
     /// Whether the tracer counts BVH nodes and items per kind of ray into the
     /// [`super::RayCounters`]. A constant, so a recorder that does not want them pays nothing.
@@ -104,6 +107,16 @@ pub trait TraceRecorder {
     fn local(&mut self, _shaded: bool, _surface_color: Color, _emissive_and_ambient: Color) {}
     fn light(&mut self, _light: &LightContribution) {}
     fn interface(&mut self, _interface: Interface) {}
+    /// The Fresnel reflectance `F` the hit's secondary rays were weighted by (after
+    /// `interface`), for a material with Fresnel on or a metal.
+    fn fresnel(&mut self, _reflectance: Color) {}
+    /// The ray travelled `length` inside an absorbing medium and keeps `kept` of its light
+    /// (before `hit`, or after `missed`): its colour, and its children's weights, are scaled
+    /// by it.
+    fn absorbed(&mut self, _length: f32, _kept: Color) {}
+    /// The ray (just started) carries one wavelength, in nanometres: a dispersive refraction
+    /// split its parent's light.
+    fn spectrum(&mut self, _wavelength_nm: f32) {}
     /// A child ray of `kind` was not traced: its weight was below the cutoff.
     fn pruned(&mut self, _kind: RayKind, _weight: Color) {}
     /// The hit is at the seed's maxRecursion: it spawns no reflected or refracted ray.

@@ -7,9 +7,14 @@
 use super::counters::RayCounters;
 use super::local::ShadingPoint;
 use super::media::MediaStack;
+use super::media::Transition;
+use super::optics::{Spectrum, dielectric_reflectance_by};
 use super::recorder::{Interface, RayKind, TraceRecorder};
+use super::stream::SamplePurpose;
 use super::{Found, RayState, Tracer, Transmission};
+use crate::material::Material;
 use crate::math::optics::{reflect, refract};
+use crate::math::spectrum::SpectralBand;
 use crate::math::{Color, Ray, spawn_ray};
 
 impl Tracer<'_> {
@@ -89,11 +94,14 @@ impl Tracer<'_> {
             media,
             left_behind: None,
             stream: parent.stream.child(kind),
+            spectrum: parent.spectrum,
         })
     }
 
     /// The refracted ray by the seed's formula, or total internal reflection. An open
     /// surface (a triangle) bounds no medium: light passes it unbent, as through a film.
+    /// White light meeting a dispersive medium is split instead ([`Transmission::Dispersed`]);
+    /// a ray of one wavelength refracts by the indices at its wavelength.
     #[inline]
     pub(super) fn transmission<R: TraceRecorder>(
         &self,
@@ -101,14 +109,19 @@ impl Tracer<'_> {
         found: &Found,
         at: &ShadingPoint,
         is_transparent: bool,
+        spectrum: Spectrum,
         recorder: &mut R,
     ) -> Transmission {
         if !is_transparent {
             return Transmission::None;
         }
         let (direction, media) = match &found.transition {
+            Some(transition) if spectrum == Spectrum::White && self.is_dispersive(transition) => {
+                recorder.interface(Interface::Refraction { mu1: transition.mu1, mu2: transition.mu2 });
+                return Transmission::Dispersed { transition: *transition };
+            }
             Some(transition) => {
-                let (mu1, mu2) = (transition.mu1, transition.mu2);
+                let (mu1, mu2) = self.indices_at(transition, spectrum);
                 match refract(ray.direction, at.shading_normal, mu1 / mu2) {
                     Some(direction) => {
                         recorder.interface(Interface::Refraction { mu1, mu2 });
@@ -127,5 +140,44 @@ impl Tracer<'_> {
         };
         let refracted = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
         Transmission::Refracted { ray: refracted, media }
+    }
+
+    /// White light refracted into or out of a dispersive medium (`transition`): one refracted
+    /// ray a wavelength band of the material's (`dispersion_samples` bands, whose colours sum
+    /// to white), each bent by the indices at its wavelength (Cauchy's fit) and weighted by
+    /// its band's colour, the transparency and, with Fresnel on, its own `1 - F`; a band under
+    /// total internal reflection adds nothing. Each child stays at its wavelength.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn dispersed<R: TraceRecorder>(
+        &self,
+        ray: &Ray,
+        transition: &Transition,
+        state: &RayState,
+        at: &ShadingPoint,
+        material: &Material,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
+        let bands: &[SpectralBand] = self.scene.spectral_bands(transition);
+        let offset = if self.jitter_wavelengths { state.stream.get_1d(SamplePurpose::Wavelength) } else { 0.5 };
+        let cos_incident = (-ray.direction.dot(at.shading_normal) / ray.direction.length()).clamp(0.0, 1.0);
+        let mut color = Color::BLACK;
+        for band in bands {
+            let wavelength = band.wavelength_at(offset);
+            let spectrum = Spectrum::Wavelength(wavelength);
+            let (mu1, mu2) = self.indices_at(transition, spectrum);
+            let Some(direction) = refract(ray.direction, at.shading_normal, mu1 / mu2) else { continue };
+            let direction = direction.normalize();
+            let reflectance = dielectric_reflectance_by(material.fresnel, cos_incident, mu1, mu2);
+            let weight = material.transparency * band.weight * (1.0 - reflectance);
+            let refracted = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
+            let at_wavelength = RayState { spectrum, ..*state };
+            if let Some(share) =
+                self.refracted(&refracted, transition.after, &at_wavelength, at, weight, counters, recorder)
+            {
+                color += share;
+            }
+        }
+        color
     }
 }

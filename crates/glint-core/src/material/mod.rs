@@ -2,9 +2,13 @@
 //! reflective and transparent weights of the rays it spawns.
 
 mod medium;
+mod metal;
+mod optics;
 mod ready;
 
 pub use medium::Medium;
+pub use metal::Metal;
+pub use optics::{Absorption, Conductor, DEFAULT_DISPERSION_SAMPLES, Dispersion, FresnelMode, MAX_DISPERSION_SAMPLES};
 pub use ready::ReadyMaterial;
 
 use crate::math::Color;
@@ -51,6 +55,16 @@ pub struct Material {
     /// Nested-dielectric priority (Schmidt and Budge 2002): where transparent objects
     /// overlap, the one with the higher priority fills the overlap.
     pub priority: i32,
+    /// Whether the reflected and refracted weights follow Fresnel's equations: `F` times
+    /// `reflective` and `1 - F` times `transparency`. Off: the seed's fixed weights.
+    pub fresnel: FresnelMode,
+    /// What light keeps travelling through the interior.
+    pub absorption: Absorption,
+    /// An index that depends on wavelength: `ior` is the index at the d-line (587.56 nm).
+    pub dispersion: Option<Dispersion>,
+    /// A metal: the reflected weight and the highlight are tinted by the conductor's Fresnel
+    /// reflectance, whatever `fresnel` says.
+    pub conductor: Option<Conductor>,
 }
 
 impl Default for Material {
@@ -68,6 +82,10 @@ impl Default for Material {
             transparency: Color::BLACK,
             ior: 1.0,
             priority: 0,
+            fresnel: FresnelMode::None,
+            absorption: Absorption::None,
+            dispersion: None,
+            conductor: None,
         }
     }
 }
@@ -81,5 +99,11 @@ impl Material {
     #[inline]
     pub fn is_reflective(&self) -> bool {
         !self.reflective.is_black()
+    }
+
+    /// Whether its weights depend on the angle: Fresnel for a dielectric, or a metal.
+    #[inline]
+    pub fn has_angular_weights(&self) -> bool {
+        self.fresnel.is_on() || self.conductor.is_some()
     }
 }

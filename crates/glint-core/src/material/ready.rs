@@ -1,6 +1,5 @@
-use super::{Material, Medium, SpecularModel};
+use super::{FresnelMode, Material, Medium, SpecularModel};
 use crate::math::Color;
-use crate::math::optics::normal_incidence_reflectance;
 use crate::texture::Texture;
 
 /// The ready materials, usable by name (`material = "glass"`) or as the base of a
@@ -41,9 +40,9 @@ impl ReadyMaterial {
 
     pub fn description(self) -> &'static str {
         match self {
-            ReadyMaterial::Glass => "clear glass, ior 1.51",
-            ReadyMaterial::Water => "clear water with a faint blue tint, ior 1.333",
-            ReadyMaterial::Diamond => "diamond, ior 2.417, strong highlights",
+            ReadyMaterial::Glass => "clear glass, ior 1.51, exact Fresnel",
+            ReadyMaterial::Water => "clear water with a faint blue tint, ior 1.333, exact Fresnel",
+            ReadyMaterial::Diamond => "diamond, ior 2.417, exact Fresnel, strong highlights",
             ReadyMaterial::Mirror => "a silvered mirror: 90% reflective, no colour of its own",
             ReadyMaterial::Chrome => "polished chrome: reflective, slightly blue-grey",
             ReadyMaterial::Plastic => "white plastic with a sharp white highlight",
@@ -99,19 +98,19 @@ impl ReadyMaterial {
 }
 
 /// A clear dielectric: no diffuse colour, a white highlight, and reflected and transmitted
-/// weights split by the normal-incidence Fresnel reflectance against vacuum, so that they sum
-/// to one before the tint.
+/// weights split by the exact Fresnel equations at every hit: `F` reflected, `1 - F`
+/// transmitted through the tint.
 fn dielectric(medium: Medium, tint: Color, shininess: f32) -> Material {
-    let reflectance = normal_incidence_reflectance(1.0, medium.ior());
     Material {
         color: Texture::Solid(Color::WHITE),
         ambient: Color::BLACK,
         diffuse: 0.0,
         specular: Color::WHITE,
         shininess,
-        reflective: Color::gray(reflectance),
-        transparency: tint * (1.0 - reflectance),
+        reflective: Color::WHITE,
+        transparency: tint,
         ior: medium.ior(),
+        fresnel: FresnelMode::Exact,
         ..Material::default()
     }
 }
@@ -129,11 +128,13 @@ mod tests {
     }
 
     #[test]
-    fn glass_reflects_four_percent_and_transmits_the_rest() {
-        // ((1.51 - 1) / (1.51 + 1))^2 = 0.041286
+    fn the_clear_dielectrics_split_light_by_exact_fresnel() {
+        for ready in [ReadyMaterial::Glass, ReadyMaterial::Water, ReadyMaterial::Diamond] {
+            let material = ready.material();
+            assert_eq!(material.fresnel, FresnelMode::Exact, "{}", ready.name());
+            assert_eq!(material.reflective, Color::WHITE);
+        }
         let glass = ReadyMaterial::Glass.material();
-        assert!((glass.reflective.red() - 0.041286).abs() < 1e-5);
-        assert!((glass.transparency.red() + glass.reflective.red() - 1.0).abs() < 1e-6);
-        assert_eq!(glass.ior, 1.51);
+        assert_eq!((glass.ior, glass.transparency), (1.51, Color::WHITE));
     }
 }

@@ -1,5 +1,5 @@
 use glam::Vec3A;
-use std::ops::{Add, AddAssign, Div, Mul, MulAssign};
+use std::ops::{Add, AddAssign, Div, Mul, MulAssign, Sub};
 
 /// Linear RGB radiance or reflectance. A separate type from [`Vec3A`] so a colour is never
 /// mistaken for a direction; the arithmetic is per channel. `Zeroable` (all bits zero is
@@ -81,6 +81,14 @@ impl AddAssign for Color {
     #[inline]
     fn add_assign(&mut self, other: Self) {
         self.0 += other.0;
+    }
+}
+
+impl Sub for Color {
+    type Output = Self;
+    #[inline]
+    fn sub(self, other: Self) -> Self {
+        Self(self.0 - other.0)
     }
 }
 

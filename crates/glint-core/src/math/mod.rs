@@ -3,13 +3,16 @@
 //! Everything here is plain arithmetic with no knowledge of scenes; every other module of
 //! glint-core may use it.
 
+pub mod absorption;
 mod bounds;
 mod color;
 pub mod float;
+pub mod fresnel;
 pub mod optics;
 mod ray;
 pub mod roots;
 mod spawn;
+pub mod spectrum;
 mod transform;
 
 pub use bounds::Bounds3;

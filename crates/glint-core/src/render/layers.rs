@@ -81,6 +81,18 @@ struct Parts {
 }
 
 impl Parts {
+    /// Every part scaled by `kept`: what a camera ray in an absorbing medium brings back.
+    fn scaled(&self, kept: Color) -> Parts {
+        Parts {
+            emissive_and_ambient: self.emissive_and_ambient * kept,
+            diffuse: self.diffuse * kept,
+            specular: self.specular * kept,
+            reflected: self.reflected * kept,
+            refracted: self.refracted * kept,
+            background: self.background * kept,
+        }
+    }
+
     fn add(&mut self, other: &Parts) {
         self.emissive_and_ambient += other.emissive_and_ambient;
         self.diffuse += other.diffuse;
@@ -99,6 +111,8 @@ struct LayerRecorder {
     open: u32,
     /// The current sample's parts.
     current: Parts,
+    /// What the medium the camera ray travels in kept of its light (white in a clear one).
+    kept: Option<Color>,
     /// The kind and coefficient of the camera ray's child being traced.
     child: Option<(RayKind, Color)>,
     sums: Parts,
@@ -117,6 +131,7 @@ impl TraceRecorder for LayerRecorder {
         self.deepest = self.deepest.max(depth);
         if depth == 0 {
             self.current = Parts::default();
+            self.kept = None;
         } else if depth == 1 {
             self.child = Some((kind, coefficient));
         }
@@ -154,11 +169,20 @@ impl TraceRecorder for LayerRecorder {
         }
     }
 
+    fn absorbed(&mut self, _length: f32, kept: Color) {
+        if self.open == 1 {
+            self.kept = Some(kept);
+        }
+    }
+
     fn done(&mut self, color: Color) {
         self.open = self.open.saturating_sub(1);
         match self.open {
             // The camera ray is done: its sample counts unless the render replaces it by black.
-            0 if color.is_finite() => self.sums.add(&self.current),
+            0 if color.is_finite() => match self.kept {
+                Some(kept) => self.sums.add(&self.current.scaled(kept)),
+                None => self.sums.add(&self.current),
+            },
             1 => match self.child.take() {
                 Some((RayKind::Reflected, coefficient)) => self.current.reflected += coefficient * color,
                 Some((RayKind::Refracted, coefficient)) => self.current.refracted += coefficient * color,

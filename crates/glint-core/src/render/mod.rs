@@ -165,7 +165,7 @@ pub struct PixelRenderer<'scene> {
 
 impl<'scene> PixelRenderer<'scene> {
     pub fn new(scene: &'scene Scene, settings: &RenderSettings) -> Self {
-        let tracer = Tracer::new(scene, settings.tracer);
+        let tracer = Tracer::new(scene, settings.tracer).with_wavelength_jitter(settings.samples_per_axis > 1);
         Self {
             tracer,
             rays: scene.camera().film_rays(settings.width, settings.height),

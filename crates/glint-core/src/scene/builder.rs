@@ -113,6 +113,7 @@ impl SceneBuilder {
                     object: ObjectId(index as u32),
                     ior: material.ior,
                     priority: material.priority,
+                    material: object.material,
                 })
             })
             .collect();
@@ -173,10 +174,12 @@ impl SceneBuilder {
             },
             || aggregate.light_buffer(self.camera.position()),
         );
+        let optics = super::optics::SceneOptics::of(&self.materials);
         Scene {
             aggregate,
             objects: self.objects,
             interiors,
+            optics,
             materials: self.materials,
             material_names: self.material_names,
             lights: self.lights,

@@ -2,6 +2,7 @@
 //! environment, and the three ray queries of DESIGN.md principle 4.
 
 mod builder;
+mod optics;
 #[cfg(feature = "packets")]
 mod packet;
 mod queries;
@@ -77,6 +78,8 @@ pub struct Interior {
     pub object: ObjectId,
     pub ior: f32,
     pub priority: i32,
+    /// The material that fills it: its absorption and dispersion.
+    pub material: MaterialId,
 }
 
 /// An immutable scene. Built by [`SceneBuilder`].
@@ -106,6 +109,8 @@ pub struct Scene {
     vista_buffer: Option<LightBuffer>,
     /// Whether a ray leaving each object can meet it again.
     reentries: Vec<Reentry>,
+    /// What the materials' optics need prepared.
+    optics: optics::SceneOptics,
 }
 
 impl Scene {

@@ -4,6 +4,7 @@ use super::{Interior, ObjectId, Scene, ShadowRole};
 use crate::accel::FeelerCells;
 use crate::bvh::TraversalCounter;
 use crate::geometry::{Candidate, Primitive, Reentry, SurfaceHit};
+use crate::integrator::MediaStack;
 use crate::math::{Color, Ray, Vec3A};
 use std::ops::ControlFlow;
 
@@ -66,6 +67,8 @@ impl Scene {
     /// that starts on object `left_behind`, which it cannot meet again ([`Scene::left_behind`])
     /// and does not test. Where the light has a buffer, its cells name the objects to test
     /// instead of the hierarchy; any other ray takes the hierarchy. The answer is the same.
+    /// The feeler starts inside `media`; where a transparent material has Fresnel on or
+    /// absorbs, its crossings are taken in order through them (`optics.rs`).
     #[inline]
     pub fn transmittance_to_light<C: TraversalCounter>(
         &self,
@@ -73,9 +76,13 @@ impl Scene {
         ray: &Ray,
         t_max: f32,
         left_behind: Option<ObjectId>,
+        media: &MediaStack,
         stats: &mut C,
     ) -> Color {
         let cells = self.light_buffers.get(light).and_then(Option::as_ref);
+        if self.has_ordered_feelers() {
+            return self.ordered_transmittance(cells, left_behind, ray, t_max, media, stats);
+        }
         self.transmittance_through(cells, left_behind, ray, t_max, stats)
     }
 

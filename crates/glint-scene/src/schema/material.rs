@@ -1,5 +1,6 @@
 //! `[materials.NAME]` and inline `material = { ... }` tables.
 
+use super::optics::{self, OpticsDto};
 use super::texture;
 use crate::decode::Fields;
 use crate::decode::values::{Bound, choice, color, integer_in, ior, number_in, string};
@@ -36,12 +37,14 @@ pub struct MaterialDto {
     pub transparency: Option<Color>,
     pub ior: Option<f32>,
     pub priority: Option<i32>,
+    /// Fresnel, absorption, dispersion and metal keys (`optics.rs`).
+    pub optics: OpticsDto,
 }
 
 impl MaterialDto {
     /// `base` with this material's own keys applied.
     pub fn apply(&self, base: Material) -> Material {
-        Material {
+        let material = Material {
             color: self.color.clone().unwrap_or(base.color),
             ambient: self.ambient.unwrap_or(base.ambient),
             diffuse: self.diffuse.unwrap_or(base.diffuse),
@@ -53,7 +56,9 @@ impl MaterialDto {
             transparency: self.transparency.unwrap_or(base.transparency),
             ior: self.ior.unwrap_or(base.ior),
             priority: self.priority.unwrap_or(base.priority),
-        }
+            ..base
+        };
+        self.optics.apply(material, self.reflective.is_some())
     }
 }
 
@@ -99,6 +104,7 @@ pub fn decode(node: &Node, context: &str, diagnostics: &mut Diagnostics) -> Opti
             .optional("priority")
             .and_then(|n| integer_in(n, -1000, 1000, diagnostics))
             .map(|priority| priority as i32),
+        optics: optics::decode(&mut fields, diagnostics),
     };
     fields.finish(diagnostics);
     Some(dto)

@@ -10,6 +10,7 @@ mod lower;
 mod material;
 mod materials;
 mod object;
+mod optics;
 mod render;
 mod shapes;
 mod texture;

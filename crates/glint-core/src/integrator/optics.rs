@@ -1,0 +1,144 @@
+//! The optics a material may ask for beyond the seed's fixed weights (issue 30): the
+//! Fresnel split of a hit's reflected and refracted weights, what a medium absorbs along a
+//! ray, and the index a dispersed ray sees at its wavelength. Every function here is reached
+//! only by materials or scenes that ask for it, so a scene that asks for none of it is traced
+//! by the seed's rules alone.
+
+use super::media::{MediaStack, Transition};
+use super::recorder::TraceRecorder;
+use super::{Found, RayState, Tracer};
+use crate::material::{FresnelMode, Material};
+use crate::math::fresnel::{conductor_reflectance_rgb, dielectric_reflectance, schlick_reflectance};
+use crate::math::{Color, Vec3A};
+use crate::scene::MaterialId;
+
+/// The light a ray carries: all of it, or one wavelength of it after a dispersive
+/// refraction split it ([`super::Transmission::Dispersed`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum Spectrum {
+    /// Every wavelength: the ray's colour is RGB.
+    #[default]
+    White,
+    /// One wavelength, in nanometres: indices of dispersive media are taken there.
+    Wavelength(f32),
+}
+
+impl Spectrum {
+    pub fn wavelength(self) -> Option<f32> {
+        match self {
+            Spectrum::White => None,
+            Spectrum::Wavelength(nanometres) => Some(nanometres),
+        }
+    }
+}
+
+/// Reflectance `F` of a dielectric interface from `mu1` into `mu2` at `cos_incident`, by
+/// the material's [`FresnelMode`] (0 where it is off).
+#[inline]
+pub fn dielectric_reflectance_by(mode: FresnelMode, cos_incident: f32, mu1: f32, mu2: f32) -> f32 {
+    match mode {
+        FresnelMode::None => 0.0,
+        FresnelMode::Schlick => schlick_reflectance(cos_incident, mu1, mu2),
+        FresnelMode::Exact => dielectric_reflectance(cos_incident, mu1, mu2),
+    }
+}
+
+/// What one hit of a Fresnel or metal material gives its secondary rays.
+pub(super) struct AngularWeights {
+    /// `F` (per channel for a metal): what the recorder reports.
+    pub reflectance: Color,
+    pub reflected: Color,
+    pub transmitted: Color,
+}
+
+impl Tracer<'_> {
+    /// The indices a ray of `spectrum` sees on either side of `transition`: the d-line
+    /// indices for white light or clear media, Cauchy's fit at the wavelength otherwise.
+    #[inline]
+    pub(super) fn indices_at(&self, transition: &Transition, spectrum: Spectrum) -> (f32, f32) {
+        let Some(wavelength) = spectrum.wavelength() else { return (transition.mu1, transition.mu2) };
+        let at = |material: Option<MaterialId>, ior: f32| match material
+            .and_then(|material| self.scene.materials()[material.0 as usize].dispersion)
+        {
+            Some(dispersion) => dispersion.cauchy(ior).index_at(wavelength),
+            None => ior,
+        };
+        (at(transition.from, transition.mu1), at(transition.into, transition.mu2))
+    }
+
+    /// Whether either side of `transition` is a dispersive medium.
+    #[inline]
+    pub(super) fn is_dispersive(&self, transition: &Transition) -> bool {
+        let dispersive = |material: Option<MaterialId>| {
+            material.is_some_and(|material| self.scene.materials()[material.0 as usize].dispersion.is_some())
+        };
+        dispersive(transition.from) || dispersive(transition.into)
+    }
+
+    /// The indices a hit's Fresnel term uses: those of the interface the hit crosses where
+    /// it bounds a medium, else the medium the ray is in against the material's own index
+    /// (an open surface or an opaque one).
+    #[inline]
+    fn interface_indices(&self, found: &Found, material: &Material, spectrum: Spectrum) -> (f32, f32) {
+        match &found.transition {
+            Some(transition) => self.indices_at(transition, spectrum),
+            None => (self.medium_ior(&found.media), material.ior),
+        }
+    }
+
+    /// The index of the medium a ray inside `media` is in.
+    #[inline]
+    pub(super) fn medium_ior(&self, media: &MediaStack) -> f32 {
+        media.ior(self.scene.environment().outside_ior, |object| self.scene.interior_of(object))
+    }
+
+    /// The reflected and refracted weights of a hit whose material has Fresnel on or is a
+    /// metal: `F` times `reflective`, `(1 - F)` times `transparency`, with `F` the exact (or
+    /// Schlick's) dielectric reflectance for the indices either side, or the conductor's per
+    /// channel. Under total internal reflection `F = 1`: everything is reflected.
+    #[inline]
+    pub(super) fn angular_weights(
+        &self,
+        direction: Vec3A,
+        shading_normal: Vec3A,
+        found: &Found,
+        material: &Material,
+        spectrum: Spectrum,
+        total_internal_reflection: bool,
+    ) -> AngularWeights {
+        let cos_incident = (-direction.dot(shading_normal) / direction.length()).clamp(0.0, 1.0);
+        let (mu1, mu2) = self.interface_indices(found, material, spectrum);
+        let reflectance = match material.conductor {
+            Some(conductor) => conductor_reflectance_rgb(cos_incident, conductor.n, conductor.k, mu1),
+            None if total_internal_reflection => Color::WHITE,
+            None => Color::gray(dielectric_reflectance_by(material.fresnel, cos_incident, mu1, mu2)),
+        };
+        AngularWeights {
+            reflectance,
+            reflected: material.reflective * reflectance,
+            transmitted: material.transparency * (Color::WHITE - reflectance),
+        }
+    }
+
+    /// What the medium a ray travels in keeps of its light over `length`, reported to the
+    /// recorder; `None` where the scene has no absorbing medium or the ray is in a clear one.
+    #[inline]
+    pub(super) fn medium_transmittance<R: TraceRecorder>(
+        &self,
+        state: &RayState,
+        length: f32,
+        recorder: &mut R,
+    ) -> Option<Color> {
+        if !self.scene.has_absorption() {
+            return None;
+        }
+        let current = state.media.current(|object| self.scene.interior_of(object))?;
+        let absorption = &self.scene.materials()[current.material.0 as usize].absorption;
+        if absorption.is_none() {
+            return None;
+        }
+        let kept = absorption.transmittance(length);
+        recorder.absorbed(length, kept);
+        Some(kept)
+    }
+}

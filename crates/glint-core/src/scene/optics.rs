@@ -1,0 +1,195 @@
+//! What a scene's optics (issue 30) need prepared: whether any medium absorbs, the wavelength
+//! bands of each dispersive material, and shadow feelers that cross media in order.
+//!
+//! A feeler through a scene with no Fresnel or absorbing transparent material takes
+//! [`Scene::transmittance_to_light`]'s unordered walk, the seed's product of transparencies.
+//! Where a transparent material has Fresnel on or its medium absorbs, the crossings are
+//! sorted along the feeler and walked with the media stack, as a refracted ray would cross
+//! them: each real interface keeps `transparency * (1 - F)` with `F` for the feeler's angle
+//! and the indices either side, each stretch inside a medium keeps what the medium lets
+//! through over its length, and a surface inside a higher-priority medium is a false hit
+//! (Schmidt and Budge 2002), as it is for every other ray. Feelers still go straight.
+
+use super::{MaterialId, ObjectId, Scene, ShadowRole};
+use crate::accel::FeelerCells;
+use crate::bvh::TraversalCounter;
+use crate::geometry::{Candidate, Primitive, UvNeed};
+use crate::integrator::MediaStack;
+use crate::material::Material;
+use crate::math::spectrum::{SpectralBand, spectral_bands};
+use crate::math::{Color, Ray};
+use arrayvec::ArrayVec;
+use std::ops::ControlFlow;
+
+/// The optics a scene's materials ask for, prepared when it is built.
+#[derive(Clone, Debug, Default)]
+pub(super) struct SceneOptics {
+    /// Some medium absorbs: rays look up the medium they travel in.
+    pub has_absorption: bool,
+    /// Some transparent material has Fresnel on or absorbs: feelers cross media in order.
+    pub ordered_feelers: bool,
+    /// Each material's wavelength bands; empty for a material without dispersion.
+    pub spectral_bands: Vec<Vec<SpectralBand>>,
+}
+
+impl SceneOptics {
+    pub fn of(materials: &[Material]) -> Self {
+        Self {
+            has_absorption: materials
+                .iter()
+                .any(|material| material.is_transparent() && !material.absorption.is_none()),
+            ordered_feelers: materials.iter().any(|material| {
+                material.is_transparent() && (material.fresnel.is_on() || !material.absorption.is_none())
+            }),
+            spectral_bands: materials
+                .iter()
+                .map(|material| {
+                    material.dispersion.map_or_else(Vec::new, |dispersion| spectral_bands(dispersion.samples))
+                })
+                .collect(),
+        }
+    }
+}
+
+/// One crossing of a feeler through a surface that may let light through.
+#[derive(Clone, Copy, Debug)]
+struct Crossing {
+    object: ObjectId,
+    candidate: Candidate,
+}
+
+/// Crossings kept on the stack before a feeler's list goes to the heap.
+const CROSSINGS_ON_STACK: usize = 32;
+
+impl Scene {
+    /// Whether some medium of the scene absorbs light.
+    #[inline]
+    pub fn has_absorption(&self) -> bool {
+        self.optics.has_absorption
+    }
+
+    /// Whether feelers cross media in order ([`SceneOptics`]).
+    #[inline]
+    pub(super) fn has_ordered_feelers(&self) -> bool {
+        self.optics.ordered_feelers
+    }
+
+    /// The wavelength bands of the dispersive medium of an interface between the materials
+    /// `into` and `from` (the one entered where both disperse).
+    pub fn spectral_bands(&self, transition: &crate::integrator::Transition) -> &[SpectralBand] {
+        let bands = |material: Option<MaterialId>| {
+            material.map_or(&[][..], |material| self.optics.spectral_bands[material.0 as usize].as_slice())
+        };
+        let into = bands(transition.into);
+        if into.is_empty() { bands(transition.from) } else { into }
+    }
+
+    /// A feeler's transmittance with its crossings taken in order from `media` (see the
+    /// module's notes).
+    pub(super) fn ordered_transmittance<C: TraversalCounter>(
+        &self,
+        cells: Option<&FeelerCells>,
+        left_behind: Option<ObjectId>,
+        ray: &Ray,
+        t_max: f32,
+        media: &MediaStack,
+        stats: &mut C,
+    ) -> Color {
+        let mut on_stack: ArrayVec<Crossing, CROSSINGS_ON_STACK> = ArrayVec::new();
+        let mut on_heap: Vec<Crossing> = Vec::new();
+        let mut blocked = false;
+        let left_behind = left_behind.map(|object| object.0);
+        let visit = |index: u32, primitive: &Primitive, inner: &mut C| match self.shadow_role(ObjectId(index)) {
+            _ if Some(index) == left_behind => ControlFlow::Continue(()),
+            ShadowRole::Ignored => ControlFlow::Continue(()),
+            ShadowRole::Opaque if primitive.occluded_counted(ray, t_max, inner) => {
+                blocked = true;
+                ControlFlow::Break(())
+            }
+            ShadowRole::Opaque => ControlFlow::Continue(()),
+            ShadowRole::Transparent => primitive.for_each_hit_counted(ray, t_max, inner, &mut |candidate| {
+                if !self.material_at(ObjectId(index), candidate.part).is_transparent() {
+                    blocked = true;
+                    return ControlFlow::Break(());
+                }
+                let crossing = Crossing { object: ObjectId(index), candidate };
+                if let Err(full) = on_stack.try_push(crossing) {
+                    on_heap.push(full.element());
+                }
+                ControlFlow::Continue(())
+            }),
+        };
+        let _ = match cells {
+            Some(cells) => self.aggregate.for_each_primitive_seen_from(cells, ray, t_max, stats, visit),
+            None => self.aggregate.for_each_primitive_along(ray, t_max, stats, visit),
+        };
+        if blocked {
+            return Color::BLACK;
+        }
+        let crossings: &mut [Crossing] = if on_heap.is_empty() {
+            on_stack.as_mut_slice()
+        } else {
+            on_heap.extend(on_stack.iter().copied());
+            on_heap.as_mut_slice()
+        };
+        crossings.sort_unstable_by(|a, b| a.candidate.t.total_cmp(&b.candidate.t));
+        self.walk_crossings(crossings, ray, t_max, *media)
+    }
+
+    /// The product along the feeler, crossing by crossing in order.
+    fn walk_crossings(&self, crossings: &[Crossing], ray: &Ray, t_max: f32, mut media: MediaStack) -> Color {
+        let outside_ior = self.environment.outside_ior;
+        let interior_of = |object| self.interior_of(object);
+        let speed = ray.direction.length();
+        let unit_direction = ray.direction / speed;
+        let mut through = Color::WHITE;
+        let mut t_before = 0.0;
+        for crossing in crossings {
+            through *= self.absorbed_between(&media, t_before, crossing.candidate.t, speed);
+            t_before = crossing.candidate.t;
+            let index = crossing.object.0;
+            let material = self.material_at(crossing.object, crossing.candidate.part);
+            let hit =
+                self.primitives()[index as usize].surface_hit_with(ray, &crossing.candidate, index, UvNeed::Unneeded);
+            let entering = hit.is_front_face(ray.direction);
+            let normal = if entering { hit.shading_normal } else { -hit.shading_normal };
+            let cos_incident = (-unit_direction.dot(normal)).clamp(0.0, 1.0);
+            let (mu1, mu2) = match self.interior_of(crossing.object) {
+                Some(interior) => {
+                    let transition = if entering {
+                        media.enter(interior, outside_ior, interior_of)
+                    } else {
+                        media.leave(interior, outside_ior, interior_of)
+                    };
+                    media = transition.after;
+                    if transition.is_false_hit {
+                        continue;
+                    }
+                    (transition.mu1, transition.mu2)
+                }
+                // An open surface bounds no medium: the indices are the medium's and its own.
+                None => (media.ior(outside_ior, interior_of), material.ior),
+            };
+            let reflectance = crate::integrator::dielectric_reflectance_by(material.fresnel, cos_incident, mu1, mu2);
+            through *= material.transparency * (1.0 - reflectance);
+            if through.is_black() {
+                return Color::BLACK;
+            }
+        }
+        through * self.absorbed_between(&media, t_before, t_max, speed)
+    }
+
+    /// What the medium `media` is in keeps over the feeler from `t_from` to `t_to`.
+    #[inline]
+    fn absorbed_between(&self, media: &MediaStack, t_from: f32, t_to: f32, speed: f32) -> Color {
+        if !self.optics.has_absorption {
+            return Color::WHITE;
+        }
+        let Some(current) = media.current(|object| self.interior_of(object)) else { return Color::WHITE };
+        let absorption = &self.materials[current.material.0 as usize].absorption;
+        if absorption.is_none() {
+            return Color::WHITE;
+        }
+        absorption.transmittance((t_to - t_from) * speed)
+    }
+}
