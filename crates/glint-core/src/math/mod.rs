@@ -6,6 +6,7 @@
 mod bounds;
 mod color;
 pub mod float;
+pub mod fresnel;
 pub mod optics;
 mod ray;
 pub mod roots;
