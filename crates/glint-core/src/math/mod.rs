@@ -3,6 +3,7 @@
 //! Everything here is plain arithmetic with no knowledge of scenes; every other module of
 //! glint-core may use it.
 
+pub mod absorption;
 mod bounds;
 mod color;
 pub mod float;
