@@ -12,6 +12,7 @@ pub mod optics;
 mod ray;
 pub mod roots;
 mod spawn;
+pub mod spectrum;
 mod transform;
 
 pub use bounds::Bounds3;
