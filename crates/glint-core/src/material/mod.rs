@@ -2,9 +2,11 @@
 //! reflective and transparent weights of the rays it spawns.
 
 mod medium;
+mod metal;
 mod ready;
 
 pub use medium::Medium;
+pub use metal::Metal;
 pub use ready::ReadyMaterial;
 
 use crate::math::Color;
