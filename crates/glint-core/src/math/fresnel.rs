@@ -131,13 +131,22 @@ impl Complex {
         Self { re: self.re / norm, im: -self.im / norm }
     }
 
-    /// The principal square root (real part >= 0): with `r = |z|`,
-    /// `sqrt(z) = sqrt((r + re) / 2) + i sign(im) sqrt((r - re) / 2)`.
+    /// The principal square root (real part >= 0). With `r = |z|`, the larger of the two
+    /// parts is `sqrt((r + |re|) / 2)` and the smaller `|im| / (2 larger)`: the textbook
+    /// `sqrt((r - |re|) / 2)` for the smaller cancels to noise when `im` is small, which is
+    /// exactly a metal's `cos_t` (Press et al., Numerical Recipes, 3rd ed., section 5.5).
     fn sqrt(self) -> Self {
         let modulus = self.norm_squared().sqrt();
-        let re = (0.5 * (modulus + self.re)).max(0.0).sqrt();
-        let im = (0.5 * (modulus - self.re)).max(0.0).sqrt();
-        Self { re, im: if self.im < 0.0 { -im } else { im } }
+        let larger = (0.5 * (modulus + self.re.abs())).sqrt();
+        if larger == 0.0 {
+            return Self::real(0.0);
+        }
+        let smaller = self.im.abs() / (2.0 * larger);
+        if self.re >= 0.0 {
+            Self { re: larger, im: smaller.copysign(self.im) }
+        } else {
+            Self { re: smaller, im: larger.copysign(self.im) }
+        }
     }
 }
 
@@ -292,6 +301,39 @@ mod tests {
         }
     }
 
+    /// The conductor's reflectance in real arithmetic, a second derivation to check the
+    /// complex one against: with `a^2 + b^2 = sqrt((eta^2 - k^2 - sin^2)^2 + 4 eta^2 k^2)` and
+    /// `a^2 = (a^2 + b^2 + eta^2 - k^2 - sin^2) / 2`,
+    /// `R_s = (a^2 + b^2 - 2 a cos + cos^2) / (a^2 + b^2 + 2 a cos + cos^2)` and
+    /// `R_p = R_s (cos^2 (a^2 + b^2) - 2 a cos sin^2 + sin^4) / (cos^2 (a^2 + b^2) + 2 a cos sin^2 + sin^4)`
+    /// (Born and Wolf, section 14.2, with the tangent multiplied through by `cos^2`).
+    fn conductor_by_real_parts(cos_i: f64, eta: f64, k: f64) -> f64 {
+        let sin2 = 1.0 - cos_i * cos_i;
+        let t = eta * eta - k * k - sin2;
+        let a2_plus_b2 = (t * t + 4.0 * eta * eta * k * k).sqrt();
+        let a = (0.5 * (a2_plus_b2 + t)).sqrt();
+        let cos2 = cos_i * cos_i;
+        let r_s = (a2_plus_b2 - 2.0 * a * cos_i + cos2) / (a2_plus_b2 + 2.0 * a * cos_i + cos2);
+        let r_p = r_s * (cos2 * a2_plus_b2 - 2.0 * a * cos_i * sin2 + sin2 * sin2)
+            / (cos2 * a2_plus_b2 + 2.0 * a * cos_i * sin2 + sin2 * sin2);
+        0.5 * (r_s + r_p)
+    }
+
+    #[test]
+    fn conductor_matches_the_real_arithmetic_form_at_every_angle() {
+        for (eta, k) in [(0.1884f32, 3.4034f32), (1.4303, 7.5081), (3.1452, 3.3124), (0.0569, 4.2543)] {
+            for step in 0..=10 {
+                let cos_i = step as f32 / 10.0;
+                let exact = conductor_reflectance(cos_i, eta, k);
+                let expected = conductor_by_real_parts(f64::from(cos_i), f64::from(eta), f64::from(k));
+                assert!(
+                    (f64::from(exact) - expected).abs() < 1e-6,
+                    "{eta} + {k}i at cos {cos_i}: {exact} vs {expected}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn conductor_reaches_one_at_grazing() {
         assert!((conductor_reflectance(0.0, 0.18, 3.4) - 1.0).abs() < 1e-6);
@@ -332,6 +374,8 @@ mod tests {
     }
 
     proptest! {
+        // 1e-4, not 1e-6: just inside the critical angle R rises with infinite slope in
+        // cos_t, so the two derivations' different f32 rounding of sin_t^2 shows there.
         #[test]
         fn conductor_without_absorption_is_the_dielectric(
             cos_i in 0.0f32..=1.0,
