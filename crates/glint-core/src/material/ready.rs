@@ -1,4 +1,4 @@
-use super::{FresnelMode, Material, Medium, SpecularModel};
+use super::{Conductor, FresnelMode, Material, Medium, Metal, SpecularModel};
 use crate::math::Color;
 use crate::texture::Texture;
 
@@ -13,10 +13,13 @@ pub enum ReadyMaterial {
     Chrome,
     Plastic,
     Matte,
+    /// A polished metal by its measured complex index ([`Metal`]); `chrome` stays the
+    /// seed-style [`ReadyMaterial::Chrome`], and a measured chrome is `metal = "chrome"`.
+    Polished(Metal),
 }
 
 impl ReadyMaterial {
-    pub const ALL: [ReadyMaterial; 7] = [
+    pub const ALL: [ReadyMaterial; 14] = [
         ReadyMaterial::Glass,
         ReadyMaterial::Water,
         ReadyMaterial::Diamond,
@@ -24,6 +27,13 @@ impl ReadyMaterial {
         ReadyMaterial::Chrome,
         ReadyMaterial::Plastic,
         ReadyMaterial::Matte,
+        ReadyMaterial::Polished(Metal::Gold),
+        ReadyMaterial::Polished(Metal::Silver),
+        ReadyMaterial::Polished(Metal::Copper),
+        ReadyMaterial::Polished(Metal::Aluminium),
+        ReadyMaterial::Polished(Metal::Iron),
+        ReadyMaterial::Polished(Metal::Nickel),
+        ReadyMaterial::Polished(Metal::Titanium),
     ];
 
     pub fn name(self) -> &'static str {
@@ -35,6 +45,7 @@ impl ReadyMaterial {
             ReadyMaterial::Chrome => "chrome",
             ReadyMaterial::Plastic => "plastic",
             ReadyMaterial::Matte => "matte",
+            ReadyMaterial::Polished(metal) => metal.name(),
         }
     }
 
@@ -47,6 +58,7 @@ impl ReadyMaterial {
             ReadyMaterial::Chrome => "polished chrome: reflective, slightly blue-grey",
             ReadyMaterial::Plastic => "white plastic with a sharp white highlight",
             ReadyMaterial::Matte => "white diffuse surface, no highlight",
+            ReadyMaterial::Polished(metal) => metal.description(),
         }
     }
 
@@ -93,7 +105,14 @@ impl ReadyMaterial {
                 specular: Color::BLACK,
                 ..Material::default()
             },
+            ReadyMaterial::Polished(metal) => polished(metal),
         }
+    }
+
+    /// Whether its reflected and refracted weights follow Fresnel's equations (a clear
+    /// dielectric) or a metal's: what `glint presets` marks.
+    pub fn uses_fresnel(self) -> bool {
+        self.material().has_angular_weights()
     }
 }
 
@@ -111,6 +130,24 @@ fn dielectric(medium: Medium, tint: Color, shininess: f32) -> Material {
         transparency: tint,
         ior: medium.ior(),
         fresnel: FresnelMode::Exact,
+        ..Material::default()
+    }
+}
+
+/// A polished metal: no diffuse colour, and its reflection and highlight both tinted by
+/// the conductor's Fresnel reflectance (the integrator applies it to `reflective` and
+/// `specular`, both white here).
+fn polished(metal: Metal) -> Material {
+    let (n, k) = metal.complex_ior();
+    Material {
+        color: Texture::Solid(Color::BLACK),
+        ambient: Color::BLACK,
+        diffuse: 0.0,
+        specular: Color::WHITE,
+        shininess: 400.0,
+        specular_model: SpecularModel::BlinnPhong,
+        reflective: Color::WHITE,
+        conductor: Some(Conductor { n, k }),
         ..Material::default()
     }
 }
@@ -136,5 +173,15 @@ mod tests {
         }
         let glass = ReadyMaterial::Glass.material();
         assert_eq!((glass.ior, glass.transparency), (1.51, Color::WHITE));
+    }
+
+    #[test]
+    fn the_polished_metals_carry_their_measured_index_and_only_chrome_keeps_its_old_look() {
+        let gold = ReadyMaterial::from_name("gold").map(ReadyMaterial::material);
+        assert_eq!(gold.and_then(|gold| gold.conductor).map(|c| (c.n, c.k)), Some(Metal::Gold.complex_ior()));
+        assert_eq!(ReadyMaterial::from_name("chrome"), Some(ReadyMaterial::Chrome));
+        assert!(ReadyMaterial::Chrome.material().conductor.is_none());
+        let names: std::collections::HashSet<&str> = ReadyMaterial::ALL.iter().map(|ready| ready.name()).collect();
+        assert_eq!(names.len(), ReadyMaterial::ALL.len());
     }
 }
