@@ -6,7 +6,7 @@
 mod common;
 
 use common::film_bits;
-use common::scenes::glass_and_matte_balls;
+use common::scenes::{glass_and_matte_balls, optics_showcase};
 
 use glint_core::film::{Film, Tile};
 use glint_core::render::{
@@ -109,4 +109,21 @@ fn parts_outside_the_image_or_its_samples_are_errors() {
     assert_eq!(error.to_string(), "samples 7 to 9 are not among the pixel's 9 samples (0 to 8)");
     let none = part(Tile { x0: 0, y0: 0, x1: 1, y1: 1 }, 0, 0);
     assert!(matches!(render_part(&scene, &settings, &none, &Unobserved), Err(PartError::Samples { .. })));
+}
+
+#[test]
+fn a_scene_of_every_optic_renders_the_same_bits_on_any_threads_tiles_and_parts() {
+    // Fresnel, absorption, dispersion (its wavelengths jittered: 3 x 3 samples) and a metal.
+    let scene = optics_showcase();
+    let settings = settings();
+    let full = render(&scene, &settings, &Unobserved).unwrap();
+    assert!(full.film.pixels().iter().any(|pixel| pixel.red() != pixel.blue()), "the scene has colour");
+    for (threads, tile_size) in [(1, 8), (2, 8), (2, 5), (1, 32)] {
+        let other = RenderSettings { threads: Some(threads), tile_size, ..settings };
+        let again = render(&scene, &other, &Unobserved).unwrap();
+        assert_eq!(film_bits(&again.film), film_bits(&full.film), "{threads} threads, tiles of {tile_size}");
+    }
+    let region = Tile { x0: 0, y0: 0, x1: settings.width, y1: settings.height };
+    let halves = by_halves(&scene, &settings, region, 0, 9, 3);
+    assert_eq!(film_bits(&halves), film_bits(&full.film));
 }

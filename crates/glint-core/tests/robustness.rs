@@ -1,6 +1,7 @@
 //! Numeric robustness as a property: random scenes of every shape under extreme transforms
 //! (scales from 1/1000 to 20, stretched up to 1000:1, sheared by rotation), with random
-//! glass, mirrors and lights, seen by random cameras under both shading models. Every
+//! glass, mirrors and lights (with or without Fresnel, absorption, dispersion, a metal's
+//! index), seen by random cameras under both shading models. Every
 //! sample of every pixel must be a finite colour: no NaN or infinity reaches the film, so
 //! none is counted and replaced by black.
 
@@ -13,7 +14,7 @@ use glint_core::camera::Camera;
 use glint_core::geometry::Shape;
 use glint_core::integrator::{ShadingModel, TracerOptions};
 use glint_core::light::{DirectionalLight, Falloff, Light, PointLight};
-use glint_core::material::Material;
+use glint_core::material::{Absorption, Conductor, Dispersion, FresnelMode, Material, Metal};
 use glint_core::math::{Color, Transform, Vec3A};
 use glint_core::render::{RenderSettings, Unobserved, render};
 use glint_core::scene::{Environment, SceneBuilder};
@@ -39,9 +40,40 @@ fn placement() -> impl Strategy<Value = Transform> {
         })
 }
 
+/// Issue 30's optics, each off or on at random: Fresnel, absorption by either curve,
+/// dispersion, a metal.
+fn optics() -> impl Strategy<Value = (FresnelMode, Absorption, Option<Dispersion>, Option<Conductor>)> {
+    let fresnel = prop_oneof![Just(FresnelMode::None), Just(FresnelMode::Schlick), Just(FresnelMode::Exact)];
+    let absorption = prop_oneof![
+        Just(Absorption::None),
+        (0.0f32..1.0, 0.001f32..10.0)
+            .prop_map(|(color, distance)| Absorption::BeerLambert { color: Color::gray(color), distance }),
+        (0.0f32..1.0, 0.001f32..10.0, 0.1f32..2000.0).prop_map(|(color, distance, power)| Absorption::PovRayFade {
+            color: Color::gray(color),
+            distance,
+            power
+        }),
+    ];
+    let dispersion =
+        prop::option::of((1.0f32..100.0, 1u32..8).prop_map(|(abbe, samples)| Dispersion { abbe, samples }));
+    let conductor = prop::option::of(prop::sample::select(Metal::ALL.to_vec()).prop_map(|metal| {
+        let (n, k) = metal.complex_ior();
+        Conductor { n, k }
+    }));
+    (fresnel, absorption, dispersion, conductor)
+}
+
 fn material() -> impl Strategy<Value = Material> {
-    (0.0f32..1.0, 0.0f32..1.0, 0.0f32..1.0, 1.0f32..3.0, 1.0f32..2000.0, 0.0f32..1.0).prop_map(
-        |(reflective, transparency, diffuse, ior, shininess, specular)| Material {
+    (0.0f32..1.0, 0.0f32..1.0, 0.0f32..1.0, 1.0f32..3.0, 1.0f32..2000.0, 0.0f32..1.0, optics()).prop_map(
+        |(
+            reflective,
+            transparency,
+            diffuse,
+            ior,
+            shininess,
+            specular,
+            (fresnel, absorption, dispersion, conductor),
+        )| Material {
             color: Texture::Solid(Color::new(0.9, 0.6, 0.3)),
             diffuse,
             specular: Color::gray(specular),
@@ -49,6 +81,10 @@ fn material() -> impl Strategy<Value = Material> {
             reflective: Color::gray(reflective),
             transparency: Color::gray(transparency),
             ior,
+            fresnel,
+            absorption,
+            dispersion,
+            conductor,
             ..Material::default()
         },
     )

@@ -50,6 +50,63 @@ def test_tiles_rendered_as_tasks_are_the_single_machine_render(client, root, tmp
     assert same_bits(farmed, alone)
 
 
+OPTICS = """
+[render]
+width = 40
+height = 30
+samples = 2
+background = [0.2, 0.3, 0.5]
+
+[camera]
+position = [0, 1.5, -6]
+look_at = [0, 0.6, 0]
+
+[materials.tinted]
+preset = "glass"
+attenuation_color = [0.4, 0.8, 0.6]
+attenuation_distance = 0.7
+
+[materials.fiery]
+preset = "glass"
+fresnel = "schlick"
+dispersion = 1.2
+dispersion_samples = 5
+
+[[light]]
+type = "point"
+position = [-3, 6, -4]
+
+[[object]]
+type = "plane"
+
+[[object]]
+type = "sphere"
+center = [-1.8, 0.8, 0]
+radius = 0.8
+material = "tinted"
+
+[[object]]
+type = "sphere"
+center = [0, 0.8, 0]
+radius = 0.8
+material = "fiery"
+
+[[object]]
+type = "sphere"
+center = [1.8, 0.8, 0]
+radius = 0.8
+material = "gold"
+"""
+
+
+def test_fresnel_absorption_dispersion_and_metals_farmed_as_tasks_are_the_single_machine_render(client):
+    scene = glint.loads(OPTICS)
+    alone, _ = scene.render()
+    tiles, _ = glint.dask.render(scene, client, tile=16)
+    samples, _ = glint.dask.render(scene, client, split="samples", parts=2)
+    assert same_bits(tiles, alone) and same_bits(samples, alone)
+
+
 def test_runs_of_samples_rendered_as_tasks_are_the_single_machine_render(client, small_scene_path):
     scene = glint.load(small_scene_path)
     alone, _ = scene.render()

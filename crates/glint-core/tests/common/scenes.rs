@@ -49,3 +49,37 @@ pub fn glass_and_matte_balls() -> Scene {
     }));
     builder.build()
 }
+
+/// Every optic of issue 30 at once: an absorbing glass ball with exact Fresnel, a dispersive
+/// one with Schlick's, and a gold ball, over a diffuse floor under a point light.
+pub fn optics_showcase() -> Scene {
+    use glint_core::geometry::Plane;
+    use glint_core::material::{Absorption, Dispersion, FresnelMode, Metal, ReadyMaterial};
+    let camera = Camera::look_at(Vec3A::new(0.0, 1.5, -6.0), Vec3A::new(0.0, 0.5, 0.0), Vec3A::Y, 45.0).unwrap();
+    let mut builder = SceneBuilder::new(camera);
+    let tinted = builder.add_material(Material {
+        absorption: Absorption::BeerLambert { color: Color::new(0.4, 0.8, 0.6), distance: 0.7 },
+        ..ReadyMaterial::Glass.material()
+    });
+    let dispersive = builder.add_material(Material {
+        fresnel: FresnelMode::Schlick,
+        dispersion: Some(Dispersion { abbe: 12.0, samples: 5 }),
+        ..ReadyMaterial::Glass.material()
+    });
+    let gold = builder.add_material(ReadyMaterial::Polished(Metal::Gold).material());
+    let floor =
+        builder.add_material(Material { color: Texture::Solid(Color::new(0.8, 0.8, 0.7)), ..Material::default() });
+    let ball = |x: f32| Shape::Sphere(Sphere::new(Vec3A::new(x, 0.8, 0.0), 0.8));
+    for (name, x, material) in [("tinted", -1.8, tinted), ("dispersive", 0.0, dispersive), ("gold", 1.8, gold)] {
+        builder.add_object(name, ball(x), Transform::IDENTITY, material, true).unwrap();
+    }
+    builder.add_object("floor", Shape::Plane(Plane), Transform::IDENTITY, floor, true).unwrap();
+    builder.add_light(Light::Point(PointLight {
+        position: Vec3A::new(-3.0, 6.0, -4.0),
+        color: Color::WHITE,
+        intensity: 1.0,
+        falloff: Falloff::None,
+        ambient: Color::BLACK,
+    }));
+    builder.build()
+}
