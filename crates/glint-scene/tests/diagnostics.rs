@@ -48,6 +48,32 @@ case!(negative_radius, with_camera("negative_radius", "[[object]]\ntype = \"sphe
 case!(not_a_number, with_camera("not_a_number", "[[object]]\ntype = \"sphere\"\nradius = nan\n"));
 case!(ior_below_one, with_camera("ior_below_one", "[materials.odd]\nior = 0.5\n"));
 case!(unknown_medium, with_camera("unknown_medium", "[materials.gem]\nior = \"diamnod\"\n"));
+case!(unknown_fresnel_mode, with_camera("unknown_fresnel_mode", "[materials.clear]\nfresnel = \"exakt\"\n"));
+case!(
+    two_absorption_curves,
+    with_camera(
+        "two_absorption_curves",
+        "[materials.tinted]\npreset = \"glass\"\nattenuation_color = [0.5, 0.8, 0.9]\nfade_distance = 2\n"
+    )
+);
+case!(
+    fade_without_distance,
+    with_camera("fade_without_distance", "[materials.tinted]\nfade_color = [0.2, 0.4, 0.9]\n")
+);
+case!(
+    absorption_colour_above_one,
+    with_camera("absorption_colour_above_one", "[materials.tinted]\nattenuation_color = [1.5, 0.8, 0.9]\n")
+);
+case!(dispersion_and_abbe, with_camera("dispersion_and_abbe", "[materials.fiery]\ndispersion = 0.4\nabbe = 55\n"));
+case!(
+    too_many_dispersion_samples,
+    with_camera("too_many_dispersion_samples", "[materials.fiery]\ndispersion = 0.4\ndispersion_samples = 500\n")
+);
+case!(unknown_metal, with_camera("unknown_metal", "[materials.ring]\nmetal = \"gld\"\n"));
+case!(
+    metal_index_not_positive,
+    with_camera("metal_index_not_positive", "[materials.odd]\nmetal = { n = [0.2, 0.5, 1.3], k = [3.4, 0, 1.9] }\n")
+);
 case!(unknown_material, with_camera("unknown_material", "[[object]]\ntype = \"sphere\"\nmaterial = \"glas\"\n"));
 case!(unknown_preset, with_camera("unknown_preset", "[materials.clear]\npreset = \"glas\"\n"));
 case!(

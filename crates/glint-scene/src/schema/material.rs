@@ -58,7 +58,7 @@ impl MaterialDto {
             priority: self.priority.unwrap_or(base.priority),
             ..base
         };
-        self.optics.apply(material, self.reflective.is_some())
+        self.optics.apply(material, self.reflective.is_some(), self.transparency.is_some())
     }
 }
 

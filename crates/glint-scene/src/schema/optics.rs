@@ -12,6 +12,7 @@ use glint_core::material::{
     Absorption, Conductor, DEFAULT_DISPERSION_SAMPLES, Dispersion, FresnelMode, MAX_DISPERSION_SAMPLES, Material, Metal,
 };
 use glint_core::math::Color;
+use glint_core::math::optics::normal_incidence_reflectance;
 use glint_core::math::spectrum::abbe_from_dispersion;
 
 /// The optics keys of one material, as written.
@@ -39,11 +40,23 @@ impl OpticsDto {
         self.fresnel.is_some_and(FresnelMode::is_on) || self.conductor.is_some()
     }
 
-    /// `material` with these keys applied; `reflective_given` says whether the material
-    /// wrote its own `reflective`.
-    pub fn apply(&self, mut material: Material, reflective_given: bool) -> Material {
+    /// `material` with these keys applied; `reflective_given` and `transparency_given` say
+    /// whether the material wrote its own `reflective` and `transparency`.
+    pub fn apply(&self, mut material: Material, reflective_given: bool, transparency_given: bool) -> Material {
         if self.turns_on_angular_weights() && !reflective_given && !material.has_angular_weights() {
             material.reflective = Color::WHITE;
+        }
+        // `fresnel = "none"` on a Fresnel base (`preset = "glass"`) gives the fixed split
+        // glint's ready dielectrics had before: R0 = ((n - 1) / (n + 1))^2 reflected, the
+        // rest transmitted, unless the material writes its own weights.
+        if self.fresnel == Some(FresnelMode::None) && material.fresnel.is_on() {
+            let reflectance = normal_incidence_reflectance(1.0, material.ior);
+            if !reflective_given {
+                material.reflective = material.reflective * reflectance;
+            }
+            if !transparency_given {
+                material.transparency = material.transparency * (1.0 - reflectance);
+            }
         }
         if let Some(fresnel) = self.fresnel {
             material.fresnel = fresnel;
