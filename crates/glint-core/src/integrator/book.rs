@@ -26,6 +26,7 @@ use crate::bvh::Uncounted;
 use crate::geometry::Shape;
 use crate::light::{DELTA_SAMPLE, LightTarget};
 use crate::material::Material;
+use crate::math::fresnel::schlick_reflectance;
 use crate::math::optics::reflect;
 use crate::math::{Color, Ray, Vec3A};
 use crate::scene::ObjectId;
@@ -269,19 +270,10 @@ fn toggle(containers: &mut Vec<(ObjectId, u32)>, object: (ObjectId, u32)) {
 
 /// The book's "schlick(comps)" (ch. 11): Schlick's approximation of the Fresnel reflectance,
 /// `r0 + (1 - r0) (1 - cos)^5` with `r0 = ((n1 - n2) / (n1 + n2))^2`, using the transmitted
-/// angle's cosine when n1 > n2, and 1 under total internal reflection.
+/// angle's cosine when n1 > n2, and 1 under total internal reflection: glint's
+/// [`schlick_reflectance`], which follows the book.
 fn schlick(comps: &Computations) -> f32 {
-    let mut cos = comps.eye.dot(comps.normal);
-    if comps.n1 > comps.n2 {
-        let ratio = comps.n1 / comps.n2;
-        let sin2_t = ratio * ratio * (1.0 - cos * cos);
-        if sin2_t > 1.0 {
-            return 1.0;
-        }
-        cos = (1.0 - sin2_t).sqrt();
-    }
-    let r0 = ((comps.n1 - comps.n2) / (comps.n1 + comps.n2)).powi(2);
-    r0 + (1.0 - r0) * (1.0 - cos).powi(5)
+    schlick_reflectance(comps.eye.dot(comps.normal), comps.n1, comps.n2)
 }
 
 #[cfg(test)]
