@@ -118,6 +118,11 @@ fn an_absorbing_slab_keeps_color_to_the_thickness_over_the_distance_on_every_pas
 /// A white floor at y = 0 under a light at (0, 10, 0), seen at its point below the light;
 /// `block` (if any) hangs between them, from y = 4 to y = 6.
 fn floor_under(block: Option<Material>) -> Color {
+    floor_lit_from([0.0, 10.0, 0.0], [1.0, 1.0], block)
+}
+
+/// [`floor_under`] with the light at `light` and the block `half_width` wide in x and z.
+fn floor_lit_from(light: [f32; 3], [half_x, half_z]: [f32; 2], block: Option<Material>) -> Color {
     let camera = Camera::look_at(Vec3A::new(0.0, 3.0, -8.0), Vec3A::ZERO, Vec3A::Y, 30.0).unwrap();
     let mut builder = SceneBuilder::new(camera);
     let floor = builder.add_material(Material {
@@ -129,11 +134,11 @@ fn floor_under(block: Option<Material>) -> Color {
     builder.add_object("floor", Shape::Plane(Plane), Transform::IDENTITY, floor, true).unwrap();
     if let Some(block) = block {
         let block = builder.add_material(block);
-        let shape = Shape::Box(AxisBox::new(Vec3A::new(-1.0, 4.0, -1.0), Vec3A::new(1.0, 6.0, 1.0)));
+        let shape = Shape::Box(AxisBox::new(Vec3A::new(-half_x, 4.0, -half_z), Vec3A::new(half_x, 6.0, half_z)));
         builder.add_object("block", shape, Transform::IDENTITY, block, true).unwrap();
     }
     builder.add_light(Light::Point(PointLight {
-        position: Vec3A::new(0.0, 10.0, 0.0),
+        position: Vec3A::from_array(light),
         color: Color::WHITE,
         intensity: 1.0,
         falloff: Falloff::None,
@@ -154,6 +159,24 @@ fn a_shadow_through_an_absorbing_block_keeps_what_the_block_lets_through() {
     let fresnel = Material { absorption: colored, ..clear(1.5, FresnelMode::Exact) };
     let both_faces = (1.0 - 0.04f32) * (1.0 - 0.04);
     assert_close(floor_under(Some(fresnel)), lit * Color::new(0.25, 0.64, 1.0) * both_faces, 1e-5);
+}
+
+#[test]
+fn an_oblique_feeler_through_a_fresnel_slab_keeps_one_minus_f_from_the_rarer_side_at_both_faces() {
+    // The light at (6, 10, 0): the feeler leaves the floor at cos 0.857 to the slab's faces,
+    // crosses 2 / cos of it, and at each face keeps 1 - F for that angle seen from the air
+    // (Fresnel's reciprocity), not the total internal reflection its far face would give a
+    // straight ray from inside.
+    let light = [6.0, 10.0, 0.0];
+    let wide = [20.0, 20.0];
+    let lit = floor_lit_from(light, wide, None);
+    let absorbing = Material {
+        absorption: Absorption::BeerLambert { color: Color::gray(0.5), distance: 1.0 },
+        ..clear(1.5, FresnelMode::Exact)
+    };
+    let cos = 10.0 / (6.0f32 * 6.0 + 10.0 * 10.0).sqrt();
+    let kept = (1.0 - dielectric_reflectance(cos, 1.0, 1.5)).powi(2) * 0.5f32.powf(2.0 / cos);
+    assert_close(floor_lit_from(light, wide, Some(absorbing)), lit * kept, 1e-5);
 }
 
 /// A glass prism with a 60-degree apex, its edges along y, whose faces' outward normals in

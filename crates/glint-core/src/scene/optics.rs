@@ -6,7 +6,8 @@
 //! Where a transparent material has Fresnel on or its medium absorbs, the crossings are
 //! sorted along the feeler and walked with the media stack, as a refracted ray would cross
 //! them: each real interface keeps `transparency * (1 - F)` with `F` for the feeler's angle
-//! and the indices either side, each stretch inside a medium keeps what the medium lets
+//! and the indices either side (taken from the rarer side, so that a straight feeler never
+//! meets total internal reflection), each stretch inside a medium keeps what the medium lets
 //! through over its length, and a surface inside a higher-priority medium is a false hit
 //! (Schmidt and Budge 2002), as it is for every other ray. Feelers still go straight.
 
@@ -170,7 +171,13 @@ impl Scene {
                 // An open surface bounds no medium: the indices are the medium's and its own.
                 None => (media.ior(outside_ior, interior_of), material.ior),
             };
-            let reflectance = crate::integrator::dielectric_reflectance_by(material.fresnel, cos_incident, mu1, mu2);
+            // F from the rarer side: a straight feeler meets the far face of a glass at an
+            // angle no refracted light would, and by Fresnel's reciprocity (the same F either
+            // way along a real path, Hecht, Optics 4.6.3) the angle it makes is taken as the
+            // one outside, so it never meets total internal reflection.
+            let (rarer, denser) = if mu1 <= mu2 { (mu1, mu2) } else { (mu2, mu1) };
+            let reflectance =
+                crate::integrator::dielectric_reflectance_by(material.fresnel, cos_incident, rarer, denser);
             through *= material.transparency * (1.0 - reflectance);
             if through.is_black() {
                 return Color::BLACK;
