@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# glint against its peers, in one command (issue 6): POV-Ray 3.7 on three scene pairs, glint's
+# glint against its peers, in one command (issue 6): POV-Ray 3.7 on four scene pairs, glint's
 # thread scaling, start-up time, and Embree 4 on the dragon. bench/PEERS.md describes it all.
 #
 # Usage, from anywhere in the repository:
@@ -100,7 +100,24 @@ log "warming up: one untimed run of each renderer"
 povray -D -A +W64 +H64 +FN +Ibench/povray/whitted.pov +O"$povtmp/warm-up-pov.png" >/dev/null 2>&1 || true
 
 # The pairs: glint scene, POV-Ray scene, glint's max_depth (the .pov files default to the same).
-pairs="whitted:8 glass-stack:10 many-spheres:8"
+# The first three are the seed's model on both sides: their POV-Ray scenes have no Fresnel, so
+# glint renders its examples with the ready dielectrics' fixed split (`fresnel = "none"` on
+# glass, water and diamond, what they were before issue 30), written to $out/scenes. The
+# optics pair (Fresnel, fade, dispersion; bench/PEERS.md) has its glint half beside its .pov.
+pairs="whitted:8 glass-stack:10 many-spheres:8 optics:8"
+mkdir -p "$out/scenes"
+ln -sfn "$root/examples/meshes" "$out/scenes/meshes"   # glass-stack's brilliant
+glint_scene() {
+  local scene=$1
+  if [ -f "bench/povray/$scene.toml" ]; then
+    echo "bench/povray/$scene.toml"
+    return
+  fi
+  sed -e 's/^preset = "\(glass\|water\|diamond\)"$/&\nfresnel = "none"/' \
+      -e 's/material = "\(glass\|water\|diamond\)"/material = { preset = "\1", fresnel = "none" }/' \
+      "examples/$scene.toml" >"$out/scenes/$scene.toml"
+  echo "$out/scenes/$scene.toml"
+}
 
 # --- 1. POV-Ray against glint: 1 sample per pixel, and 3x3 ----------------------------------
 # 3x3 in POV-Ray: sampling method 1 with threshold 0 supersamples every pixel on a regular 3x3
@@ -118,7 +135,7 @@ for setting in 1spp 3x3; do
     for run in $(seq "$runs"); do
       log "$scene $setting, run $run of $runs: glint, then POV-Ray"
       timed "glint-$scene-$setting" sh -c \
-        "$glint render examples/$scene.toml -W $width -H $height $gs -d $depth -t $threads -q -o $gimg 2>&1"
+        "$glint render $(glint_scene "$scene") -W $width -H $height $gs -d $depth -t $threads -q -o $gimg 2>&1"
       # POV-Ray prints its statistics (Trace Time, rays, samples) on stderr: 2>&1 keeps them.
       timed "pov-$scene-$setting" sh -c \
         "povray -D +WT$threads $ps +W$width +H$height +FN +Ibench/povray/$scene.pov +O$pimg 2>&1"
@@ -137,7 +154,7 @@ for pair in $pairs; do
     for t in 1 "$threads"; do
       log "$scene threads $t, run $run of $runs"
       timed "threads-$scene-$t" python3 bench/startup_probe.py \
-        "$glint" render "examples/$scene.toml" -W "$width" -H "$height" -s 1 -d "$depth" -t "$t" -q -o "$povtmp/threads.png"
+        "$glint" render "$(glint_scene "$scene")" -W "$width" -H "$height" -s 1 -d "$depth" -t "$t" -q -o "$povtmp/threads.png"
     done
   done
 done

@@ -20,7 +20,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent / "povray"))
 from summarize import diff_figures, runs, trace_time  # noqa: E402
 
-SCENES = ("whitted", "glass-stack", "many-spheres")
+SCENES = ("whitted", "glass-stack", "many-spheres", "optics")
 SETTINGS = (("1spp", "1 sample"), ("3x3", "3x3"))
 
 
