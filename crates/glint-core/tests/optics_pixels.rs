@@ -6,6 +6,8 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
+mod common;
+
 use glint_core::camera::Camera;
 use glint_core::explain::{RayNode, explain_pixel};
 use glint_core::geometry::{AxisBox, MeshData, Plane, Shape, Sphere, TriangleMesh};
@@ -355,4 +357,58 @@ fn a_gold_ball_reflects_by_its_conductor_fresnel_per_channel() {
     assert!(got.red() / BACKGROUND.red() > got.blue() / BACKGROUND.blue(), "gold reflects red over blue");
     // A dielectric's Fresnel at the same angle is its normal-incidence reflectance.
     assert!((dielectric_reflectance(1.0, 1.0, 1.5) - 0.04).abs() < 1e-6);
+}
+
+/// Every node's own contribution, summed over a tree: the sample's colour.
+fn contributions(tree: &RayNode) -> Color {
+    tree.walk().fold(Color::BLACK, |sum, node| sum + node.own_contribution())
+}
+
+#[test]
+fn with_every_optic_the_layers_and_the_ray_trees_still_sum_to_the_image() {
+    // The showcase (Fresnel, absorption, dispersion, gold), and the absorbing slab seen from
+    // inside it: the camera ray's own parts are absorbed too.
+    let inside = {
+        let mut builder = SceneBuilder::new(
+            Camera::look_at(Vec3A::new(0.0, 0.0, 0.5), Vec3A::new(0.3, 0.2, 3.0), Vec3A::Y, 60.0).unwrap(),
+        );
+        builder.environment(Environment { background: BACKGROUND, ambient: Color::WHITE, outside_ior: 1.0 });
+        let water = builder.add_material(Material {
+            absorption: Absorption::BeerLambert { color: Color::new(0.6, 0.8, 0.9), distance: 1.0 },
+            ..ReadyMaterial::Water.material()
+        });
+        let shape = Shape::Box(AxisBox::new(Vec3A::new(-10.0, -10.0, 0.0), Vec3A::new(10.0, 10.0, 2.0)));
+        builder.add_object("water", shape, Transform::IDENTITY, water, true).unwrap();
+        let sand =
+            builder.add_material(Material { color: Texture::Solid(Color::new(0.8, 0.7, 0.5)), ..Material::default() });
+        builder
+            .add_object(
+                "sand",
+                Shape::Sphere(Sphere::new(Vec3A::new(0.3, 0.2, 1.6), 0.3)),
+                Transform::IDENTITY,
+                sand,
+                true,
+            )
+            .unwrap();
+        builder.build()
+    };
+    for scene in [common::scenes::optics_showcase(), inside] {
+        let settings = RenderSettings { width: 24, height: 18, samples_per_axis: 2, ..RenderSettings::default() };
+        let layers = glint_core::render::render_layers(&scene, &settings, &Unobserved).unwrap().layers;
+        let image = render(&scene, &settings, &Unobserved).unwrap().film;
+        let mut absorbed = 0;
+        for y in 0..settings.height {
+            for x in 0..settings.width {
+                let pixel = layers.pixel(x, y);
+                assert_eq!(pixel.beauty, image.pixel(x, y), "the layered render's beauty is the render");
+                assert_close(pixel.sum_of_parts(), pixel.beauty, 2e-5);
+                let explained = explain_pixel(&scene, &settings, x, y).unwrap();
+                for tree in &explained.trees {
+                    assert_close(contributions(tree), tree.color, 2e-5);
+                    absorbed += tree.walk().filter(|node| node.absorption.is_some()).count();
+                }
+            }
+        }
+        assert!(absorbed > 0, "some rays crossed an absorbing medium");
+    }
 }

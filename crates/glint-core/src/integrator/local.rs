@@ -89,6 +89,7 @@ impl Tracer<'_> {
     /// material's highlight colour (a metal's tinted by its Fresnel reflectance), and `media`
     /// those the hit is in, where the feelers start.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub(super) fn direct_light<R: TraceRecorder>(
         &self,
         at: &ShadingPoint,
@@ -167,7 +168,7 @@ impl Tracer<'_> {
     }
 
     /// One shadow feeler to a light, starting in `media`: what fraction of its light arrives.
-    #[inline]
+    #[inline(always)]
     fn shadow_feeler<R: TraceRecorder>(
         &self,
         light: usize,

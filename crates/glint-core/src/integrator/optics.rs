@@ -54,9 +54,14 @@ pub(super) struct AngularWeights {
 impl Tracer<'_> {
     /// The indices a ray of `spectrum` sees on either side of `transition`: the d-line
     /// indices for white light or clear media, Cauchy's fit at the wavelength otherwise.
-    #[inline]
+    #[inline(always)]
     pub(super) fn indices_at(&self, transition: &Transition, spectrum: Spectrum) -> (f32, f32) {
         let Some(wavelength) = spectrum.wavelength() else { return (transition.mu1, transition.mu2) };
+        self.indices_at_wavelength(transition, wavelength)
+    }
+
+    #[inline(never)]
+    fn indices_at_wavelength(&self, transition: &Transition, wavelength: f32) -> (f32, f32) {
         let at = |material: Option<MaterialId>, ior: f32| match material
             .and_then(|material| self.scene.materials()[material.0 as usize].dispersion)
         {
@@ -67,8 +72,11 @@ impl Tracer<'_> {
     }
 
     /// Whether either side of `transition` is a dispersive medium.
-    #[inline]
+    #[inline(always)]
     pub(super) fn is_dispersive(&self, transition: &Transition) -> bool {
+        if !self.scene.has_dispersion() {
+            return false;
+        }
         let dispersive = |material: Option<MaterialId>| {
             material.is_some_and(|material| self.scene.materials()[material.0 as usize].dispersion.is_some())
         };
@@ -122,7 +130,7 @@ impl Tracer<'_> {
 
     /// What the medium a ray travels in keeps of its light over `length`, reported to the
     /// recorder; `None` where the scene has no absorbing medium or the ray is in a clear one.
-    #[inline]
+    #[inline(always)]
     pub(super) fn medium_transmittance<R: TraceRecorder>(
         &self,
         state: &RayState,
@@ -132,6 +140,11 @@ impl Tracer<'_> {
         if !self.scene.has_absorption() {
             return None;
         }
+        self.absorbed_in_medium(state, length, recorder)
+    }
+
+    #[inline(never)]
+    fn absorbed_in_medium<R: TraceRecorder>(&self, state: &RayState, length: f32, recorder: &mut R) -> Option<Color> {
         let current = state.media.current(|object| self.scene.interior_of(object))?;
         let absorption = &self.scene.materials()[current.material.0 as usize].absorption;
         if absorption.is_none() {

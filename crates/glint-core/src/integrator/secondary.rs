@@ -67,7 +67,7 @@ impl Tracer<'_> {
 
     /// The state of a child ray of `kind` weighted by `coefficient`, or `None` when it could
     /// add nothing visible: the coefficient is zero, or the weight has fallen below the cutoff.
-    #[inline]
+    #[inline(always)]
     pub(super) fn child<R: TraceRecorder>(
         &self,
         parent: &RayState,
@@ -102,7 +102,7 @@ impl Tracer<'_> {
     /// surface (a triangle) bounds no medium: light passes it unbent, as through a film.
     /// White light meeting a dispersive medium is split instead ([`Transmission::Dispersed`]);
     /// a ray of one wavelength refracts by the indices at its wavelength.
-    #[inline]
+    #[inline(always)]
     pub(super) fn transmission<R: TraceRecorder>(
         &self,
         ray: &Ray,

@@ -29,6 +29,8 @@ pub(super) struct SceneOptics {
     pub has_absorption: bool,
     /// Some transparent material has Fresnel on or absorbs: feelers cross media in order.
     pub ordered_feelers: bool,
+    /// Some material disperses.
+    pub has_dispersion: bool,
     /// Each material's wavelength bands; empty for a material without dispersion.
     pub spectral_bands: Vec<Vec<SpectralBand>>,
 }
@@ -42,6 +44,7 @@ impl SceneOptics {
             ordered_feelers: materials.iter().any(|material| {
                 material.is_transparent() && (material.fresnel.is_on() || !material.absorption.is_none())
             }),
+            has_dispersion: materials.iter().any(|material| material.dispersion.is_some()),
             spectral_bands: materials
                 .iter()
                 .map(|material| {
@@ -69,6 +72,12 @@ impl Scene {
         self.optics.has_absorption
     }
 
+    /// Whether some material of the scene disperses.
+    #[inline]
+    pub fn has_dispersion(&self) -> bool {
+        self.optics.has_dispersion
+    }
+
     /// Whether feelers cross media in order ([`SceneOptics`]).
     #[inline]
     pub(super) fn has_ordered_feelers(&self) -> bool {
@@ -86,7 +95,9 @@ impl Scene {
     }
 
     /// A feeler's transmittance with its crossings taken in order from `media` (see the
-    /// module's notes).
+    /// module's notes). Kept out of line: the feelers of a scene without these optics never
+    /// come here.
+    #[inline(never)]
     pub(super) fn ordered_transmittance<C: TraversalCounter>(
         &self,
         cells: Option<&FeelerCells>,
