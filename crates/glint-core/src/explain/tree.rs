@@ -2,7 +2,7 @@
 //! point or in the background; R and T edges lead to the reflected and refracted child
 //! rays, and L edges (the [`LightContribution`]s of a hit) to the lights.
 
-use crate::integrator::{HitRecord, Interface, LightContribution, RayKind, TraceRecorder};
+use crate::integrator::{HitRecord, Interface, LightContribution, RayKind, Spectrum, TraceRecorder};
 use crate::math::{Color, Ray, Vec3A};
 use crate::scene::{MaterialId, ObjectId};
 
@@ -192,9 +192,9 @@ impl TraceRecorder for TreeRecorder {
         });
     }
 
-    fn spectrum(&mut self, wavelength_nm: f32) {
+    fn spectrum(&mut self, spectrum: Spectrum) {
         if let Some(node) = self.open.last_mut() {
-            node.wavelength = Some(wavelength_nm);
+            node.wavelength = spectrum.wavelength();
         }
     }
 

@@ -187,10 +187,18 @@ impl Tracer<'_> {
             }
         };
         let left_behind = self.scene.left_behind(at.object, at.outward_normal, feeler.direction);
+        if self.optics.ordered_feelers {
+            return if R::COUNT_TRAVERSAL {
+                let stats = &mut counters.shadow_traversal;
+                self.scene.ordered_transmittance_to_light(light, &feeler, t_max, left_behind, media, stats)
+            } else {
+                self.scene.ordered_transmittance_to_light(light, &feeler, t_max, left_behind, media, &mut Uncounted)
+            };
+        }
         if R::COUNT_TRAVERSAL {
-            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, media, &mut counters.shadow_traversal)
+            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, &mut counters.shadow_traversal)
         } else {
-            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, media, &mut Uncounted)
+            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, &mut Uncounted)
         }
     }
 }

@@ -12,7 +12,7 @@
 //! the ray goes on unchanged. Water modelled slightly into the wall of its glass therefore
 //! meets glass, not water, at the wall.
 
-use crate::scene::{Interior, MaterialId, ObjectId};
+use crate::scene::{Interior, ObjectId};
 
 /// How many overlapping media a ray can be inside at once.
 pub const MEDIA_STACK_CAPACITY: usize = 8;
@@ -35,10 +35,6 @@ pub struct Transition {
     /// Index of the medium the ray comes from and of the one it goes into.
     pub mu1: f32,
     pub mu2: f32,
-    /// The materials filling the medium the ray comes from and the one it goes into (`None`:
-    /// the space between objects), for their absorption and dispersion.
-    pub from: Option<MaterialId>,
-    pub into: Option<MaterialId>,
     /// The stack after crossing.
     pub after: MediaStack,
     /// The stack was full, so the medium entered could not be recorded.
@@ -127,15 +123,7 @@ impl MediaStack {
         let is_false_hit = from.is_some_and(|current| current.priority > interior.priority);
         let mu1 = from.map_or(outside_ior, |current| current.ior);
         let overflowed = !after.push(interior.object);
-        Transition {
-            is_false_hit,
-            mu1,
-            mu2: interior.ior,
-            from: from.map(|current| current.material),
-            into: Some(interior.material),
-            after,
-            overflowed,
-        }
+        Transition { is_false_hit, mu1, mu2: interior.ior, after, overflowed }
     }
 
     /// A ray leaves `interior` through its back face.
@@ -148,13 +136,10 @@ impl MediaStack {
         let Some(index) = self.position(interior.object) else {
             // Leaving a medium the ray never entered (it started inside, or the entry was
             // lost to overflow): treat it as going from that medium into the current one.
-            let current = self.current(interior_of);
             return Transition {
                 is_false_hit: false,
                 mu1: interior.ior,
-                mu2: current.map_or(outside_ior, |current| current.ior),
-                from: Some(interior.material),
-                into: current.map(|current| current.material),
+                mu2: self.ior(outside_ior, interior_of),
                 after: *self,
                 overflowed: false,
             };
@@ -163,24 +148,13 @@ impl MediaStack {
         after.remove(index);
         if after.is_empty() {
             // Out of the only medium the ray was in, which was therefore current.
-            return Transition {
-                is_false_hit: false,
-                mu1: interior.ior,
-                mu2: outside_ior,
-                from: Some(interior.material),
-                into: None,
-                after,
-                overflowed: false,
-            };
+            return Transition { is_false_hit: false, mu1: interior.ior, mu2: outside_ior, after, overflowed: false };
         }
         let was_current = self.current(&interior_of).is_some_and(|current| current.object == interior.object);
-        let into = after.current(interior_of);
         Transition {
             is_false_hit: !was_current,
             mu1: interior.ior,
-            mu2: into.map_or(outside_ior, |into| into.ior),
-            from: Some(interior.material),
-            into: into.map(|into| into.material),
+            mu2: after.ior(outside_ior, interior_of),
             after,
             overflowed: false,
         }
@@ -192,7 +166,7 @@ mod tests {
     use super::*;
 
     fn medium(object: u32, ior: f32, priority: i32) -> Interior {
-        Interior { object: ObjectId(object), ior, priority, material: MaterialId(object) }
+        Interior { object: ObjectId(object), ior, priority }
     }
 
     /// The media of a test's objects, by object, as a scene's `interior_of` gives them.

@@ -134,6 +134,8 @@ pub struct Tracer<'scene> {
     /// stream's [`SamplePurpose::Wavelength`]): where a pixel has several samples. With one
     /// each band's centre is traced, as the pixel's centre is.
     jitter_wavelengths: bool,
+    /// Which optics the scene uses: the checks on every ray read them here.
+    optics: optics::OpticsInUse,
 }
 
 /// The nearest real hit of a ray, after stepping through any false hits.
@@ -176,11 +178,12 @@ impl<'scene> Tracer<'scene> {
             scene,
             options: TracerOptions { max_depth: options.max_depth.min(MAX_DEPTH_LIMIT), ..options },
             jitter_wavelengths: false,
+            optics: optics::OpticsInUse::of(scene),
         }
     }
 
     /// This tracer, with dispersive splits jittered within their bands or not (see
-    /// [`Tracer::jitter_wavelengths`]): a renderer turns it on where pixels have several
+    /// the field `jitter_wavelengths`): a renderer turns it on where pixels have several
     /// samples.
     pub fn with_wavelength_jitter(self, jitter_wavelengths: bool) -> Self {
         Self { jitter_wavelengths, ..self }
@@ -311,7 +314,7 @@ impl<'scene> Tracer<'scene> {
                 }
             }
             Transmission::Dispersed { transition } => {
-                color += self.dispersed(ray, &transition, state, &at, material, counters, recorder);
+                color += self.dispersed(ray, &found.media, &transition, state, &at, material, counters, recorder);
             }
             Transmission::None | Transmission::TotalInternalReflection => {}
         }
@@ -334,9 +337,7 @@ impl<'scene> Tracer<'scene> {
     ) -> Result<Found, Color> {
         counters.tree_ray(state.kind, state.depth);
         recorder.ray(state.kind, state.depth, ray, state.coefficient);
-        if let Some(wavelength) = state.spectrum.wavelength() {
-            recorder.spectrum(wavelength);
-        }
+        recorder.spectrum(state.spectrum);
         let Some(found) = find(counters) else {
             recorder.missed(miss);
             // A ray lost inside an absorbing medium crosses it for ever.

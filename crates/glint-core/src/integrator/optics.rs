@@ -9,11 +9,12 @@ use super::recorder::TraceRecorder;
 use super::{Found, RayState, Tracer};
 use crate::material::{FresnelMode, Material};
 use crate::math::fresnel::{conductor_reflectance_rgb, dielectric_reflectance, schlick_reflectance};
+use crate::math::spectrum::SpectralBand;
 use crate::math::{Color, Vec3A};
-use crate::scene::MaterialId;
+use crate::scene::{Interior, ObjectId, Scene};
 
 /// The light a ray carries: all of it, or one wavelength of it after a dispersive
-/// refraction split it ([`super::Transmission::Dispersed`]).
+/// refraction split it (the tracer's dispersed refraction).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub enum Spectrum {
     /// Every wavelength: the ray's colour is RGB.
@@ -43,6 +44,25 @@ pub fn dielectric_reflectance_by(mode: FresnelMode, cos_incident: f32, mu1: f32,
     }
 }
 
+/// Which of the optics the tracer's scene uses, copied from it when the tracer is made, so
+/// that the checks on every ray read the tracer, not the scene.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct OpticsInUse {
+    pub absorption: bool,
+    pub dispersion: bool,
+    pub ordered_feelers: bool,
+}
+
+impl OpticsInUse {
+    pub fn of(scene: &Scene) -> Self {
+        Self {
+            absorption: scene.has_absorption(),
+            dispersion: scene.has_dispersion(),
+            ordered_feelers: scene.has_ordered_feelers(),
+        }
+    }
+}
+
 /// What one hit of a Fresnel or metal material gives its secondary rays.
 pub(super) struct AngularWeights {
     /// `F` (per channel for a metal): what the recorder reports.
@@ -52,35 +72,56 @@ pub(super) struct AngularWeights {
 }
 
 impl Tracer<'_> {
-    /// The indices a ray of `spectrum` sees on either side of `transition`: the d-line
-    /// indices for white light or clear media, Cauchy's fit at the wavelength otherwise.
+    /// The objects whose media a ray crossing `transition` comes from and goes into
+    /// (`None`: the space between objects), `before` being its stack on the arriving side.
+    #[inline]
+    fn sides(&self, before: &MediaStack, transition: &Transition) -> (Option<ObjectId>, Option<ObjectId>) {
+        let interior_of = |object| self.scene.interior_of(object);
+        let object = |interior: Interior| interior.object;
+        (before.current(interior_of).map(object), transition.after.current(interior_of).map(object))
+    }
+
+    /// The indices a ray of `spectrum` sees on either side of `transition` (from `before`):
+    /// the d-line indices for white light or clear media, Cauchy's fit at the wavelength
+    /// otherwise.
     #[inline(always)]
-    pub(super) fn indices_at(&self, transition: &Transition, spectrum: Spectrum) -> (f32, f32) {
+    pub(super) fn indices_at(&self, before: &MediaStack, transition: &Transition, spectrum: Spectrum) -> (f32, f32) {
         let Some(wavelength) = spectrum.wavelength() else { return (transition.mu1, transition.mu2) };
-        self.indices_at_wavelength(transition, wavelength)
+        self.indices_at_wavelength(before, transition, wavelength)
     }
 
     #[inline(never)]
-    fn indices_at_wavelength(&self, transition: &Transition, wavelength: f32) -> (f32, f32) {
-        let at = |material: Option<MaterialId>, ior: f32| match material
-            .and_then(|material| self.scene.materials()[material.0 as usize].dispersion)
+    fn indices_at_wavelength(&self, before: &MediaStack, transition: &Transition, wavelength: f32) -> (f32, f32) {
+        let at = |medium: Option<ObjectId>, ior: f32| match medium
+            .and_then(|object| self.scene.material_of(object).dispersion)
         {
             Some(dispersion) => dispersion.cauchy(ior).index_at(wavelength),
             None => ior,
         };
-        (at(transition.from, transition.mu1), at(transition.into, transition.mu2))
+        let (from, into) = self.sides(before, transition);
+        (at(from, transition.mu1), at(into, transition.mu2))
     }
 
-    /// Whether either side of `transition` is a dispersive medium.
+    /// Whether either side of `transition` (from `before`) is a dispersive medium.
     #[inline(always)]
-    pub(super) fn is_dispersive(&self, transition: &Transition) -> bool {
-        if !self.scene.has_dispersion() {
-            return false;
-        }
-        let dispersive = |material: Option<MaterialId>| {
-            material.is_some_and(|material| self.scene.materials()[material.0 as usize].dispersion.is_some())
-        };
-        dispersive(transition.from) || dispersive(transition.into)
+    pub(super) fn is_dispersive(&self, before: &MediaStack, transition: &Transition) -> bool {
+        self.optics.dispersion && self.has_dispersive_side(before, transition)
+    }
+
+    #[inline(never)]
+    fn has_dispersive_side(&self, before: &MediaStack, transition: &Transition) -> bool {
+        let dispersive =
+            |medium: Option<ObjectId>| medium.is_some_and(|object| self.scene.material_of(object).dispersion.is_some());
+        let (from, into) = self.sides(before, transition);
+        dispersive(from) || dispersive(into)
+    }
+
+    /// The wavelength bands a white ray crossing `transition` (from `before`) splits into:
+    /// those of the dispersive medium it enters, or else of the one it leaves.
+    pub(super) fn spectral_bands(&self, before: &MediaStack, transition: &Transition) -> &[SpectralBand] {
+        let (from, into) = self.sides(before, transition);
+        let into = self.scene.spectral_bands_of(into);
+        if into.is_empty() { self.scene.spectral_bands_of(from) } else { into }
     }
 
     /// The indices a hit's Fresnel term uses: those of the interface the hit crosses where
@@ -89,7 +130,7 @@ impl Tracer<'_> {
     #[inline]
     fn interface_indices(&self, found: &Found, material: &Material, spectrum: Spectrum) -> (f32, f32) {
         match &found.transition {
-            Some(transition) => self.indices_at(transition, spectrum),
+            Some(transition) => self.indices_at(&found.media, transition, spectrum),
             None => (self.medium_ior(&found.media), material.ior),
         }
     }
@@ -137,7 +178,7 @@ impl Tracer<'_> {
         length: f32,
         recorder: &mut R,
     ) -> Option<Color> {
-        if !self.scene.has_absorption() {
+        if !self.optics.absorption {
             return None;
         }
         self.absorbed_in_medium(state, length, recorder)
@@ -146,7 +187,7 @@ impl Tracer<'_> {
     #[inline(never)]
     fn absorbed_in_medium<R: TraceRecorder>(&self, state: &RayState, length: f32, recorder: &mut R) -> Option<Color> {
         let current = state.media.current(|object| self.scene.interior_of(object))?;
-        let absorption = &self.scene.materials()[current.material.0 as usize].absorption;
+        let absorption = &self.scene.material_of(current.object).absorption;
         if absorption.is_none() {
             return None;
         }

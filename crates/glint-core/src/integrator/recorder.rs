@@ -5,6 +5,7 @@
 //! one that keeps the events. Both run the same code, so an explained pixel is the rendered one
 //! bit for bit.
 
+use super::Spectrum;
 use crate::geometry::SurfaceHit;
 use crate::math::{Color, Ray, Vec3A};
 use crate::scene::{MaterialId, ObjectId};
@@ -114,9 +115,9 @@ pub trait TraceRecorder {
     /// (before `hit`, or after `missed`): its colour, and its children's weights, are scaled
     /// by it.
     fn absorbed(&mut self, _length: f32, _kept: Color) {}
-    /// The ray (just started) carries one wavelength, in nanometres: a dispersive refraction
-    /// split its parent's light.
-    fn spectrum(&mut self, _wavelength_nm: f32) {}
+    /// The light the ray (just started) carries: after a dispersive refraction split its
+    /// parent's light, one wavelength ([`Spectrum::Wavelength`]).
+    fn spectrum(&mut self, _spectrum: Spectrum) {}
     /// A child ray of `kind` was not traced: its weight was below the cutoff.
     fn pruned(&mut self, _kind: RayKind, _weight: Color) {}
     /// The hit is at the seed's maxRecursion: it spawns no reflected or refracted ray.

@@ -116,12 +116,12 @@ impl Tracer<'_> {
             return Transmission::None;
         }
         let (direction, media) = match &found.transition {
-            Some(transition) if spectrum == Spectrum::White && self.is_dispersive(transition) => {
+            Some(transition) if spectrum == Spectrum::White && self.is_dispersive(&found.media, transition) => {
                 recorder.interface(Interface::Refraction { mu1: transition.mu1, mu2: transition.mu2 });
                 return Transmission::Dispersed { transition: *transition };
             }
             Some(transition) => {
-                let (mu1, mu2) = self.indices_at(transition, spectrum);
+                let (mu1, mu2) = self.indices_at(&found.media, transition, spectrum);
                 match refract(ray.direction, at.shading_normal, mu1 / mu2) {
                     Some(direction) => {
                         recorder.interface(Interface::Refraction { mu1, mu2 });
@@ -142,7 +142,8 @@ impl Tracer<'_> {
         Transmission::Refracted { ray: refracted, media }
     }
 
-    /// White light refracted into or out of a dispersive medium (`transition`): one refracted
+    /// White light refracted into or out of a dispersive medium (`transition`, from the stack
+    /// `before`): one refracted
     /// ray a wavelength band of the material's (`dispersion_samples` bands, whose colours sum
     /// to white), each bent by the indices at its wavelength (Cauchy's fit) and weighted by
     /// its band's colour, the transparency and, with Fresnel on, its own `1 - F`; a band under
@@ -151,6 +152,7 @@ impl Tracer<'_> {
     pub(super) fn dispersed<R: TraceRecorder>(
         &self,
         ray: &Ray,
+        before: &MediaStack,
         transition: &Transition,
         state: &RayState,
         at: &ShadingPoint,
@@ -158,14 +160,14 @@ impl Tracer<'_> {
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
-        let bands: &[SpectralBand] = self.scene.spectral_bands(transition);
+        let bands: &[SpectralBand] = self.spectral_bands(before, transition);
         let offset = if self.jitter_wavelengths { state.stream.get_1d(SamplePurpose::Wavelength) } else { 0.5 };
         let cos_incident = (-ray.direction.dot(at.shading_normal) / ray.direction.length()).clamp(0.0, 1.0);
         let mut color = Color::BLACK;
         for band in bands {
             let wavelength = band.wavelength_at(offset);
             let spectrum = Spectrum::Wavelength(wavelength);
-            let (mu1, mu2) = self.indices_at(transition, spectrum);
+            let (mu1, mu2) = self.indices_at(before, transition, spectrum);
             let Some(direction) = refract(ray.direction, at.shading_normal, mu1 / mu2) else { continue };
             let direction = direction.normalize();
             let reflectance = dielectric_reflectance_by(material.fresnel, cos_incident, mu1, mu2);

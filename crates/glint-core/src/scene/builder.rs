@@ -113,7 +113,6 @@ impl SceneBuilder {
                     object: ObjectId(index as u32),
                     ior: material.ior,
                     priority: material.priority,
-                    material: object.material,
                 })
             })
             .collect();

@@ -78,8 +78,6 @@ pub struct Interior {
     pub object: ObjectId,
     pub ior: f32,
     pub priority: i32,
-    /// The material that fills it: its absorption and dispersion.
-    pub material: MaterialId,
 }
 
 /// An immutable scene. Built by [`SceneBuilder`].

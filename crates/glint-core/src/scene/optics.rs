@@ -11,7 +11,7 @@
 //! through over its length, and a surface inside a higher-priority medium is a false hit
 //! (Schmidt and Budge 2002), as it is for every other ray. Feelers still go straight.
 
-use super::{MaterialId, ObjectId, Scene, ShadowRole};
+use super::{ObjectId, Scene, ShadowRole};
 use crate::accel::FeelerCells;
 use crate::bvh::TraversalCounter;
 use crate::geometry::{Candidate, Primitive, UvNeed};
@@ -78,26 +78,22 @@ impl Scene {
         self.optics.has_dispersion
     }
 
-    /// Whether feelers cross media in order ([`SceneOptics`]).
+    /// Whether feelers cross media in order (see this module's notes): what the integrator asks
+    /// before it sends one.
     #[inline]
-    pub(super) fn has_ordered_feelers(&self) -> bool {
+    pub fn has_ordered_feelers(&self) -> bool {
         self.optics.ordered_feelers
     }
 
-    /// The wavelength bands of the dispersive medium of an interface between the materials
-    /// `into` and `from` (the one entered where both disperse).
-    pub fn spectral_bands(&self, transition: &crate::integrator::Transition) -> &[SpectralBand] {
-        let bands = |material: Option<MaterialId>| {
-            material.map_or(&[][..], |material| self.optics.spectral_bands[material.0 as usize].as_slice())
-        };
-        let into = bands(transition.into);
-        if into.is_empty() { bands(transition.from) } else { into }
+    /// The wavelength bands of the medium of `object`'s interior; none where it is clear
+    /// or `None` (the space between objects).
+    pub fn spectral_bands_of(&self, object: Option<ObjectId>) -> &[SpectralBand] {
+        object.map_or(&[][..], |object| self.optics.spectral_bands[self.object(object).material.0 as usize].as_slice())
     }
 
     /// A feeler's transmittance with its crossings taken in order from `media` (see the
-    /// module's notes). Kept out of line: the feelers of a scene without these optics never
-    /// come here.
-    #[inline(never)]
+    /// module's notes). The feelers of a scene without these optics never come here.
+    #[inline]
     pub(super) fn ordered_transmittance<C: TraversalCounter>(
         &self,
         cells: Option<&FeelerCells>,
@@ -204,7 +200,7 @@ impl Scene {
             return Color::WHITE;
         }
         let Some(current) = media.current(|object| self.interior_of(object)) else { return Color::WHITE };
-        let absorption = &self.materials[current.material.0 as usize].absorption;
+        let absorption = &self.material_of(current.object).absorption;
         if absorption.is_none() {
             return Color::WHITE;
         }

@@ -67,10 +67,26 @@ impl Scene {
     /// that starts on object `left_behind`, which it cannot meet again ([`Scene::left_behind`])
     /// and does not test. Where the light has a buffer, its cells name the objects to test
     /// instead of the hierarchy; any other ray takes the hierarchy. The answer is the same.
-    /// The feeler starts inside `media`; where a transparent material has Fresnel on or
-    /// absorbs, its crossings are taken in order through them (`optics.rs`).
+    /// A scene whose transparent materials have Fresnel on or absorb takes
+    /// [`Scene::ordered_transmittance_to_light`] instead (`optics.rs`).
     #[inline]
     pub fn transmittance_to_light<C: TraversalCounter>(
+        &self,
+        light: usize,
+        ray: &Ray,
+        t_max: f32,
+        left_behind: Option<ObjectId>,
+        stats: &mut C,
+    ) -> Color {
+        let cells = self.light_buffers.get(light).and_then(Option::as_ref);
+        self.transmittance_through(cells, left_behind, ray, t_max, stats)
+    }
+
+    /// [`Scene::transmittance_to_light`] with the crossings taken in order through the media
+    /// from `media` on, the feeler of a scene whose transparent materials have Fresnel on or
+    /// absorb ([`Scene::has_ordered_feelers`]).
+    #[inline(never)]
+    pub fn ordered_transmittance_to_light<C: TraversalCounter>(
         &self,
         light: usize,
         ray: &Ray,
@@ -80,10 +96,7 @@ impl Scene {
         stats: &mut C,
     ) -> Color {
         let cells = self.light_buffers.get(light).and_then(Option::as_ref);
-        if self.has_ordered_feelers() {
-            return self.ordered_transmittance(cells, left_behind, ray, t_max, media, stats);
-        }
-        self.transmittance_through(cells, left_behind, ray, t_max, stats)
+        self.ordered_transmittance(cells, left_behind, ray, t_max, media, stats)
     }
 
     #[inline]
