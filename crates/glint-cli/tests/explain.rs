@@ -87,7 +87,7 @@ fn the_explained_colour_is_the_rendered_pixel_bit_for_bit() {
         assert!(output.status.success(), "{}", stderr(&output));
         let json: serde_json::Value = serde_json::from_str(&stdout(&output)).unwrap();
         assert_eq!(json["schema"], "glint-explain");
-        assert_eq!(json["version"], 1);
+        assert_eq!(json["version"], glint_report::explain::SCHEMA_VERSION);
         let explained: Vec<f32> =
             json["pixel"]["color"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap() as f32).collect();
         let index = y * width + x;

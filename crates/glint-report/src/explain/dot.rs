@@ -2,7 +2,9 @@
 //! points are nodes, R and T edges lead to the reflected and transmitted rays' hits, L edges to
 //! the lights, and a ray that hits nothing ends in a background node.
 
-use super::{Explained, interface_description, rgb};
+use super::{
+    Explained, absorption_description, fresnel_description, interface_description, rgb, wavelength_description,
+};
 use glint_core::explain::{RayEnd, RayNode};
 use glint_core::integrator::{FeelerOutcome, RayKind};
 use std::fmt::Write;
@@ -39,7 +41,8 @@ fn node(out: &mut String, explained: &Explained, ray: &RayNode, next: &mut usize
     *next += 1;
     match &ray.end {
         RayEnd::Missed { background } => {
-            let label = format!("background\n{}", rgb(*background));
+            let mut label = format!("background\n{}", rgb(*background));
+            ray_lines(&mut label, ray);
             let _ = writeln!(out, "  {name} [shape=box style=rounded label=\"{}\"];", escape(&label));
         }
         RayEnd::Hit(hit) => {
@@ -52,9 +55,14 @@ fn node(out: &mut String, explained: &Explained, ray: &RayNode, next: &mut usize
                 hit.distance,
                 ray.weight.max_channel()
             );
+            ray_lines(&mut label, ray);
             if let Some(interface) = &hit.interface {
                 label.push('\n');
                 label.push_str(&interface_description(interface));
+            }
+            if let Some(reflectance) = hit.fresnel {
+                label.push('\n');
+                label.push_str(&fresnel_description(reflectance));
             }
             if hit.at_depth_limit {
                 label.push_str("\ndepth limit");
@@ -90,6 +98,19 @@ fn node(out: &mut String, explained: &Explained, ray: &RayNode, next: &mut usize
         let _ = writeln!(out, "  {name} -> {child_name} [label=\"{letter}\"];");
     }
     name
+}
+
+/// The lines of a ray's own that only some rays have: its wavelength and what the medium it
+/// crossed absorbed.
+fn ray_lines(label: &mut String, ray: &RayNode) {
+    if let Some(wavelength) = ray.wavelength {
+        label.push('\n');
+        label.push_str(&wavelength_description(wavelength));
+    }
+    if let Some(absorbed) = &ray.absorption {
+        label.push('\n');
+        label.push_str(&absorption_description(absorbed));
+    }
 }
 
 /// Escapes a label for a DOT string (newlines become `\n`).

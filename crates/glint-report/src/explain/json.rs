@@ -10,7 +10,7 @@ use glint_core::math::{Color, Vec3A};
 use serde_json::{Value, json};
 
 /// The version of docs/explain-schema.md this writes.
-pub const SCHEMA_VERSION: u32 = 1;
+pub const SCHEMA_VERSION: u32 = 2;
 
 pub fn json(explained: &Explained) -> Value {
     let explanation = explained.explanation;
@@ -83,6 +83,14 @@ fn node(explained: &Explained, ray: &RayNode) -> Value {
         "pruned": ray.pruned.iter().map(|pruned| json!({ "kind": kind(pruned.kind), "weight": rgb(pruned.weight) })).collect::<Vec<_>>(),
         "children": ray.children.iter().map(|child| node(explained, child)).collect::<Vec<_>>(),
     });
+    // Only rays that have them carry these keys, so a tree without the optics of issue 30
+    // reads as it always did.
+    if let Some(wavelength) = ray.wavelength {
+        value["wavelength"] = json!(wavelength);
+    }
+    if let Some(absorbed) = ray.absorption {
+        value["absorption"] = json!({ "length": absorbed.length, "kept": rgb(absorbed.kept) });
+    }
     match &ray.end {
         RayEnd::Missed { background } => {
             value["end"] = json!("missed");
@@ -98,7 +106,7 @@ fn node(explained: &Explained, ray: &RayNode) -> Value {
 
 fn hit_json(explained: &Explained, hit: &HitNode) -> Value {
     let scene = explained.scene;
-    json!({
+    let mut value = json!({
         "object": { "index": hit.object.0, "name": scene.object(hit.object).name },
         "material": { "index": hit.material.0, "name": scene.material_name(hit.material) },
         "distance": hit.distance,
@@ -119,7 +127,11 @@ fn hit_json(explained: &Explained, hit: &HitNode) -> Value {
             Interface::ThinSheet => json!({ "kind": "thin_sheet" }),
         }),
         "at_depth_limit": hit.at_depth_limit,
-    })
+    });
+    if let Some(reflectance) = hit.fresnel {
+        value["fresnel"] = rgb(reflectance);
+    }
+    value
 }
 
 fn light_contribution(light: &LightContribution) -> Value {

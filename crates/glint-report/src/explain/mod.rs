@@ -13,7 +13,7 @@ pub use json::{SCHEMA_VERSION, json};
 pub use svg::{View, svg};
 pub use text::text;
 
-use glint_core::explain::PixelExplanation;
+use glint_core::explain::{Absorbed, PixelExplanation};
 use glint_core::integrator::{Interface, RayKind};
 use glint_core::light::Light;
 use glint_core::math::Color;
@@ -61,5 +61,32 @@ pub(crate) fn interface_description(interface: &Interface) -> String {
             format!("total internal reflection ({mu1:.2} -> {mu2:.2}: past the critical angle)")
         }
         Interface::ThinSheet => "passes the open surface unbent (thin sheet)".to_string(),
+    }
+}
+
+/// `0.041` for a grey, `(0.950 0.640 0.330)` for a colour.
+pub(crate) fn grey_or_rgb(color: Color) -> String {
+    let [red, green, blue] = color.to_array();
+    if red == green && green == blue { format!("{red:.3}") } else { rgb(color) }
+}
+
+/// `Fresnel F 0.041`: the reflectance the hit's R ray was weighted by (F x reflective) and its
+/// T ray by (1 - F) x transparency; one number for a dielectric, one a channel for a metal.
+pub(crate) fn fresnel_description(reflectance: Color) -> String {
+    format!("Fresnel F {}", grey_or_rgb(reflectance))
+}
+
+/// `wavelength 612.9 nm`: the one wavelength a ray carries after a dispersive refraction.
+pub(crate) fn wavelength_description(wavelength_nm: f32) -> String {
+    format!("wavelength {wavelength_nm:.1} nm")
+}
+
+/// `absorbed over 2.000: keeps (0.250 0.250 0.250)`: the length a ray travelled inside an
+/// absorbing medium and the share of its light left (already in its weight).
+pub(crate) fn absorption_description(absorbed: &Absorbed) -> String {
+    if absorbed.length.is_finite() {
+        format!("absorbed over {:.3}: keeps {}", absorbed.length, rgb(absorbed.kept))
+    } else {
+        format!("absorbed over an endless path (it hit nothing): keeps {}", rgb(absorbed.kept))
     }
 }

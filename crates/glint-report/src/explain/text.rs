@@ -1,7 +1,10 @@
 //! `glint explain`'s default (`--format text`): the tree as indented text, one paragraph per
 //! ray, in the seed's vocabulary.
 
-use super::{Explained, interface_description, kind_label, light_description, rgb};
+use super::{
+    Explained, absorption_description, fresnel_description, interface_description, kind_label, light_description, rgb,
+    wavelength_description,
+};
 use glint_core::explain::{HitNode, RayEnd, RayNode};
 use glint_core::integrator::FeelerOutcome;
 use std::fmt::Write;
@@ -41,13 +44,21 @@ pub fn text(explained: &Explained) -> String {
 /// One ray and its subtree. `lead` starts the ray's own line, `indent` every line under it.
 fn node(out: &mut String, explained: &Explained, ray: &RayNode, lead: &str, indent: &str) {
     let weight = ray.weight.max_channel();
-    let head = format!("{lead}{} depth {} weight {weight:.3}", kind_label(ray.kind), ray.depth);
+    let mut head = format!("{lead}{} depth {} weight {weight:.3}", kind_label(ray.kind), ray.depth);
+    if let Some(wavelength) = ray.wavelength {
+        head.push_str(", ");
+        head.push_str(&wavelength_description(wavelength));
+    }
     let children = !ray.children.is_empty();
     // Lines under this ray carry a bar while children follow.
     let body = format!("{indent}{}   ", if children { "│" } else { " " });
+    let absorbed = ray.absorption.map(|absorbed| format!("{body}{}", absorption_description(&absorbed)));
     match &ray.end {
         RayEnd::Missed { background } => {
             let _ = writeln!(out, "{head}: hits nothing, background {}", rgb(*background));
+            if let Some(absorbed) = absorbed {
+                let _ = writeln!(out, "{absorbed}");
+            }
         }
         RayEnd::Hit(hit) => {
             let scene = explained.scene;
@@ -55,6 +66,9 @@ fn node(out: &mut String, explained: &Explained, ray: &RayNode, lead: &str, inde
             let material = scene.material_name(hit.material);
             let side = if hit.inside { " from inside" } else { "" };
             let _ = writeln!(out, "{head}: hits \"{object}\" ({material}){side} at distance {:.4}", hit.distance);
+            if let Some(absorbed) = absorbed {
+                let _ = writeln!(out, "{absorbed}");
+            }
             hit_lines(out, explained, hit, &body);
         }
     }
@@ -112,6 +126,9 @@ fn hit_lines(out: &mut String, explained: &Explained, hit: &HitNode, body: &str)
     }
     if let Some(interface) = &hit.interface {
         let _ = writeln!(out, "{body}{}", interface_description(interface));
+    }
+    if let Some(reflectance) = hit.fresnel {
+        let _ = writeln!(out, "{body}{}", fresnel_description(reflectance));
     }
     if hit.false_hits > 0 {
         let _ = writeln!(out, "{body}passed {} false hit(s) inside a higher-priority medium", hit.false_hits);

@@ -316,14 +316,15 @@ fn ray(markup: &mut Markup, frame: &Frame, view: View, node: &RayNode, tags: &mu
         let arrow =
             if missed { format!(r#" marker-end="url(#{})""#, style::arrow_id(node.kind)) } else { String::new() };
         markup.line(from, to, &format!(r#"stroke="{color}" stroke-width="{width:.2}" stroke-linecap="round"{arrow}"#));
-        if node.kind != RayKind::Camera && (to - from).length() > 30.0 {
+        let label = ray_label(node);
+        if !label.is_empty() && (to - from).length() > 30.0 {
             let across = (to - from).normalize_or_zero().perp() * 9.0;
-            let label = format!("{}{}", node.kind.letter(), node.depth);
-            markup.text(
-                (from + to) * 0.5 + across,
-                &label,
-                &format!(r#"{SMALL_FONT} fill="{color}" text-anchor="middle""#),
-            );
+            let at = (from + to) * 0.5 + across;
+            // A label with a wavelength or an absorption is one of several rays that may run
+            // side by side (a dispersive split's bands): it takes a free place, as tags do.
+            let shared = node.wavelength.is_some() || node.absorption.is_some();
+            let at = if shared { tags.place(at) } else { at };
+            markup.text(at, &label, &format!(r#"{SMALL_FONT} fill="{color}" text-anchor="middle""#));
         }
     } else if start.abs_diff_eq(end, 1.0e-6) && frame.contains(start) {
         // Straight along the view axis: a ring around where it starts.
@@ -332,6 +333,22 @@ fn ray(markup: &mut Markup, frame: &Frame, view: View, node: &RayNode, tags: &mu
     if let RayEnd::Hit(hit) = &node.end {
         hit_point(markup, frame, view, node, hit, tags);
     }
+}
+
+/// `T2` (kind and depth) for a reflected or refracted ray, the camera ray unnamed, then what
+/// only some rays have: `T2, 612.9 nm, keeps 0.25`.
+fn ray_label(node: &RayNode) -> String {
+    let mut parts = Vec::new();
+    if node.kind != RayKind::Camera {
+        parts.push(format!("{}{}", node.kind.letter(), node.depth));
+    }
+    if let Some(wavelength) = node.wavelength {
+        parts.push(format!("{wavelength:.1} nm"));
+    }
+    if let Some(absorbed) = node.absorption {
+        parts.push(format!("keeps {}", super::grey_or_rgb(absorbed.kept)));
+    }
+    parts.join(", ")
 }
 
 fn hit_point(markup: &mut Markup, frame: &Frame, view: View, node: &RayNode, hit: &HitNode, tags: &mut Tags) {
@@ -351,6 +368,11 @@ fn hit_point(markup: &mut Markup, frame: &Frame, view: View, node: &RayNode, hit
         Some(Interface::TotalInternalReflection { mu1, mu2 }) => Some(format!("TIR {mu1:.2}\u{2192}{mu2:.2}")),
         Some(Interface::ThinSheet) => Some("thin sheet".to_string()),
         None => None,
+    };
+    let tag = match (tag, hit.fresnel) {
+        (Some(tag), Some(reflectance)) => Some(format!("{tag}, F {}", super::grey_or_rgb(reflectance))),
+        (None, Some(reflectance)) => Some(format!("F {}", super::grey_or_rgb(reflectance))),
+        (tag, None) => tag,
     };
     let tag = match (tag, hit.at_depth_limit) {
         (Some(tag), true) => Some(format!("{tag}, depth limit")),
