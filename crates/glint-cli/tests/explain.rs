@@ -60,10 +60,14 @@ fn the_text_tree_names_the_glass_its_refractions_and_the_seeds_bound() {
         "pixel (12, 18) of 40x30, sample 0 of 9, max depth 8",
         "camera depth 0 weight 1.000: hits \"glass ball\" (glass) at distance 5.857",
         "refraction 1.00 -> 1.51",
-        "T depth 1 weight 0.959: hits \"glass ball\" (glass) from inside",
+        // The ready glass weighs R by its exact Fresnel reflectance F and T by 1 - F.
+        "│   Fresnel F 0.042",
+        "├─ R depth 1 weight 0.042: hits \"floor\"",
+        "T depth 1 weight 0.958: hits \"glass ball\" (glass) from inside",
         "no local colour (seed: none inside a transparent object)",
         "refraction 1.51 -> 1.00",
-        "attenuated to 91.9%",
+        // The feeler from the floor under the ball keeps 1 - F at each of its two crossings.
+        "attenuated to 91.6%",
         "hits nothing, background (0.220 0.420 0.820)",
         "tree: 8 rays (camera 1, R 3, T 4), 6 hits, 6 shadow feelers, deepest level 4",
         "the seed's bound is n + 2 = 4 per hit with n = 2 lights",
