@@ -53,3 +53,84 @@ def test_explain_refuses_formats_and_views_it_does_not_have(small_scene_path):
         scene.explain(0, 0, format="png")
     with pytest.raises(ValueError, match="unknown view `back`: the views are top, side, front"):
         scene.explain(0, 0, format="svg", view="back")
+
+
+#: A block of dispersive, absorbing glass with exact Fresnel, seen face-on by the centre pixel of a
+#: 3 x 3 image: every optics field of the schema's version 2 in one tree.
+OPTICS = """
+[render]
+width = 3
+height = 3
+samples = 1
+max_depth = 3
+background = [1, 1, 1]
+
+[camera]
+position = [0, 0, -5]
+look_at = [0, 0, 0]
+fov = 20
+
+[[light]]
+type = "point"
+position = [0, 10, -10]
+
+[[object]]
+name = "block"
+type = "box"
+min = [-1, -1, 0]
+max = [1, 1, 2]
+
+[object.material]
+color = [1, 1, 1]
+diffuse = 0
+specular = 0
+transparency = 1
+ior = 1.5
+fresnel = "exact"
+attenuation_color = [0.5, 0.5, 0.5]
+attenuation_distance = 1
+dispersion = 0.5
+dispersion_samples = 4
+"""
+
+
+def test_explain_s_json_carries_fresnel_absorption_and_wavelengths(run_glint, tmp_path):
+    path = tmp_path / "optics.toml"
+    path.write_text(OPTICS)
+    explained = glint.load(path).explain(1, 1, format="json")
+    assert explained == json.loads(run_glint("explain", path, "--pixel", "1,1", "--format", "json").stdout)
+    assert explained["version"] == 2
+    tree = explained["tree"]
+    # Face-on: F = ((1.5 - 1) / (1.5 + 1))^2 (Hecht, Optics, 4.6.2), the same in every channel.
+    assert tree["hit"]["fresnel"] == pytest.approx([0.04] * 3, abs=1e-6)
+    assert "wavelength" not in tree and "absorption" not in tree
+    bands = [child for child in tree["children"] if child["kind"] == "refracted"]
+    assert len(bands) == 4
+    wavelengths = [band["wavelength"] for band in bands]
+    assert wavelengths == sorted(set(wavelengths)) and all(400 <= w < 700 for w in wavelengths)
+    for band in bands:
+        # Beer-Lambert over the block's thickness: 0.5 ^ (2 / 1).
+        assert band["absorption"]["length"] == pytest.approx(2.0, abs=1e-4)
+        assert band["absorption"]["kept"] == pytest.approx([0.25] * 3, abs=1e-5)
+        # Leaving face-on by the band's own index (Cauchy's, at its wavelength).
+        interface = band["hit"]["interface"]
+        leaving = ((interface["mu1"] - interface["mu2"]) / (interface["mu1"] + interface["mu2"])) ** 2
+        assert band["hit"]["fresnel"] == pytest.approx([leaving] * 3, abs=1e-6)
+    assert bands[0]["hit"]["interface"]["mu1"] > bands[-1]["hit"]["interface"]["mu1"], "blue bends most"
+    text = glint.load(path).explain(1, 1, format="text")
+    assert "Fresnel F 0.040" in text and "absorbed over 2.000: keeps (0.250 0.250 0.250)" in text
+    assert f"wavelength {wavelengths[0]:.1f} nm" in text
+
+
+def test_explain_leaves_the_optics_fields_out_where_no_material_uses_them(small_scene_path):
+    """The small scene's glass is the ready one (exact Fresnel): with its own plain glass, no
+    node of the tree carries a field of version 2."""
+    plain_glass = "material = { transparency = 0.9, reflective = 0.1, ior = 1.5 }"
+    small_scene_path.write_text(small_scene_path.read_text().replace('material = "glass"', plain_glass))
+    tree = glint.load(small_scene_path).explain(12, 9)["tree"]
+    pending = [tree]
+    while pending:
+        node = pending.pop()
+        assert "wavelength" not in node and "absorption" not in node, node
+        assert node["end"] == "missed" or "fresnel" not in node["hit"], node
+        pending.extend(node["children"])
