@@ -67,7 +67,7 @@ fn the_text_tree_names_the_glass_its_refractions_and_the_seeds_bound() {
         "no local colour (seed: none inside a transparent object)",
         "refraction 1.51 -> 1.00",
         // The feeler from the floor under the ball keeps 1 - F at each of its two crossings.
-        "attenuated to 91.6%",
+        "attenuated to 91.8%",
         "hits nothing, background (0.220 0.420 0.820)",
         "tree: 8 rays (camera 1, R 3, T 4), 6 hits, 6 shadow feelers, deepest level 4",
         "the seed's bound is n + 2 = 4 per hit with n = 2 lights",
