@@ -90,3 +90,23 @@ pub(crate) fn absorption_description(absorbed: &Absorbed) -> String {
         format!("absorbed over an endless path (it hit nothing): keeps {}", rgb(absorbed.kept))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_optics_lines_name_grey_as_one_number_and_an_endless_path_in_words() {
+        assert_eq!(fresnel_description(Color::gray(0.04)), "Fresnel F 0.040");
+        assert_eq!(fresnel_description(Color::new(0.937, 0.713, 0.432)), "Fresnel F (0.937 0.713 0.432)");
+        assert_eq!(wavelength_description(612.94), "wavelength 612.9 nm");
+        let block = Absorbed { length: 2.0, kept: Color::gray(0.25) };
+        assert_eq!(absorption_description(&block), "absorbed over 2.000: keeps (0.250 0.250 0.250)");
+        // A ray that hit nothing inside a medium: 0.5 ^ infinity keeps nothing.
+        let lost = Absorbed { length: f32::INFINITY, kept: Color::BLACK };
+        assert_eq!(
+            absorption_description(&lost),
+            "absorbed over an endless path (it hit nothing): keeps (0.000 0.000 0.000)"
+        );
+    }
+}
