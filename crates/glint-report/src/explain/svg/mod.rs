@@ -67,8 +67,15 @@ pub fn svg(explained: &Explained, view: View) -> String {
         }
     }
     let mut tags = Tags::default();
+    let mut shared_labels = Vec::new();
     for node in tree.walk() {
-        ray(&mut markup, &frame, view, node, &mut tags);
+        shared_labels.extend(ray(&mut markup, &frame, view, node, &mut tags));
+    }
+    // Labels of rays that may run side by side (a dispersive split's bands) go last, each
+    // in a free place clear of the hit tags and of each other.
+    for (at, label, color) in shared_labels {
+        let at = tags.place(at);
+        markup.text(at, &label, &format!(r#"{SMALL_FONT} fill="{color}" text-anchor="middle""#));
     }
     lights(&mut markup, scene, &frame, view);
     camera(&mut markup, &frame, view, tree);
@@ -302,7 +309,15 @@ fn amount(color: Color) -> String {
 
 /// One ray: a line from its origin to its hit (a dot there, the normal, what the surface did
 /// to the light) or, when it hit nothing, to the frame's edge with an arrowhead.
-fn ray(markup: &mut Markup, frame: &Frame, view: View, node: &RayNode, tags: &mut Tags) {
+/// Returns, instead of drawing it, the label of a ray with a wavelength or an absorption:
+/// where it would go, the text and its colour.
+fn ray(
+    markup: &mut Markup,
+    frame: &Frame,
+    view: View,
+    node: &RayNode,
+    tags: &mut Tags,
+) -> Option<(Vec2, String, &'static str)> {
     let color = style::ray_color(node.kind);
     let width = style::ray_width(node.weight.max_channel());
     let start = view.project(node.origin);
@@ -311,6 +326,7 @@ fn ray(markup: &mut Markup, frame: &Frame, view: View, node: &RayNode, tags: &mu
         RayEnd::Missed { .. } => view.project(node.origin + node.direction * (frame.diagonal() * 2.0 + 1.0)),
     };
     let missed = matches!(node.end, RayEnd::Missed { .. });
+    let mut shared_label = None;
     if let Some((from, to)) = frame.clip(start, end) {
         let (from, to) = (frame.pixel(from), frame.pixel(to));
         let arrow =
@@ -320,11 +336,11 @@ fn ray(markup: &mut Markup, frame: &Frame, view: View, node: &RayNode, tags: &mu
         if !label.is_empty() && (to - from).length() > 30.0 {
             let across = (to - from).normalize_or_zero().perp() * 9.0;
             let at = (from + to) * 0.5 + across;
-            // A label with a wavelength or an absorption is one of several rays that may run
-            // side by side (a dispersive split's bands): it takes a free place, as tags do.
-            let shared = node.wavelength.is_some() || node.absorption.is_some();
-            let at = if shared { tags.place(at) } else { at };
-            markup.text(at, &label, &format!(r#"{SMALL_FONT} fill="{color}" text-anchor="middle""#));
+            if node.wavelength.is_some() || node.absorption.is_some() {
+                shared_label = Some((at, label, color));
+            } else {
+                markup.text(at, &label, &format!(r#"{SMALL_FONT} fill="{color}" text-anchor="middle""#));
+            }
         }
     } else if start.abs_diff_eq(end, 1.0e-6) && frame.contains(start) {
         // Straight along the view axis: a ring around where it starts.
@@ -333,6 +349,7 @@ fn ray(markup: &mut Markup, frame: &Frame, view: View, node: &RayNode, tags: &mu
     if let RayEnd::Hit(hit) = &node.end {
         hit_point(markup, frame, view, node, hit, tags);
     }
+    shared_label
 }
 
 /// `T2` (kind and depth) for a reflected or refracted ray, the camera ray unnamed, then what
