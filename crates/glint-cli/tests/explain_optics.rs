@@ -211,6 +211,10 @@ fn a_dispersive_prism_splits_the_camera_ray_into_one_ray_a_band() {
     assert_eq!(text.matches(" nm: hits").count(), 8, "four bands, each in and out: {text}");
     let dot = explain(&prism(), "dot");
     assert_eq!(dot.matches(r"\nwavelength ").count(), 8, "{dot}");
+    let svg = explain(&prism(), "svg");
+    for wavelength in &wavelengths {
+        assert!(svg.contains(&format!(">T1, {wavelength:.1} nm<")), "the band at {wavelength} nm in:\n{svg}");
+    }
 }
 
 fn gold_ball() -> String {
