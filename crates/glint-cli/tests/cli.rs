@@ -257,7 +257,11 @@ fn presets_lists_the_seeds_table() {
     let text = String::from_utf8_lossy(&glint(dir.path(), &["presets"]).stdout).into_owned();
     assert!(text.contains("diamond        2.417"), "{text}");
     assert!(text.contains("dense_glass    1.66"), "{text}");
-    assert!(text.contains("glass      clear glass"), "{text}");
+    assert!(text.contains("glass      Fresnel  clear glass"), "{text}");
+    assert!(text.contains("mirror              a silvered mirror"), "{text}");
+    // The metals, with Johnson and Christy's gold at 630 / 532 / 465 nm.
+    assert!(text.contains("gold       0.188 0.544 1.332    3.403 2.231 1.869"), "{text}");
+    assert!(text.contains("chrome     3.145 3.034 2.456"), "{text}");
 }
 
 #[test]
