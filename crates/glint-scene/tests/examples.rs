@@ -45,6 +45,9 @@ fn the_issue_lists_these_examples() {
         "many-spheres",
         "glass-dragon",
         "shapes",
+        "dispersion",
+        "absorption",
+        "metals",
     ] {
         assert!(names.iter().any(|name| name == required), "examples/{required}.toml is missing");
     }
