@@ -71,3 +71,96 @@ def test_a_scene_pickles_with_its_mesh_files(root, tmp_path, monkeypatch):
     after, _ = copy.render(width=24, height=16)
     assert np.array_equal(before.view(np.uint32), after.view(np.uint32))
     assert copy.digest() == scene.digest()
+
+
+OPTICS_TOML = """
+[render]
+width = 40
+height = 24
+samples = 2
+background = [0.5, 0.6, 0.8]
+
+[camera]
+position = [0, 1.2, -5]
+look_at = [0, 0.7, 0]
+
+[materials.teal]
+preset = "glass"
+fresnel = "exact"
+attenuation_color = [0.3, 0.8, 0.7]
+attenuation_distance = 0.5
+dispersion = 1.0
+dispersion_samples = 5
+
+[materials.measured_gold]
+metal = "gold"
+specular = 1
+diffuse = 0
+
+[[light]]
+type = "point"
+position = [-4, 6, -5]
+
+[[object]]
+type = "plane"
+point = [0, 0, 0]
+normal = [0, 1, 0]
+material = { color = { pattern = "checker", colors = [[0.9, 0.9, 0.9], [0.2, 0.2, 0.2]] } }
+
+[[object]]
+type = "sphere"
+center = [-1.1, 0.7, 0]
+radius = 0.7
+material = "teal"
+
+[[object]]
+type = "sphere"
+center = [1.1, 0.7, 0]
+radius = 0.7
+material = "measured_gold"
+
+[[object]]
+type = "sphere"
+center = [0, 0.3, -1.5]
+radius = 0.3
+material = { metal = { n = [1.5, 1.5, 1.5], k = [3, 3, 3] }, diffuse = 0 }
+"""
+
+
+def build_optics():
+    scene = glint.Scene()
+    scene.set_render(width=40, height=24, samples=2, background=[0.5, 0.6, 0.8])
+    scene.set_camera(position=(0, 1.2, -5), look_at=(0, 0.7, 0))
+    scene.add_material(
+        "teal", preset="glass", fresnel="exact", attenuation_color=[0.3, 0.8, 0.7], attenuation_distance=0.5,
+        dispersion=1.0, dispersion_samples=5,
+    )
+    scene.add_material("measured_gold", metal="gold", specular=1, diffuse=0)
+    scene.add_point_light(position=[-4, 6, -5])
+    scene.add_plane(material={"color": {"pattern": "checker", "colors": [[0.9, 0.9, 0.9], [0.2, 0.2, 0.2]]}})
+    scene.add_sphere(center=(-1.1, 0.7, 0), radius=0.7, material="teal")
+    scene.add_sphere(center=(1.1, 0.7, 0), radius=0.7, material="measured_gold")
+    scene.add_sphere(center=(0, 0.3, -1.5), radius=0.3,
+                     material={"metal": {"n": [1.5, 1.5, 1.5], "k": [3, 3, 3]}, "diffuse": 0})
+    return scene
+
+
+def test_the_builder_takes_the_optics_keys_as_the_file_does(tmp_path):
+    # Fresnel, absorption, dispersion and metals pass through to the document, so the built
+    # scene renders bit for bit as the same scene written as TOML.
+    built, stats = build_optics().render()
+    path = tmp_path / "optics.toml"
+    path.write_text(OPTICS_TOML)
+    loaded, _ = glint.load(str(path)).render()
+    assert np.isfinite(built).all()
+    assert stats["rays"]["refracted"] > 0
+    assert np.array_equal(built.view(np.uint32), loaded.view(np.uint32))
+    # Gold's measured index reflects more red than blue: its ball is warm.
+    gold = built[10:15, 24:29].reshape(-1, 3).mean(axis=0)
+    assert gold[0] > 1.2 * gold[2], gold
+    # Without its optics keys the teal glass is the ready glass: the image differs.
+    plain = glint.loads(
+        OPTICS_TOML.replace('fresnel = "exact"\nattenuation_color = [0.3, 0.8, 0.7]\n', "")
+        .replace("attenuation_distance = 0.5\ndispersion = 1.0\ndispersion_samples = 5\n", "")
+    )
+    assert not np.array_equal(plain.render()[0], built)

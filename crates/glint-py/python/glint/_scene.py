@@ -200,7 +200,15 @@ class Scene:
 
     def add_material(self, name, preset=None, **keys):
         """Adds ``[materials.NAME]``: from a ready material (``preset="glass"``), or
-        ``extends=`` another, and its keys (color, diffuse, reflective, transparency, ior...)."""
+        ``extends=`` another, and its keys (color, diffuse, reflective, transparency, ior...).
+
+        The optics keys pass through as the scene format has them (docs/scene-format.md):
+        ``fresnel="none" | "schlick" | "exact"``; the absorption of the material's medium,
+        ``attenuation_color=[r, g, b]`` and ``attenuation_distance=d`` (glTF's Beer-Lambert
+        law) or POV-Ray's ``fade_distance``, ``fade_power`` and ``fade_color``;
+        ``dispersion=`` (glTF's 20 / V_d) or ``abbe=`` (V_d), with ``dispersion_samples=N``;
+        and ``metal="gold"`` (a measured metal, as ``glint presets`` lists them) or
+        ``metal={"n": [r, g, b], "k": [r, g, b]}``."""
         self._edit().setdefault("materials", {})[name] = _plain({"preset": preset, **keys})
         return self
 
