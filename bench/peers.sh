@@ -11,7 +11,8 @@
 #     --no-embree  skip the Embree comparison
 #     --pgo        time glint's profile-guided build (bench/pgo-build.sh, about 7 minutes more)
 # Environment: RUNS, OUT, THREADS (default: nproc; POV-Ray +WT$THREADS and glint -t $THREADS),
-# WIDTH/HEIGHT (default 1920x1080), GATE_TRIES (default 8: attempts of each timed run, see
+# WIDTH/HEIGHT (default 1920x1080), PAIRS (the scene pairs, default
+# "whitted:8 glass-stack:10 many-spheres:8 optics:8": name:depth), GATE_TRIES (default 8: attempts of each timed run, see
 # bench/idle_gate.py), CARGO_BUILD_JOBS and CARGO_TARGET_DIR (passed to cargo).
 # Then, or again later: python3 bench/peers_table.py DIR (peers.sh runs it at the end).
 set -euo pipefail
@@ -104,7 +105,7 @@ povray -D -A +W64 +H64 +FN +Ibench/povray/whitted.pov +O"$povtmp/warm-up-pov.png
 # glint renders its examples with the ready dielectrics' fixed split (`fresnel = "none"` on
 # glass, water and diamond, what they were before issue 30), written to $out/scenes. The
 # optics pair (Fresnel, fade, dispersion; bench/PEERS.md) has its glint half beside its .pov.
-pairs="whitted:8 glass-stack:10 many-spheres:8 optics:8"
+pairs=${PAIRS:-"whitted:8 glass-stack:10 many-spheres:8 optics:8"}
 mkdir -p "$out/scenes"
 ln -sfn "$root/examples/meshes" "$out/scenes/meshes"   # glass-stack's brilliant
 glint_scene() {

@@ -63,12 +63,12 @@ plane { y, 0 texture { Checkerboard } }
 }
 
 // 1. Dispersive prism: an equilateral triangular bar (side 1.2, on the floor, axis along x),
-//    built as the intersection of a box and two rotated half-space boxes.
+//    built as the intersection of a box and two tilted half-spaces (planes).
 #declare W = 0.6;   // half the base width
 intersection {
   box { <-1.0, 0, -W - 1>, <1.0, 2, W + 1> }                               // ends and base
-  box { <-2, -20, -20>, <2, 0, 20> rotate -60 * x translate -W * z }        // face towards -z
-  box { <-2, -20, -20>, <2, 0, 20> rotate  60 * x translate  W * z }        // face towards +z
+  plane { y, 0 rotate -60 * x translate -W * z }                           // face towards -z
+  plane { y, 0 rotate  60 * x translate  W * z }                           // face towards +z
   texture { Fresnel_Glass }
   interior_texture { Fresnel_Glass_Inside }
   interior { ior 1.52 dispersion 1.1 dispersion_samples Disp_Samples }

@@ -17,7 +17,7 @@ use crate::bvh::TraversalCounter;
 use crate::geometry::{Candidate, Primitive, UvNeed};
 use crate::integrator::MediaStack;
 use crate::material::Material;
-use crate::math::spectrum::{SpectralBand, spectral_bands};
+use crate::math::spectrum::{Cauchy, SpectralBand, spectral_bands};
 use crate::math::{Color, Ray};
 use arrayvec::ArrayVec;
 use std::ops::ControlFlow;
@@ -33,6 +33,8 @@ pub(super) struct SceneOptics {
     pub has_dispersion: bool,
     /// Each material's wavelength bands; empty for a material without dispersion.
     pub spectral_bands: Vec<Vec<SpectralBand>>,
+    /// Each dispersive material's index as a function of wavelength, fitted once.
+    pub cauchy: Vec<Option<Cauchy>>,
 }
 
 impl SceneOptics {
@@ -45,6 +47,10 @@ impl SceneOptics {
                 material.is_transparent() && (material.fresnel.is_on() || !material.absorption.is_none())
             }),
             has_dispersion: materials.iter().any(|material| material.dispersion.is_some()),
+            cauchy: materials
+                .iter()
+                .map(|material| material.dispersion.map(|dispersion| dispersion.cauchy(material.ior)))
+                .collect(),
             spectral_bands: materials
                 .iter()
                 .map(|material| {
@@ -83,6 +89,12 @@ impl Scene {
     #[inline]
     pub fn has_ordered_feelers(&self) -> bool {
         self.optics.ordered_feelers
+    }
+
+    /// Cauchy's fit of the index of the medium of `object`'s interior, where it disperses.
+    #[inline]
+    pub fn cauchy_of(&self, object: ObjectId) -> Option<Cauchy> {
+        self.optics.cauchy[self.object(object).material.0 as usize]
     }
 
     /// The wavelength bands of the medium of `object`'s interior; none where it is clear
