@@ -31,7 +31,7 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift ;;
     --no-embree) embree=0 ;;
     --pgo) pgo=1 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "peers: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
   shift
