@@ -66,7 +66,7 @@ plane { y, 0 texture { Checkerboard } }
 //    built as the intersection of a box and two tilted half-spaces (planes).
 #declare W = 0.6;   // half the base width
 intersection {
-  box { <-1.0, 0, -W - 1>, <1.0, 2, W + 1> }                               // ends and base
+  box { <-1.0, 0, -W>, <1.0, 1.04, W> }                                     // ends, base, apex
   plane { y, 0 rotate -60 * x translate -W * z }                           // face towards -z
   plane { y, 0 rotate  60 * x translate  W * z }                           // face towards +z
   texture { Fresnel_Glass }
