@@ -92,10 +92,8 @@ impl Tracer<'_> {
 
     #[inline(never)]
     fn indices_at_wavelength(&self, before: &MediaStack, transition: &Transition, wavelength: f32) -> (f32, f32) {
-        let at = |medium: Option<ObjectId>, ior: f32| match medium
-            .and_then(|object| self.scene.material_of(object).dispersion)
-        {
-            Some(dispersion) => dispersion.cauchy(ior).index_at(wavelength),
+        let at = |medium: Option<ObjectId>, ior: f32| match medium.and_then(|object| self.scene.cauchy_of(object)) {
+            Some(cauchy) => cauchy.index_at(wavelength),
             None => ior,
         };
         let (from, into) = self.sides(before, transition);
