@@ -184,12 +184,7 @@ impl Tracer<'_> {
 
     #[inline(never)]
     fn absorbed_in_medium<R: TraceRecorder>(&self, state: &RayState, length: f32, recorder: &mut R) -> Option<Color> {
-        let current = state.media.current(|object| self.scene.interior_of(object))?;
-        let absorption = &self.scene.material_of(current.object).absorption;
-        if absorption.is_none() {
-            return None;
-        }
-        let kept = absorption.transmittance(length);
+        let kept = self.scene.medium_absorption(&state.media)?.transmittance(length);
         recorder.absorbed(length, kept);
         Some(kept)
     }

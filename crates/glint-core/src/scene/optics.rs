@@ -16,7 +16,7 @@ use crate::accel::FeelerCells;
 use crate::bvh::TraversalCounter;
 use crate::geometry::{Candidate, Primitive, UvNeed};
 use crate::integrator::MediaStack;
-use crate::material::Material;
+use crate::material::{Absorption, Material};
 use crate::math::spectrum::{Cauchy, SpectralBand, spectral_bands};
 use crate::math::{Color, Ray};
 use arrayvec::ArrayVec;
@@ -211,11 +211,15 @@ impl Scene {
         if !self.optics.has_absorption {
             return Color::WHITE;
         }
-        let Some(current) = media.current(|object| self.interior_of(object)) else { return Color::WHITE };
+        self.medium_absorption(media)
+            .map_or(Color::WHITE, |absorption| absorption.transmittance((t_to - t_from) * speed))
+    }
+
+    /// The absorption of the medium a ray inside `media` is in; `None` where it is clear.
+    /// What rays and feelers alike ask for each stretch they travel.
+    pub fn medium_absorption(&self, media: &MediaStack) -> Option<&Absorption> {
+        let current = media.current(|object| self.interior_of(object))?;
         let absorption = &self.material_of(current.object).absorption;
-        if absorption.is_none() {
-            return Color::WHITE;
-        }
-        absorption.transmittance((t_to - t_from) * speed)
+        (!absorption.is_none()).then_some(absorption)
     }
 }
