@@ -34,7 +34,7 @@ impl AxisBox {
     /// A ray parallel to a slab is handled without dividing by zero, so no NaN appears for
     /// origins on a slab boundary.
     #[inline]
-    fn slabs(&self, ray: &Ray) -> Option<(Candidate, Candidate)> {
+    pub(super) fn slabs(&self, ray: &Ray) -> Option<(Candidate, Candidate)> {
         let mut near = Candidate { t: f32::NEG_INFINITY, part: 0, u: 0.0, v: 0.0 };
         let mut far = Candidate { t: f32::INFINITY, part: 0, u: 0.0, v: 0.0 };
         for axis in 0..3 {

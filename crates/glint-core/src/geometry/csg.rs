@@ -9,6 +9,7 @@
 //! closed shape whose normals point out. The media stack sees it as one object: entering and
 //! leaving follow the (turned) normals.
 
+use super::csg_span::{intersection_span, spans_apply};
 use super::{Candidate, Intersect, LocalHit, Primitive, UvNeed};
 use crate::bvh::{TraversalCounter, Uncounted};
 use crate::math::{Bounds3, Ray, Vec3A};
@@ -48,6 +49,9 @@ pub struct Csg {
     bounds: Bounds3,
     /// Bits of a candidate's part that hold the child's index.
     index_bits: u32,
+    /// An intersection of boxes, balls and half-spaces, found by its span along the ray
+    /// ([`super::csg_span`]) instead of by containment tests.
+    by_spans: bool,
 }
 
 impl Csg {
@@ -67,7 +71,8 @@ impl Csg {
             CsgOperation::Difference => children[0].world_bounds(),
         };
         let index_bits = usize::BITS - (children.len() - 1).leading_zeros();
-        Ok(Self { operation, children, bounds, index_bits })
+        let by_spans = operation == CsgOperation::Intersection && spans_apply(&children);
+        Ok(Self { operation, children, bounds, index_bits, by_spans })
     }
 
     pub fn operation(&self) -> CsgOperation {
@@ -157,13 +162,51 @@ impl Csg {
         }
         ControlFlow::Continue(())
     }
+
+    /// [`Csg::visit_kept`] for an intersection of convex children: the entry and the exit of
+    /// its span, where each lies within `0 < t < t_max` of its child; with `nearer_only`,
+    /// the exit only where the entry is not visited.
+    #[inline(never)]
+    fn visit_span(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        nearer_only: bool,
+        visit: &mut dyn FnMut(Candidate) -> ControlFlow<()>,
+    ) -> ControlFlow<()> {
+        let Some((enter, exit)) = intersection_span(&self.children, ray) else { return ControlFlow::Continue(()) };
+        let mut visited = false;
+        for end in [enter, exit].into_iter().flatten() {
+            if end.is_within(t_max) && !(nearer_only && visited) {
+                visited = true;
+                visit(self.kept_candidate(end.index, false, &end.on_csg_ray()))?;
+            }
+        }
+        ControlFlow::Continue(())
+    }
 }
 
 impl Csg {
+    /// The kept hits by spans where the children allow it, else by containment.
+    #[inline(always)]
+    fn visit_kept_or_span<C: TraversalCounter>(
+        &self,
+        ray: &Ray,
+        t_max: f32,
+        nearer_only: bool,
+        stats: &mut C,
+        visit: &mut dyn FnMut(Candidate) -> ControlFlow<()>,
+    ) -> ControlFlow<()> {
+        if self.by_spans {
+            return self.visit_span(ray, t_max, nearer_only, visit);
+        }
+        self.visit_kept(ray, t_max, nearer_only, stats, visit)
+    }
+
     /// The nearest kept hit, counting the parts' traversal work into `stats`.
     pub fn intersect_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<Candidate> {
         let mut nearest: Option<Candidate> = None;
-        let _ = self.visit_kept(ray, t_max, true, stats, &mut |candidate| {
+        let _ = self.visit_kept_or_span(ray, t_max, true, stats, &mut |candidate| {
             nearest = Some(candidate);
             ControlFlow::Continue(())
         });
@@ -181,13 +224,13 @@ impl Csg {
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
-        self.visit_kept(ray, t_max, false, stats, visit)
+        self.visit_kept_or_span(ray, t_max, false, stats, visit)
     }
 
     /// Whether any kept hit lies within `t_max`, counting the parts' traversal work into
     /// `stats`: the first one found ends the search.
     pub fn occluded_counted<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> bool {
-        self.visit_kept(ray, t_max, false, stats, &mut |_| ControlFlow::Break(())).is_break()
+        self.visit_kept_or_span(ray, t_max, false, stats, &mut |_| ControlFlow::Break(())).is_break()
     }
 
     /// The child's own surface at the hit, its normals turned for a subtracted child.
@@ -235,7 +278,7 @@ impl Intersect for Csg {
     where
         F: FnMut(Candidate) -> ControlFlow<()>,
     {
-        self.visit_kept(ray, t_max, false, &mut Uncounted, visit)
+        self.visit_kept_or_span(ray, t_max, false, &mut Uncounted, visit)
     }
 
     fn occluded(&self, ray: &Ray, t_max: f32) -> bool {
@@ -387,6 +430,66 @@ mod tests {
             }
         }
         assert!(hit > 400, "{hit} of 1000 found a kept hit");
+    }
+
+    /// Every kept hit, the nearest and the any-hit answer of `csg` for the rays of a fan
+    /// from inside and outside, found by spans and by the general containment search.
+    fn assert_spans_agree_with_containment(csg: Csg) -> usize {
+        assert!(csg.by_spans);
+        let by_containment = Csg { by_spans: false, ..csg.clone() };
+        let mut hit = 0;
+        for step in 0..600 {
+            let outside = fan_ray(step);
+            // Every third ray starts inside the shape, near its middle.
+            let ray = if step % 3 == 0 { Ray::new(Vec3A::new(0.05, 0.1, 0.02), outside.direction) } else { outside };
+            for t_max in [f32::INFINITY, 3.2] {
+                let surfaces = |csg: &Csg| {
+                    let mut found = Vec::new();
+                    let _ = csg.for_each_hit(&ray, t_max, &mut |c| {
+                        found.push((c.t, csg.surface(&ray, &c).normal));
+                        ControlFlow::Continue(())
+                    });
+                    found.sort_by(|a, b| a.0.total_cmp(&b.0));
+                    found
+                };
+                assert_eq!(surfaces(&csg), surfaces(&by_containment), "ray {step}, t_max {t_max}");
+                let nearest = csg.intersect(&ray, t_max);
+                assert_eq!(nearest, by_containment.intersect(&ray, t_max), "ray {step}, t_max {t_max}");
+                assert_eq!(csg.occluded(&ray, t_max), by_containment.occluded(&ray, t_max));
+                hit += usize::from(nearest.is_some());
+            }
+        }
+        hit
+    }
+
+    #[test]
+    fn an_intersection_of_boxes_balls_and_half_spaces_is_found_by_spans_as_by_containment() {
+        // The optics pair's prism: a box cut by two tilted half-spaces, turned and moved.
+        let tilted = |angle: f32, z: f32| {
+            Primitive::new(
+                Shape::Plane(crate::geometry::Plane),
+                Transform::rotation_x(angle.to_radians()).then(&Transform::translation(Vec3A::new(0.0, 0.0, z))),
+            )
+        };
+        let bar = Primitive::new(
+            Shape::Box(AxisBox::new(Vec3A::new(-1.0, -0.5, -0.6), Vec3A::new(1.0, 0.54, 0.6))),
+            Transform::rotation_y(0.3),
+        );
+        let prism = Csg::new(CsgOperation::Intersection, vec![bar, tilted(-60.0, -0.6), tilted(60.0, 0.6)]).unwrap();
+        let hit = assert_spans_agree_with_containment(prism);
+        assert!(hit > 300, "{hit} of 1200 met the prism");
+        // A lens of two balls, cut flat by a half-space.
+        let lens = Csg::new(
+            CsgOperation::Intersection,
+            vec![
+                ball(-1.5, 2.0),
+                ball(1.5, 2.0),
+                Primitive::new(Shape::Plane(crate::geometry::Plane), Transform::translation(Vec3A::new(0.0, 0.8, 0.0))),
+            ],
+        )
+        .unwrap();
+        let hit = assert_spans_agree_with_containment(lens);
+        assert!(hit > 300, "{hit} of 1200 met the lens");
     }
 
     #[test]

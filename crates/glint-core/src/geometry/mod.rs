@@ -13,6 +13,7 @@ mod axis_box;
 mod capsule;
 mod cone;
 mod csg;
+mod csg_span;
 mod cylinder;
 mod disk;
 mod mesh;
@@ -343,6 +344,7 @@ impl Intersect for Shape {
         dispatch!(self, shape => shape.is_closed())
     }
 
+    #[inline]
     fn contains(&self, point: Vec3A) -> bool {
         dispatch!(self, shape => shape.contains(point))
     }

@@ -94,7 +94,7 @@ impl Primitive {
     /// The ray in the shape's coordinates, and the parameter shift that took (see
     /// [`Transform::inverse_ray_past_error`]).
     #[inline]
-    fn shape_ray(&self, ray: &Ray) -> (Ray, f32) {
+    pub(super) fn shape_ray(&self, ray: &Ray) -> (Ray, f32) {
         if self.shape_in_world { (*ray, 0.0) } else { self.world_from_object.inverse_ray_past_error(ray) }
     }
 

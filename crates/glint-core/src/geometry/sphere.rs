@@ -20,7 +20,7 @@ impl Sphere {
     /// Both roots of `|o + t d - c|^2 = r^2`, ordered, or `None` for a miss, in the precise
     /// form of [`line_ball_roots`].
     #[inline]
-    fn roots(&self, ray: &Ray) -> Option<(f32, f32)> {
+    pub(super) fn roots(&self, ray: &Ray) -> Option<(f32, f32)> {
         line_ball_roots(ray.origin - self.center, ray.direction, self.radius * self.radius)
     }
 }

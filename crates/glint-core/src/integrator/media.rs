@@ -72,9 +72,17 @@ impl MediaStack {
 
     /// The medium the ray is in: the highest priority, the latest entered among equals.
     /// `interior_of` gives each object's medium (the scene's [`crate::scene::Scene::interior_of`]).
+    #[inline]
     pub fn current(&self, interior_of: impl Fn(ObjectId) -> Option<Interior>) -> Option<Interior> {
-        // `max_by_key` keeps the last of equal maxima: the latest entered.
-        self.objects().iter().filter_map(|&object| interior_of(object)).max_by_key(|interior| interior.priority)
+        match self.len {
+            // Outside everything, or inside one medium: most rays, answered without a search.
+            0 => None,
+            1 => interior_of(self.objects[0]),
+            // `max_by_key` keeps the last of equal maxima: the latest entered.
+            _ => {
+                self.objects().iter().filter_map(|&object| interior_of(object)).max_by_key(|interior| interior.priority)
+            }
+        }
     }
 
     /// Index of the medium the ray is in.

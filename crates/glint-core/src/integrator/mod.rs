@@ -287,14 +287,8 @@ impl<'scene> Tracer<'scene> {
             counters.total_internal_reflections += 1;
         }
         let (reflected_weight, transmitted_weight) = if material.has_angular_weights() {
-            let weights = self.angular_weights(
-                ray.direction,
-                at.shading_normal,
-                found,
-                material,
-                state.spectrum,
-                total_internal_reflection,
-            );
+            let weights =
+                self.angular_weights(ray.direction, at.shading_normal, found, material, total_internal_reflection);
             recorder.fresnel(weights.reflectance);
             (weights.reflected, weights.transmitted)
         } else if total_internal_reflection && self.options.tir == TirMode::Reflect {
@@ -401,6 +395,14 @@ impl<'scene> Tracer<'scene> {
                 counters.media_overflows += 1;
             }
             if !transition.is_false_hit {
+                // A ray of one wavelength sees the indices there, found once for the hit.
+                let transition = match state.spectrum {
+                    Spectrum::White => transition,
+                    spectrum => {
+                        let (mu1, mu2) = self.indices_at(&media, &transition, spectrum);
+                        Transition { mu1, mu2, ..transition }
+                    }
+                };
                 return Some(Found { hit, media, transition: Some(transition), false_hits });
             }
             counters.continued += 1;

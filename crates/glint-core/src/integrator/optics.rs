@@ -123,12 +123,12 @@ impl Tracer<'_> {
     }
 
     /// The indices a hit's Fresnel term uses: those of the interface the hit crosses where
-    /// it bounds a medium, else the medium the ray is in against the material's own index
-    /// (an open surface or an opaque one).
+    /// it bounds a medium (at the ray's wavelength: `Tracer::nearest_hit`), else the medium
+    /// the ray is in against the material's own index (an open surface or an opaque one).
     #[inline]
-    fn interface_indices(&self, found: &Found, material: &Material, spectrum: Spectrum) -> (f32, f32) {
+    fn interface_indices(&self, found: &Found, material: &Material) -> (f32, f32) {
         match &found.transition {
-            Some(transition) => self.indices_at(&found.media, transition, spectrum),
+            Some(transition) => (transition.mu1, transition.mu2),
             None => (self.medium_ior(&found.media), material.ior),
         }
     }
@@ -150,11 +150,10 @@ impl Tracer<'_> {
         shading_normal: Vec3A,
         found: &Found,
         material: &Material,
-        spectrum: Spectrum,
         total_internal_reflection: bool,
     ) -> AngularWeights {
         let cos_incident = (-direction.dot(shading_normal) / direction.length()).clamp(0.0, 1.0);
-        let (mu1, mu2) = self.interface_indices(found, material, spectrum);
+        let (mu1, mu2) = self.interface_indices(found, material);
         let reflectance = match material.conductor {
             Some(conductor) => conductor_reflectance_rgb(cos_incident, conductor.n, conductor.k, mu1),
             None if total_internal_reflection => Color::WHITE,

@@ -121,7 +121,8 @@ impl Tracer<'_> {
                 return Transmission::Dispersed { transition: *transition };
             }
             Some(transition) => {
-                let (mu1, mu2) = self.indices_at(&found.media, transition, spectrum);
+                // At the ray's wavelength already (`Tracer::nearest_hit`).
+                let (mu1, mu2) = (transition.mu1, transition.mu2);
                 match refract(ray.direction, at.shading_normal, mu1 / mu2) {
                     Some(direction) => {
                         recorder.interface(Interface::Refraction { mu1, mu2 });

@@ -36,14 +36,14 @@ pub fn beer_lambert(color: Color, distance: f32, length: f32) -> Color {
 /// the fade colour, `D` the fade distance and `P` the fade power, and for `P >= 1000` the
 /// exponential `exp(-(1 - C) length / D)`.
 pub fn povray_fade(color: Color, distance: f32, power: f32, length: f32) -> Color {
-    let fade = |channel: f32| {
-        if power >= 1000.0 {
-            (-(1.0 - channel) * length / distance).exp()
-        } else {
-            channel + (1.0 - channel) / (1.0 + (length / distance).powf(power))
-        }
-    };
     let [red, green, blue] = color.to_array();
+    if power >= 1000.0 {
+        let fade = |channel: f32| (-(1.0 - channel) * length / distance).exp();
+        return Color::new(fade(red), fade(green), fade(blue));
+    }
+    // The power of the length is the same for every channel: one `powf`, not three.
+    let denominator = 1.0 + (length / distance).powf(power);
+    let fade = |channel: f32| channel + (1.0 - channel) / denominator;
     Color::new(fade(red), fade(green), fade(blue))
 }
 
