@@ -84,6 +84,12 @@ pub struct ImageArgs {
     #[arg(short, long, value_name = "N")]
     pub samples: Option<u32>,
 
+    /// Adaptive anti-aliasing, as POV-Ray's `+A0.3 +R3`: two probe samples a pixel, and the
+    /// --samples grid only where they, or they and a neighbour's, differ by more than
+    /// THRESHOLD (the sum of the channels' differences after gamma 2.5; 0 to 3) [default: 0.1].
+    #[arg(long, value_name = "THRESHOLD", num_args = 0..=1, require_equals = true, default_missing_value = "0.1")]
+    pub adaptive: Option<f32>,
+
     /// Deepest recursion level (reflected and refracted bounces).
     #[arg(short = 'd', long, value_name = "N")]
     pub max_depth: Option<u32>,

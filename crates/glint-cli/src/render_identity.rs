@@ -2,7 +2,7 @@
 //! file it names (meshes), and every setting that changes a pixel or the tile layout. A
 //! resume refuses a checkpoint whose identity differs, naming what changed.
 
-use glint_core::render::RenderSettings;
+use glint_core::render::{PixelSampling, RenderSettings};
 use glint_scene::InputDigest;
 
 /// `key = value` pairs, in a fixed order.
@@ -39,6 +39,12 @@ impl RenderIdentity {
                     // f32 as the shortest text that reads back to the same bits.
                     entry("tracer", format!("{:?}", settings.tracer)),
                 ],
+                // Named only where it is not the stratified grid, so that a checkpoint made
+                // before adaptive sampling existed still resumes.
+                match settings.sampling {
+                    PixelSampling::Stratified => vec![],
+                    adaptive => vec![entry("sampling", format!("{adaptive:?}"))],
+                },
             ]
             .concat(),
         }

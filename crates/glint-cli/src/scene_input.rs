@@ -4,7 +4,7 @@
 use crate::Failure;
 use crate::builtin;
 use crate::cli::ImageArgs;
-use glint_core::render::RenderSettings;
+use glint_core::render::{PixelSampling, RenderSettings};
 use glint_scene::{LoadError, LoadOptions, LoadedScene, SceneFormat, SourceFile, load_file, load_file_with, load_str};
 use std::path::Path;
 
@@ -33,6 +33,9 @@ pub fn settings(loaded: &LoadedScene, image: &ImageArgs) -> Result<RenderSetting
     }
     if let Some(samples) = image.samples {
         settings.samples_per_axis = samples;
+    }
+    if let Some(threshold) = image.adaptive {
+        settings.sampling = PixelSampling::Adaptive { threshold };
     }
     if let Some(depth) = image.max_depth {
         settings.tracer.max_depth = depth;

@@ -2,7 +2,7 @@
 //! as a table for people or JSON for scripts.
 
 use glint_core::bvh::TraversalStats;
-use glint_core::render::RenderStats;
+use glint_core::render::{PixelSampling, RenderStats};
 use glint_scene::SceneFormat;
 use std::fmt::Write;
 use std::time::Duration;
@@ -142,6 +142,17 @@ pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &
             let _ = writeln!(out, "  {label:<26}{nodes:>10.2}  {items:>10.2}");
         }
     }
+    if let PixelSampling::Adaptive { threshold } = stats.sampling {
+        let pixels = u64::from(stats.width) * u64::from(stats.height);
+        let _ = writeln!(
+            out,
+            "adaptive sampling           threshold {threshold}: {} of {} pixels supersampled ({:.1}%), {:.2} camera rays per pixel",
+            group(rays.supersampled_pixels),
+            group(pixels),
+            100.0 * rays.supersampled_pixels as f64 / pixels.max(1) as f64,
+            rays.camera as f64 / pixels.max(1) as f64
+        );
+    }
     let _ = writeln!(out, "rays pruned by min_weight   {}", group(rays.pruned));
     let _ = writeln!(out, "total internal reflections  {}", group(rays.total_internal_reflections));
     let _ = writeln!(out, "deepest level reached       {}", rays.deepest);
@@ -213,6 +224,14 @@ pub fn json(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &S
         "deepest_level": rays.deepest,
         "media_stack_overflows": rays.media_overflows,
         "non_finite_samples": rays.non_finite_samples,
+        "adaptive": match stats.sampling {
+            PixelSampling::Adaptive { threshold } => serde_json::json!({
+                "threshold": threshold,
+                "supersampled_pixels": rays.supersampled_pixels,
+                "camera_rays_per_pixel": rays.camera as f64 / (u64::from(stats.width) * u64::from(stats.height)).max(1) as f64,
+            }),
+            PixelSampling::Stratified => serde_json::Value::Null,
+        },
         "seconds": stats.elapsed.as_secs_f64(),
         "mrays_per_second": stats.mrays_per_second(),
         "startup": {

@@ -209,3 +209,5 @@ case!(
     )
 );
 case!(animation_without_frames, with_camera("animation_without_frames", "[animation]\nframe = 10\n"));
+case!(adaptive_threshold_out_of_range, with_camera("adaptive_threshold", "[render]\nsamples = 3\nadaptive = 4\n"));
+case!(adaptive_threshold_not_a_number, with_camera("adaptive_kind", "[render]\nadaptive = \"yes\"\n"));

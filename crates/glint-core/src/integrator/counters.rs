@@ -43,6 +43,8 @@ pub struct RayCounters {
     /// pixels counted (for the average).
     pub most_tree_rays_per_pixel: u64,
     pub pixels: u64,
+    /// Pixels adaptive sampling gave their full grid (the rest took one centre sample).
+    pub supersampled_pixels: u64,
 }
 
 impl Default for RayCounters {
@@ -70,6 +72,7 @@ impl Default for RayCounters {
             shadow_traversal: TraversalStats::default(),
             most_tree_rays_per_pixel: 0,
             pixels: 0,
+            supersampled_pixels: 0,
         }
     }
 }
@@ -107,6 +110,7 @@ impl RayCounters {
         self.shadow_traversal.merge(&other.shadow_traversal);
         self.most_tree_rays_per_pixel = self.most_tree_rays_per_pixel.max(other.most_tree_rays_per_pixel);
         self.pixels += other.pixels;
+        self.supersampled_pixels += other.supersampled_pixels;
     }
 
     /// Camera, reflected and refracted rays: the nodes of the ray trees.

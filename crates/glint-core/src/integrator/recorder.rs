@@ -98,6 +98,9 @@ pub trait TraceRecorder {
     /// Whether the tracer counts BVH nodes and items per kind of ray into the
     /// [`super::RayCounters`]. A constant, so a recorder that does not want them pays nothing.
     const COUNT_TRAVERSAL: bool = false;
+    /// Whether the recorder keeps any event: false for those that only count, so a renderer
+    /// may hand them a colour it already has instead of tracing its tree again.
+    const RECORDS: bool = true;
 
     /// A ray of `kind` starts at `depth`; its colour will be multiplied by `coefficient`.
     fn ray(&mut self, _kind: RayKind, _depth: u32, _ray: &Ray, _coefficient: Color) {}
@@ -129,7 +132,9 @@ pub trait TraceRecorder {
 #[derive(Clone, Copy, Debug, Default)]
 pub struct NoRecorder;
 
-impl TraceRecorder for NoRecorder {}
+impl TraceRecorder for NoRecorder {
+    const RECORDS: bool = false;
+}
 
 /// Records nothing but has the tracer count traversal work: what a render with statistics uses.
 #[derive(Clone, Copy, Debug, Default)]
@@ -137,4 +142,5 @@ pub struct CountTraversal;
 
 impl TraceRecorder for CountTraversal {
     const COUNT_TRAVERSAL: bool = true;
+    const RECORDS: bool = false;
 }

@@ -1,7 +1,9 @@
 //! Rendering with layers: the beauty image by the same [`PixelRenderer::pixel_recorded`] as
 //! a plain render, and a recorder that splits each sample's colour at the camera ray's hit.
 
-use super::{PixelRenderer, RenderError, RenderObserver, RenderSettings, RenderStats, TileOutcome, trace_tiles};
+use super::{
+    PixelRenderer, RenderError, RenderObserver, RenderSettings, RenderStats, TileOutcome, each_pixel, trace_tiles,
+};
 use crate::film::{LayerPixel, LayeredFilm, Tile, TileBands};
 use crate::integrator::{HitRecord, LightContribution, RayCounters, RayKind, TraceRecorder};
 use crate::math::{Color, Ray, Vec3A};
@@ -38,7 +40,7 @@ fn layers_in_current_pool(scene: &Scene, settings: &RenderSettings, observer: &d
         observer,
         &|_| false,
         |_, tile: &Tile, pixels: &[LayerPixel]| bands.place(tile, pixels),
-        |x, y, counters| layer_pixel(&renderer, x, y, counters),
+        each_pixel(|x, y, counters| layer_pixel(&renderer, x, y, counters)),
     );
     drop(bands);
     let stats = traced.stats(settings, start.elapsed());
@@ -50,7 +52,7 @@ pub fn layer_pixel(renderer: &PixelRenderer, x: u32, y: u32, counters: &mut RayC
     let rays_before = counters.total();
     let mut recorder = LayerRecorder::default();
     let beauty = renderer.pixel_recorded(x, y, counters, &mut recorder);
-    let samples = renderer.samples_per_pixel() as f32;
+    let samples = recorder.samples.max(1) as f32;
     let sums = &recorder.sums;
     LayerPixel {
         beauty,
@@ -116,6 +118,8 @@ struct LayerRecorder {
     /// The kind and coefficient of the camera ray's child being traced.
     child: Option<(RayKind, Color)>,
     sums: Parts,
+    /// The samples recorded: the pixel's grid, or in adaptive sampling perhaps its centre.
+    samples: u32,
     deepest: u32,
     hits: u32,
     normal_sum: Vec3A,
@@ -132,6 +136,7 @@ impl TraceRecorder for LayerRecorder {
         if depth == 0 {
             self.current = Parts::default();
             self.kept = None;
+            self.samples += 1;
         } else if depth == 1 {
             self.child = Some((kind, coefficient));
         }

@@ -4,6 +4,7 @@
 //! its coordinates, so thread count and tile order never change a bit (DESIGN.md
 //! principle 9).
 
+mod adaptive;
 mod layers;
 mod memory;
 mod part;
@@ -12,6 +13,7 @@ mod sample_tree;
 mod sampler;
 mod stats;
 
+pub use adaptive::{DEFAULT_ADAPTIVE_THRESHOLD, PixelSampling, ProbeGrid, Probes, probes_differ};
 pub use layers::{LayeredOutput, layer_pixel, render_layers};
 pub use memory::image_bytes;
 pub use part::{PartError, RenderPart, render_part};
@@ -28,6 +30,7 @@ use crate::integrator::{
 };
 use crate::math::Color;
 use crate::scene::Scene;
+use adaptive::is_supersampled;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
@@ -41,8 +44,12 @@ pub const MAX_SAMPLES_PER_AXIS: u32 = 64;
 pub struct RenderSettings {
     pub width: u32,
     pub height: u32,
-    /// `n` for `n x n` stratified samples per pixel.
+    /// `n` for `n x n` stratified samples per pixel (in adaptive sampling, of the pixels it
+    /// supersamples).
     pub samples_per_axis: u32,
+    /// Every pixel's grid, or two probe samples and the grid only where they or their
+    /// neighbours' differ.
+    pub sampling: PixelSampling,
     pub tracer: TracerOptions,
     /// Tile edge in pixels.
     pub tile_size: u32,
@@ -59,6 +66,7 @@ impl Default for RenderSettings {
             width: 800,
             height: 600,
             samples_per_axis: 1,
+            sampling: PixelSampling::Stratified,
             tracer: TracerOptions::default(),
             tile_size: 16,
             threads: None,
@@ -82,6 +90,8 @@ pub enum RenderError {
     DepthTooLarge(u32),
     #[error("the minimum ray weight must be a number from 0 to 1, not {0}")]
     MinWeight(f32),
+    #[error("the adaptive sampling threshold must be a number from 0 to 3, not {0}")]
+    AdaptiveThreshold(f32),
     #[error("cannot start {threads} render threads: {reason}")]
     ThreadPool { threads: usize, reason: String },
 }
@@ -106,6 +116,12 @@ impl RenderSettings {
         }
         if !(0.0..=1.0).contains(&self.tracer.min_weight) {
             return Err(RenderError::MinWeight(self.tracer.min_weight));
+        }
+        // Three channels each differ by at most 1.
+        if let PixelSampling::Adaptive { threshold } = self.sampling
+            && !(0.0..=3.0).contains(&threshold)
+        {
+            return Err(RenderError::AdaptiveThreshold(threshold));
         }
         Ok(())
     }
@@ -159,6 +175,9 @@ pub struct PixelRenderer<'scene> {
     rays: FilmRays,
     camera_media: MediaStack,
     samples_per_axis: u32,
+    sampling: PixelSampling,
+    width: u32,
+    height: u32,
     /// The halving tree of all of a pixel's samples.
     pixel_plan: SamplePlan,
 }
@@ -171,6 +190,9 @@ impl<'scene> PixelRenderer<'scene> {
             rays: scene.camera().film_rays(settings.width, settings.height),
             camera_media: tracer.camera_media(),
             samples_per_axis: settings.samples_per_axis,
+            sampling: settings.sampling,
+            width: settings.width,
+            height: settings.height,
             pixel_plan: SamplePlan::new(settings.samples_per_axis * settings.samples_per_axis),
         }
     }
@@ -181,7 +203,9 @@ impl<'scene> PixelRenderer<'scene> {
         self.pixel_recorded(x, y, counters, &mut NoRecorder)
     }
 
-    /// [`Self::pixel`], reporting every sample's ray tree to `recorder`, in sample order.
+    /// [`Self::pixel`], reporting the ray tree of every sample its colour is the mean of to
+    /// `recorder`, in sample order. In adaptive sampling the probes that decide it are traced
+    /// unreported (see [`Self::pixel_in_grid`] for a tile's pixels, which share them).
     pub fn pixel_recorded<R: TraceRecorder>(
         &self,
         x: u32,
@@ -189,7 +213,108 @@ impl<'scene> PixelRenderer<'scene> {
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
-        self.pixel_samples_recorded(x, y, 0, &self.pixel_plan, counters, recorder)
+        match self.sampling {
+            PixelSampling::Stratified => self.pixel_samples_recorded(x, y, 0, &self.pixel_plan, counters, recorder),
+            PixelSampling::Adaptive { threshold } => {
+                let mut decision_counters = RayCounters::default();
+                let supersampled = is_supersampled(x, y, self.width, self.height, threshold, |cx, cy| {
+                    self.probes(cx, cy, &mut decision_counters, &mut NoRecorder)
+                });
+                counters.merge(&decision_counters);
+                self.adaptive_pixel(x, y, supersampled, counters, recorder)
+            }
+        }
+    }
+
+    /// Pixel `(x, y)` of a tile in adaptive sampling, decided by the probes of `grid` (the
+    /// tile's and its ring's): the same colour as [`Self::pixel_recorded`]'s.
+    pub fn pixel_in_grid<R: TraceRecorder>(
+        &self,
+        x: u32,
+        y: u32,
+        grid: &ProbeGrid,
+        threshold: f32,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
+        let supersampled = is_supersampled(x, y, self.width, self.height, threshold, |cx, cy| grid.at(cx, cy));
+        if supersampled && !R::RECORDS {
+            // The grid's mean, its first and last samples taken from the probes: the same
+            // values, so the same bits.
+            counters.supersampled_pixels += 1;
+            let probes = grid.at(x, y);
+            let last = self.pixel_plan.count() - 1;
+            let tree_rays_before = counters.tree_rays();
+            let mean = self.pixel_plan.mean(|index| match index {
+                0 => probes.first,
+                index if index == last => probes.last,
+                index => self.sample_recorded(x, y, index, counters, recorder),
+            });
+            counters.most_tree_rays_per_pixel =
+                counters.most_tree_rays_per_pixel.max(counters.tree_rays() - tree_rays_before);
+            counters.pixels += 1;
+            return mean;
+        }
+        if supersampled {
+            return self.adaptive_pixel(x, y, true, counters, recorder);
+        }
+        // The probes are the pixel: traced once more only where a recorder listens.
+        if R::RECORDS {
+            return self.adaptive_pixel(x, y, false, counters, recorder);
+        }
+        counters.pixels += 1;
+        grid.at(x, y).mean()
+    }
+
+    /// An adaptive pixel once decided: the mean of its grid, or of its two probes.
+    fn adaptive_pixel<R: TraceRecorder>(
+        &self,
+        x: u32,
+        y: u32,
+        supersampled: bool,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
+        if supersampled {
+            counters.supersampled_pixels += 1;
+            return self.pixel_samples_recorded(x, y, 0, &self.pixel_plan, counters, recorder);
+        }
+        counters.pixels += 1;
+        self.probes(x, y, counters, recorder).mean()
+    }
+
+    /// The two probes of pixel `(x, y)` in adaptive sampling: its grid's first and last
+    /// samples, in opposite corner strata (one sample, twice, for a grid of one).
+    pub fn probes<R: TraceRecorder>(&self, x: u32, y: u32, counters: &mut RayCounters, recorder: &mut R) -> Probes {
+        let last = self.samples_per_axis * self.samples_per_axis - 1;
+        let first = self.sample_recorded(x, y, 0, counters, recorder);
+        if last == 0 {
+            return Probes { first, last: first };
+        }
+        Probes { first, last: self.sample_recorded(x, y, last, counters, recorder) }
+    }
+
+    /// The probes of `tile` and its ring, for [`Self::pixel_in_grid`].
+    pub fn probe_grid(&self, tile: &Tile, counters: &mut RayCounters) -> ProbeGrid {
+        ProbeGrid::trace(tile, self.width, self.height, |x, y| self.probes(x, y, counters, &mut NoRecorder))
+    }
+
+    /// Every pixel of `tile` in adaptive sampling, row by row, into `pixels`: the probes of
+    /// the tile and its ring traced once, then each pixel decided by them.
+    pub fn adaptive_tile<R: TraceRecorder>(
+        &self,
+        tile: &Tile,
+        threshold: f32,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+        pixels: &mut Vec<Color>,
+    ) {
+        let grid = self.probe_grid(tile, counters);
+        for y in tile.y0..tile.y1 {
+            for x in tile.x0..tile.x1 {
+                pixels.push(self.pixel_in_grid(x, y, &grid, threshold, counters, recorder));
+            }
+        }
     }
 
     /// The mean of samples `first..first + plan.count()` of pixel `(x, y)`, counted as one
@@ -236,7 +361,21 @@ impl<'scene> PixelRenderer<'scene> {
         // sample alone (principle 9): here its place in the pixel (and, for a camera with a
         // lens or a shutter, its point on the lens and its time), below at each hit.
         let stream = SampleStream::new(x, y, index);
-        let (dx, dy) = pixel_position(&stream, index, self.samples_per_axis);
+        let offset = pixel_position(&stream, index, self.samples_per_axis);
+        self.sample_at(x, y, stream, offset, counters, recorder)
+    }
+
+    /// The sample of pixel `(x, y)` whose numbers are `stream`'s, at `offset` in the pixel.
+    #[inline]
+    fn sample_at<R: TraceRecorder>(
+        &self,
+        x: u32,
+        y: u32,
+        stream: SampleStream,
+        (dx, dy): (f32, f32),
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
         let ray = self.rays.ray(x as f32 + dx, y as f32 + dy);
         counters.camera += 1;
         let color = self.tracer.trace(&ray, &RayState::camera(self.camera_media, stream), counters, recorder);
@@ -348,12 +487,35 @@ fn render_placed_in_current_pool(
         observer.tile_rendered(index, tile, pixels);
         place(tile, pixels);
     };
-    let traced = if settings.count_traversal {
-        trace_tiles(settings, observer, skip, rendered, |x, y, counters| {
-            renderer.pixel_recorded(x, y, counters, &mut CountTraversal)
-        })
-    } else {
-        trace_tiles(settings, observer, skip, rendered, |x, y, counters| renderer.pixel(x, y, counters))
+    let traced = match (settings.sampling, settings.count_traversal) {
+        (PixelSampling::Stratified, true) => trace_tiles(
+            settings,
+            observer,
+            skip,
+            rendered,
+            each_pixel(|x, y, counters| renderer.pixel_recorded(x, y, counters, &mut CountTraversal)),
+        ),
+        (PixelSampling::Stratified, false) => {
+            trace_tiles(settings, observer, skip, rendered, each_pixel(|x, y, counters| renderer.pixel(x, y, counters)))
+        }
+        (PixelSampling::Adaptive { threshold }, true) => trace_tiles(
+            settings,
+            observer,
+            skip,
+            rendered,
+            |tile: &Tile, counters: &mut RayCounters, pixels: &mut Vec<Color>| {
+                renderer.adaptive_tile(tile, threshold, counters, &mut CountTraversal, pixels)
+            },
+        ),
+        (PixelSampling::Adaptive { threshold }, false) => trace_tiles(
+            settings,
+            observer,
+            skip,
+            rendered,
+            |tile: &Tile, counters: &mut RayCounters, pixels: &mut Vec<Color>| {
+                renderer.adaptive_tile(tile, threshold, counters, &mut NoRecorder, pixels)
+            },
+        ),
     };
     let stats = traced.stats(settings, start.elapsed());
     PlacedRender { stats, stopped: traced.stopped, tile_outcomes: traced.outcomes }
@@ -374,6 +536,7 @@ impl TracedTiles {
             width: settings.width,
             height: settings.height,
             samples_per_pixel: settings.samples_per_axis * settings.samples_per_axis,
+            sampling: settings.sampling,
             threads: rayon::current_num_threads(),
             tiles: self.tiles.len(),
             elapsed,
@@ -381,7 +544,21 @@ impl TracedTiles {
     }
 }
 
-/// Runs `shade` on every pixel of every tile `skip` leaves, on every thread of the current
+/// A tile's shading for [`trace_tiles`] from a shading of each of its pixels on its own, row
+/// by row.
+pub(crate) fn each_pixel<P>(
+    shade: impl Fn(u32, u32, &mut RayCounters) -> P + Sync,
+) -> impl Fn(&Tile, &mut RayCounters, &mut Vec<P>) + Sync {
+    move |tile, counters, pixels| {
+        for y in tile.y0..tile.y1 {
+            for x in tile.x0..tile.x1 {
+                pixels.push(shade(x, y, counters));
+            }
+        }
+    }
+}
+
+/// Runs `shade` on every tile `skip` leaves (it pushes the tile's pixels, row by row), on every thread of the current
 /// rayon pool, handing each finished tile's pixels to `rendered` on the thread that made them
 /// (which copies them into place: no tile's pixels outlive it).
 ///
@@ -399,7 +576,7 @@ pub(crate) fn trace_tiles<P, F, R>(
     shade: F,
 ) -> TracedTiles
 where
-    F: Fn(u32, u32, &mut RayCounters) -> P + Sync,
+    F: Fn(&Tile, &mut RayCounters, &mut Vec<P>) + Sync,
     R: Fn(usize, &Tile, &[P]) + Sync,
 {
     let tiles = tiles(settings.width, settings.height, settings.tile_size);
@@ -419,11 +596,7 @@ where
                 TileOutcome::Stopped
             } else {
                 let mut pixels = Vec::with_capacity(tile.pixel_count());
-                for y in tile.y0..tile.y1 {
-                    for x in tile.x0..tile.x1 {
-                        pixels.push(shade(x, y, &mut rays));
-                    }
-                }
+                shade(tile, &mut rays, &mut pixels);
                 rendered(index, tile, &pixels);
                 let done = finished.fetch_add(1, Ordering::Relaxed) + 1;
                 observer.tile_finished(done, tiles.len());

@@ -4,11 +4,13 @@
 //! rectangles by placing them, the runs of samples by [`super::combine_means`] over the
 //! halving tree of [`super::sample_halves`].
 
+use super::PixelSampling;
 use super::{
-    PixelRenderer, RenderError, RenderObserver, RenderOutput, RenderSettings, RenderStats, SamplePlan, trace_tiles,
+    PixelRenderer, RenderError, RenderObserver, RenderOutput, RenderSettings, RenderStats, SamplePlan, each_pixel,
+    trace_tiles,
 };
 use crate::film::{Film, Tile, tiles};
-use crate::integrator::{CountTraversal, NoRecorder};
+use crate::integrator::{CountTraversal, NoRecorder, RayCounters};
 use crate::math::Color;
 use std::sync::{Mutex, PoisonError};
 use std::time::Instant;
@@ -45,6 +47,10 @@ impl RenderPart {
         if count == 0 || first.checked_add(count).is_none_or(|end| end > samples) {
             return Err(PartError::Samples { first, count, samples });
         }
+        // An adaptive pixel's samples are decided by its neighbours: it is one unit of work.
+        if matches!(settings.sampling, PixelSampling::Adaptive { .. }) && (first, count) != (0, samples) {
+            return Err(PartError::AdaptiveSamples { first, count, samples });
+        }
         Ok(())
     }
 }
@@ -60,6 +66,12 @@ pub enum PartError {
     Region { x0: u32, y0: u32, x1: u32, y1: u32, width: u32, height: u32 },
     #[error("{}", samples_message(*first, *count, *samples))]
     Samples { first: u32, count: u32, samples: u32 },
+    #[error(
+        "adaptive sampling renders all of a pixel's samples at once (0 to {}), not samples {first} to {}",
+        samples - 1,
+        u64::from(*first) + u64::from(*count) - 1
+    )]
+    AdaptiveSamples { first: u32, count: u32, samples: u32 },
 }
 
 fn samples_message(first: u32, count: u32, samples: u32) -> String {
@@ -115,28 +127,68 @@ fn part_in_current_pool(
             }
         }
     };
-    let traced = if settings.count_traversal {
-        trace_tiles(settings, observer, &outside, rendered, |x, y, counters| {
-            if inside(x, y) {
-                renderer.pixel_samples_recorded(x, y, first, &plan, counters, &mut CountTraversal)
-            } else {
-                Color::BLACK
-            }
-        })
+    let adaptive_threshold = match settings.sampling {
+        PixelSampling::Adaptive { threshold } => Some(threshold),
+        PixelSampling::Stratified => None,
+    };
+    let traced = if let Some(threshold) = adaptive_threshold {
+        // The region's pixels of each tile, decided by the probes of those pixels and their
+        // ring, as in a whole render.
+        trace_tiles(
+            settings,
+            observer,
+            &outside,
+            rendered,
+            |tile: &Tile, counters: &mut RayCounters, pixels: &mut Vec<Color>| {
+                let shared = overlap(tile, &region);
+                let grid = shared.map(|shared| renderer.probe_grid(&shared, counters));
+                for y in tile.y0..tile.y1 {
+                    for x in tile.x0..tile.x1 {
+                        pixels.push(match &grid {
+                            Some(grid) if inside(x, y) => {
+                                renderer.pixel_in_grid(x, y, grid, threshold, counters, &mut NoRecorder)
+                            }
+                            _ => Color::BLACK,
+                        });
+                    }
+                }
+            },
+        )
+    } else if settings.count_traversal {
+        trace_tiles(
+            settings,
+            observer,
+            &outside,
+            rendered,
+            each_pixel(|x, y, counters| {
+                if inside(x, y) {
+                    renderer.pixel_samples_recorded(x, y, first, &plan, counters, &mut CountTraversal)
+                } else {
+                    Color::BLACK
+                }
+            }),
+        )
     } else {
-        trace_tiles(settings, observer, &outside, rendered, |x, y, counters| {
-            if inside(x, y) {
-                renderer.pixel_samples_recorded(x, y, first, &plan, counters, &mut NoRecorder)
-            } else {
-                Color::BLACK
-            }
-        })
+        trace_tiles(
+            settings,
+            observer,
+            &outside,
+            rendered,
+            each_pixel(|x, y, counters| {
+                if inside(x, y) {
+                    renderer.pixel_samples_recorded(x, y, first, &plan, counters, &mut NoRecorder)
+                } else {
+                    Color::BLACK
+                }
+            }),
+        )
     };
     let stats = RenderStats {
         rays: traced.rays,
         width: region.width(),
         height: region.height(),
         samples_per_pixel: count,
+        sampling: settings.sampling,
         threads: rayon::current_num_threads(),
         tiles: traced.outcomes.iter().filter(|outcome| **outcome != super::TileOutcome::Skipped).count(),
         elapsed: start.elapsed(),

@@ -1,3 +1,4 @@
+use super::PixelSampling;
 use crate::integrator::RayCounters;
 use std::time::Duration;
 
@@ -7,7 +8,10 @@ pub struct RenderStats {
     pub rays: RayCounters,
     pub width: u32,
     pub height: u32,
+    /// The grid's samples per pixel: every pixel's, or in adaptive sampling the supersampled
+    /// ones' (the rest took one; [`RayCounters::supersampled_pixels`] counts them).
     pub samples_per_pixel: u32,
+    pub sampling: PixelSampling,
     pub threads: usize,
     pub tiles: usize,
     /// Wall-clock time of tracing, without scene loading or writing the image.

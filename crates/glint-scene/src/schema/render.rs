@@ -4,7 +4,7 @@ use crate::diagnostic::Diagnostics;
 use crate::document::Node;
 use glint_core::integrator::{MAX_DEPTH_LIMIT, TirMode};
 use glint_core::math::Color;
-use glint_core::render::{MAX_IMAGE_SIDE, MAX_SAMPLES_PER_AXIS, RenderSettings};
+use glint_core::render::{MAX_IMAGE_SIDE, MAX_SAMPLES_PER_AXIS, PixelSampling, RenderSettings};
 use glint_core::scene::Environment;
 
 /// `[render]`: image size, sampling, recursion and the environment.
@@ -38,6 +38,13 @@ pub fn decode(node: &Node, diagnostics: &mut Diagnostics) -> RenderDto {
         fields.optional("samples").and_then(|n| integer_in(n, 1, i64::from(MAX_SAMPLES_PER_AXIS), diagnostics));
     if let Some(value) = samples {
         settings.samples_per_axis = value as u32;
+    }
+    // POV-Ray's `+A0.3`: adaptive sampling with that threshold, `samples` its grid.
+    let adaptive = fields
+        .optional("adaptive")
+        .and_then(|n| number_in(n, Bound::Inclusive(0.0), Bound::Inclusive(3.0), diagnostics));
+    if let Some(threshold) = adaptive {
+        settings.sampling = PixelSampling::Adaptive { threshold };
     }
     let depth = fields.optional("max_depth").and_then(|n| integer_in(n, 0, i64::from(MAX_DEPTH_LIMIT), diagnostics));
     if let Some(value) = depth {
