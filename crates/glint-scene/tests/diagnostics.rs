@@ -89,6 +89,46 @@ case!(missing_camera, toml("missing_camera", "[render]\nwidth = 64\n"));
 case!(missing_required_key, toml("missing_required_key", "[camera]\nposition = [0, 1, -5]\n"));
 case!(camera_looks_at_itself, toml("camera_looks_at_itself", "[camera]\nposition = [1, 1, 1]\nlook_at = [1, 1, 1]\n"));
 case!(camera_is_a_number, toml("camera_is_a_number", "camera = 5\n"));
+
+/// A `[camera]` with `lens` (its keys, one a line) after a valid position and look_at.
+fn lens_camera(name: &str, lens: &str) -> String {
+    toml(name, &format!("{CAMERA}{lens}"))
+}
+
+case!(negative_aperture, lens_camera("negative_aperture", "aperture = -0.1\n"));
+case!(focus_distance_zero, lens_camera("focus_distance_zero", "aperture = 0.1\nfocus_distance = 0\n"));
+case!(two_aperture_blades, lens_camera("two_aperture_blades", "aperture = 0.1\naperture_blades = 2\n"));
+case!(too_many_aperture_blades, lens_camera("too_many_aperture_blades", "aperture = 0.1\naperture_blades = 40\n"));
+case!(
+    aperture_and_f_number,
+    lens_camera("aperture_and_f_number", "aperture = 0.1\nf_number = 2.8\nfocal_length = 0.05\n")
+);
+case!(f_number_without_focal_length, lens_camera("f_number_without_focal_length", "f_number = 2.8\n"));
+case!(
+    focus_distance_and_focus_on,
+    lens_camera("focus_distance_and_focus_on", "aperture = 0.1\nfocus_distance = 5\nfocus_on = [0, 1, 2]\n")
+);
+case!(focus_on_behind_the_camera, lens_camera("focus_on_behind_the_camera", "aperture = 0.1\nfocus_on = [0, 1, -8]\n"));
+case!(
+    aperture_rotation_without_blades,
+    lens_camera("aperture_rotation_without_blades", "aperture = 0.1\naperture_rotation = 15\n")
+);
+case!(misspelt_aperture, lens_camera("misspelt_aperture", "apertrue = 0.1\n"));
+case!(
+    json_negative_focus_distance,
+    report(
+        "json_negative_focus_distance.json",
+        SceneFormat::Json,
+        "{\n  \"camera\": { \"position\": [0, 1, -5], \"look_at\": [0, 1, 0],\n    \"aperture\": 0.05, \"focus_distance\": -2 }\n}\n"
+    )
+);
+case!(
+    animation_focus_behind_the_camera,
+    toml(
+        "animation_focus_behind_the_camera",
+        "[camera]\nposition = [0, 1, -5]\nlook_at = [0, 1, 0]\naperture = 0.1\nfocus_on = [0, 1, -2]\n\n[animation]\nframes = 3\ncamera = [{ frame = 3, position = [0, 1, -1] }]\n"
+    )
+);
 case!(bad_hex_colour, with_camera("bad_hex_colour", "[render]\nbackground = \"#12345\"\n"));
 case!(negative_colour, with_camera("negative_colour", "[render]\nbackground = [0.5, -0.1, 0]\n"));
 case!(vector_of_two, with_camera("vector_of_two", "[[light]]\nposition = [0, 5]\n"));

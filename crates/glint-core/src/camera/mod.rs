@@ -1,6 +1,15 @@
-//! The pinhole camera: where rays start and which way they go for each point of the film.
+//! The camera: where rays start and which way they go for each point of the film. A
+//! pinhole by default; with a thin lens (thin_lens.rs) its rays start over an aperture
+//! (aperture.rs) and the scene has a depth of field.
+
+mod aperture;
+mod thin_lens;
+
+pub use aperture::{Aperture, MAX_APERTURE_BLADES, MIN_APERTURE_BLADES, concentric_disk, polygon_point};
+pub use thin_lens::ThinLens;
 
 use crate::math::{Ray, Vec3A};
+use thin_lens::LensRays;
 
 /// Why a camera cannot be built.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -11,6 +20,14 @@ pub enum CameraError {
     UpParallelToView,
     #[error("the field of view must be between 0 and 180 degrees, not {0}")]
     FieldOfView(f32),
+    #[error("the aperture's radius must be 0 or more, not {0}")]
+    ApertureRadius(f32),
+    #[error("the focus distance must be greater than 0, not {0}")]
+    FocusDistance(f32),
+    #[error("a polygonal aperture has 3 to 32 blades, not {0}")]
+    ApertureBlades(u32),
+    #[error("the aperture's rotation must be finite, not {0}")]
+    ApertureRotation(f32),
 }
 
 /// How wide a camera sees.
@@ -25,7 +42,7 @@ pub enum FieldOfView {
     LongerSideRadians(f32),
 }
 
-/// A pinhole camera.
+/// A camera: a pinhole, or a thin lens ([`Camera::with_thin_lens`]).
 ///
 /// The view is left-handed, as in POV-Ray and The Ray Tracer Challenge, so their scenes
 /// look the same here: with `up` along +y and the camera looking along +z, +x is to the
@@ -37,6 +54,8 @@ pub struct Camera {
     right: Vec3A,
     up: Vec3A,
     field_of_view: FieldOfView,
+    /// `None` for a pinhole, and for a lens of radius 0, which is one.
+    lens: Option<ThinLens>,
 }
 
 impl Camera {
@@ -57,7 +76,30 @@ impl Camera {
         }
         let forward = (target - position).try_normalize().ok_or(CameraError::LooksAtItself)?;
         let right = up.cross(forward).try_normalize().ok_or(CameraError::UpParallelToView)?;
-        Ok(Self { position, forward, right, up: forward.cross(right), field_of_view })
+        Ok(Self { position, forward, right, up: forward.cross(right), field_of_view, lens: None })
+    }
+
+    /// This camera with a thin lens in place of its pinhole. A lens of radius 0 is the
+    /// pinhole, and the camera stays one: its rays are the pinhole's bit for bit.
+    pub fn with_thin_lens(self, lens: ThinLens) -> Result<Self, CameraError> {
+        lens.check()?;
+        Ok(Self { lens: (lens.radius > 0.0).then_some(lens), ..self })
+    }
+
+    /// The thin lens, if the camera has one of radius above 0.
+    pub fn lens(&self) -> Option<ThinLens> {
+        self.lens
+    }
+
+    /// The unit view direction.
+    pub fn forward(&self) -> Vec3A {
+        self.forward
+    }
+
+    /// How far ahead of the camera `point` is, along the view direction: the focus
+    /// distance that puts `point` in the plane of focus (negative behind the camera).
+    pub fn view_distance(&self, point: Vec3A) -> f32 {
+        (point - self.position).dot(self.forward)
     }
 
     pub fn field_of_view(&self) -> FieldOfView {
@@ -86,6 +128,7 @@ impl Camera {
             top_left: self.forward - half_width * self.right + half_height * self.up,
             step_right: self.right * (2.0 * half_width / width as f32),
             step_down: -self.up * (2.0 * half_height / height as f32),
+            lens: self.lens.map(|lens| LensRays::new(&lens, self.right, self.up)),
         }
     }
 }
@@ -97,6 +140,7 @@ pub struct FilmRays {
     top_left: Vec3A,
     step_right: Vec3A,
     step_down: Vec3A,
+    lens: Option<LensRays>,
 }
 
 impl FilmRays {
@@ -106,6 +150,24 @@ impl FilmRays {
     pub fn ray(&self, x: f32, y: f32) -> Ray {
         let direction = self.top_left + x * self.step_right + y * self.step_down;
         Ray::new(self.origin, direction.normalize())
+    }
+
+    /// Whether the camera has a lens, whose rays [`Self::lens_ray`] gives; without one
+    /// every ray is [`Self::ray`]'s.
+    #[inline]
+    pub fn has_lens(&self) -> bool {
+        self.lens.is_some()
+    }
+
+    /// The ray through film position `(x, y)` from the point of the lens that `lens_sample`
+    /// (in `[0, 1)^2`, uniform) picks, through the point of the plane of focus that the
+    /// pinhole ray [`Self::ray`] meets. Without a lens, [`Self::ray`].
+    #[inline]
+    pub fn lens_ray(&self, x: f32, y: f32, lens_sample: [f32; 2]) -> Ray {
+        match &self.lens {
+            None => self.ray(x, y),
+            Some(lens) => lens.ray(self.origin, self.top_left + x * self.step_right + y * self.step_down, lens_sample),
+        }
     }
 }
 

@@ -23,8 +23,8 @@ pub use stats::RenderStats;
 use crate::camera::FilmRays;
 use crate::film::{Film, Tile, TileBands, tiles};
 use crate::integrator::{
-    CountTraversal, MAX_DEPTH_LIMIT, MediaStack, NoRecorder, RayCounters, RayState, SampleStream, TraceRecorder,
-    Tracer, TracerOptions,
+    CountTraversal, MAX_DEPTH_LIMIT, MediaStack, NoRecorder, RayCounters, RayState, SamplePurpose, SampleStream,
+    TraceRecorder, Tracer, TracerOptions,
 };
 use crate::math::Color;
 use crate::scene::Scene;
@@ -237,7 +237,14 @@ impl<'scene> PixelRenderer<'scene> {
         // lens or a shutter, its point on the lens and its time), below at each hit.
         let stream = SampleStream::new(x, y, index);
         let (dx, dy) = pixel_position(&stream, index, self.samples_per_axis);
-        let ray = self.rays.ray(x as f32 + dx, y as f32 + dy);
+        let (film_x, film_y) = (x as f32 + dx, y as f32 + dy);
+        // A pinhole draws no lens numbers and computes its ray as it always has; a thin
+        // lens takes its point from the sample's own Lens dimensions.
+        let ray = if self.rays.has_lens() {
+            self.rays.lens_ray(film_x, film_y, stream.get_2d(SamplePurpose::Lens))
+        } else {
+            self.rays.ray(film_x, film_y)
+        };
         counters.camera += 1;
         let color = self.tracer.trace(&ray, &RayState::camera(self.camera_media, stream), counters, recorder);
         if color.is_finite() {

@@ -3,9 +3,9 @@
 //! whole scene: every animated name is an object's, and the camera is valid at every frame.
 
 use crate::diagnostic::Diagnostics;
+use crate::schema::camera_of;
 use crate::schema::{CameraDto, CameraKey, MotionKey, ObjectTrack, SceneDto};
 use crate::suggest;
-use glint_core::camera::Camera;
 use glint_core::math::{Transform, Vec3A};
 
 /// Reports animated names that are no object's, objects moved by two tracks, and the first
@@ -43,9 +43,18 @@ pub fn check(dto: &SceneDto, diagnostics: &mut Diagnostics) {
     if let (Some(camera), false) = (&dto.camera, animation.camera.is_empty()) {
         for frame in 1..=animation.frames {
             let at = camera_at(camera, &animation.camera, frame);
-            if let Err(error) = Camera::look_at(at.position, at.look_at, at.up, at.fov) {
-                let span = animation.camera_span.clone().unwrap_or_else(|| camera.anchor.clone());
-                diagnostics.error(span, format!("at frame {frame} the camera is invalid: {error}"));
+            if let Err((span, message)) = camera_of(&at) {
+                // A lens's focus point is the file's; the rest of the camera is the keyframes'.
+                let span = if span == camera.anchor {
+                    animation.camera_span.clone().unwrap_or_else(|| camera.anchor.clone())
+                } else {
+                    span
+                };
+                let message = match message.strip_prefix("invalid camera: ") {
+                    Some(error) => format!("at frame {frame} the camera is invalid: {error}"),
+                    None => format!("at frame {frame} {message}"),
+                };
+                diagnostics.error(span, message);
                 break;
             }
         }
@@ -90,7 +99,7 @@ fn camera_at(camera: &CameraDto, keys: &[CameraKey], frame: u32) -> CameraDto {
         look_at: track(keys, frame_of, |key| key.look_at, frame).unwrap_or(camera.look_at),
         up: track(keys, frame_of, |key| key.up, frame).unwrap_or(camera.up),
         fov: track(keys, frame_of, |key| key.fov, frame).unwrap_or(camera.fov),
-        anchor: camera.anchor.clone(),
+        ..camera.clone()
     }
 }
 

@@ -1,19 +1,19 @@
 //! A decoded glint scene lowered into the scene description: the camera made, each
 //! object's material resolved by name (or made inline), every item with its place.
 
+use super::camera::camera_of;
 use super::materials::Materials;
 use super::{MaterialRef, SceneDto};
 use crate::description::{NamedMaterial, ObjectDescription, ObjectMaterial, SceneDescription};
 use crate::diagnostic::Diagnostics;
-use glint_core::camera::Camera;
 use glint_core::material::Material;
 
 /// `dto` as the scene description; every error is recorded.
 pub fn lower(dto: SceneDto, diagnostics: &mut Diagnostics) -> SceneDescription {
     let camera = dto.camera.as_ref().and_then(|camera| {
-        Camera::look_at(camera.position, camera.look_at, camera.up, camera.fov)
-            .map_err(|error| {
-                diagnostics.error(camera.anchor.clone(), format!("invalid camera: {error}"));
+        camera_of(camera)
+            .map_err(|(span, message)| {
+                diagnostics.error(span, message);
             })
             .ok()
     });

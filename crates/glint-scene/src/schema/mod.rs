@@ -17,7 +17,7 @@ mod texture;
 mod transform;
 
 pub use animation::{AnimationDto, CameraKey, MotionKey, ObjectTrack};
-pub use camera::CameraDto;
+pub use camera::{CameraDto, camera_of};
 pub use material::{MaterialBase, MaterialDto};
 pub use object::{MaterialRef, ObjectDto};
 pub use render::RenderDto;
