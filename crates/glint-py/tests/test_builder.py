@@ -164,3 +164,28 @@ def test_the_builder_takes_the_optics_keys_as_the_file_does(tmp_path):
         .replace("attenuation_distance = 0.5\ndispersion = 1.0\ndispersion_samples = 5\n", "")
     )
     assert not np.array_equal(plain.render()[0], built)
+
+
+def test_a_built_thin_lens_is_the_file_s_and_aperture_zero_is_the_pinhole(tmp_path):
+    def lens_scene(**lens):
+        scene = glint.Scene().set_render(width=24, height=16, samples=2)
+        scene.set_camera((0, 1.2, -5), (0, 0.8, 0), **lens).add_point_light((-4, 6, -5))
+        return scene.add_plane().add_sphere(center=(0, 0.8, 2), radius=0.8, material="mirror")
+
+    pinhole, _ = lens_scene().render()
+    zero, _ = lens_scene(aperture=0, focus_distance=3).render()
+    assert np.array_equal(pinhole.view(np.uint32), zero.view(np.uint32))
+    lensed, _ = lens_scene(aperture=0.2, focus_on=(0, 0.8, 2), aperture_blades=6).render()
+    assert not np.array_equal(pinhole, lensed)
+    path = tmp_path / "lens.toml"
+    path.write_text(
+        "[render]\nwidth = 24\nheight = 16\nsamples = 2\n\n"
+        "[camera]\nposition = [0, 1.2, -5]\nlook_at = [0, 0.8, 0]\naperture = 0.2\n"
+        "focus_on = [0, 0.8, 2]\naperture_blades = 6\n\n"
+        "[[light]]\ntype = \"point\"\nposition = [-4, 6, -5]\n\n[[object]]\ntype = \"plane\"\n\n"
+        "[[object]]\ntype = \"sphere\"\ncenter = [0, 0.8, 2]\nradius = 0.8\nmaterial = \"mirror\"\n"
+    )
+    from_file, _ = glint.load(path).render()
+    assert np.array_equal(lensed.view(np.uint32), from_file.view(np.uint32))
+    with pytest.raises(glint.SceneError, match="not in front of the camera"):
+        lens_scene(aperture=0.2, focus_distance=-1).render()

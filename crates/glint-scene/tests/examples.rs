@@ -48,6 +48,7 @@ fn the_issue_lists_these_examples() {
         "dispersion",
         "absorption",
         "metals",
+        "depth-of-field",
     ] {
         assert!(names.iter().any(|name| name == required), "examples/{required}.toml is missing");
     }

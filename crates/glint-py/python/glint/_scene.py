@@ -194,7 +194,11 @@ class Scene:
         return self
 
     def set_camera(self, position, look_at, **keys):
-        """Sets ``[camera]``: position, look_at, and up, fov."""
+        """Sets ``[camera]``: position, look_at, and up, fov; and for depth of field a thin
+        lens: ``aperture=`` (its radius in scene units) or ``f_number=`` with
+        ``focal_length=``, ``focus_distance=`` or ``focus_on=`` (a point), and
+        ``aperture_blades=``, ``aperture_rotation=`` for a polygonal aperture, as the scene
+        format has them (docs/scene-format.md)."""
         self._edit()["camera"] = _plain({"position": position, "look_at": look_at, **keys})
         return self
 
