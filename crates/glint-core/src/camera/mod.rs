@@ -161,8 +161,10 @@ impl FilmRays {
 
     /// The ray through film position `(x, y)` from the point of the lens that `lens_sample`
     /// (in `[0, 1)^2`, uniform) picks, through the point of the plane of focus that the
-    /// pinhole ray [`Self::ray`] meets. Without a lens, [`Self::ray`].
-    #[inline]
+    /// pinhole ray [`Self::ray`] meets. Without a lens, [`Self::ray`]. Not inlined: the
+    /// lens's arithmetic stays out of the render's per-sample function, whose inlining of
+    /// the tracer a pinhole's renders depend on.
+    #[inline(never)]
     pub fn lens_ray(&self, x: f32, y: f32, lens_sample: [f32; 2]) -> Ray {
         match &self.lens {
             None => self.ray(x, y),
