@@ -1,22 +1,25 @@
 //! The thin-lens camera against its closed forms: aperture 0 is the pinhole bit for bit; an
 //! edge in the plane of focus stays sharp; an edge off it blurs to the circle of confusion of
 //! the thin-lens formula, `c = 2 r |d - f| / d` on the plane of focus; the aperture samplers
-//! are uniform by area; and a lens render is the same bits on any thread count and tile size,
-//! explained or layered.
+//! are uniform by area; every lens ray passes through its pinhole ray's point on the plane of
+//! focus (a property); and a lens render is the same bits on any thread count, tile size or
+//! part of the image, explained or layered.
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
 use glint_core::camera::{Aperture, Camera, CameraError, ThinLens, concentric_disk, polygon_point};
 use glint_core::explain::explain_pixel;
 use glint_core::film::Film;
+use glint_core::film::Tile;
 use glint_core::geometry::{AxisBox, Plane, Shape, Sphere};
 use glint_core::integrator::{SamplePurpose, SampleStream};
 use glint_core::light::{Falloff, Light, PointLight};
 use glint_core::material::{Material, ReadyMaterial};
 use glint_core::math::{Color, Transform, Vec3A};
-use glint_core::render::{RenderSettings, Unobserved, render, render_layers};
+use glint_core::render::{RenderPart, RenderSettings, Unobserved, render, render_layers, render_part};
 use glint_core::scene::{Environment, Scene, SceneBuilder};
 use glint_core::texture::Texture;
+use proptest::prelude::*;
 use std::f64::consts::PI;
 
 /// The strip the edge tests render: 160 x 32 pixels, a vertical field of view whose half
@@ -191,24 +194,40 @@ fn an_edge_off_the_plane_of_focus_blurs_to_the_circle_of_confusion() {
     }
 }
 
-#[test]
-fn lens_rays_pass_through_the_pinhole_ray_s_point_on_the_plane_of_focus() {
-    let camera = Camera::look_at(Vec3A::new(1.0, 2.0, -3.0), Vec3A::new(0.5, 1.0, 2.0), Vec3A::Y, 50.0).unwrap();
-    let focus = 6.5;
-    let lensed =
-        camera.with_thin_lens(ThinLens { radius: 0.4, focus_distance: focus, aperture: Aperture::Disk }).unwrap();
-    let (pinhole_rays, lens_rays) = (camera.film_rays(90, 60), lensed.film_rays(90, 60));
-    for (x, y, sample) in [(10.5, 20.5, [0.1, 0.8]), (45.0, 30.0, [0.9, 0.2]), (89.0, 1.0, [0.5, 0.99])] {
-        let pinhole = pinhole_rays.ray(x, y);
+proptest! {
+    /// For any camera, lens, film point and lens sample: the ray starts on the lens (in the
+    /// plane through the camera square to the view, within the aperture's radius) and
+    /// reaches the point where the pinhole ray through the same film point meets the plane
+    /// of focus, to within float rounding of the distances involved.
+    #[test]
+    fn lens_rays_pass_through_the_pinhole_ray_s_point_on_the_plane_of_focus(
+        position in prop::array::uniform3(-5.0f32..5.0),
+        toward in prop::array::uniform3(-1.0f32..1.0),
+        fov in 10.0f32..120.0,
+        radius in 0.01f32..1.0,
+        focus in 0.5f32..50.0,
+        blades in prop::option::of(3u32..12),
+        rotation in -3.0f32..3.0,
+        film in (0.0f32..90.0, 0.0f32..60.0),
+        sample in prop::array::uniform2(0.0f32..1.0),
+    ) {
+        let position = Vec3A::from_array(position);
+        let toward = Vec3A::from_array(toward);
+        prop_assume!(toward.length() > 0.1 && toward.normalize().dot(Vec3A::Y).abs() < 0.95);
+        let camera = Camera::look_at(position, position + toward, Vec3A::Y, fov).unwrap();
+        let aperture = blades.map_or(Aperture::Disk, |blades| Aperture::Polygon { blades, rotation_radians: rotation });
+        let lensed = camera.with_thin_lens(ThinLens { radius, focus_distance: focus, aperture }).unwrap();
+        let (pinhole_rays, lens_rays) = (camera.film_rays(90, 60), lensed.film_rays(90, 60));
+        let pinhole = pinhole_rays.ray(film.0, film.1);
         let at_focus = pinhole.origin + pinhole.direction * (focus / pinhole.direction.dot(camera.forward()));
-        let ray = lens_rays.lens_ray(x, y, sample);
-        // The lens point lies in the lens plane within the radius...
+        let ray = lens_rays.lens_ray(film.0, film.1, sample);
+        let scale = 1.0 + position.length() + (at_focus - position).length();
         let offset = ray.origin - camera.position();
-        assert!(offset.dot(camera.forward()).abs() < 1e-6 && offset.length() <= 0.4 + 1e-6);
-        // ...and the ray reaches the pinhole ray's point where it crosses the plane of focus.
+        prop_assert!(offset.dot(camera.forward()).abs() <= 1e-6 * scale, "{offset:?} is off the lens plane");
+        prop_assert!(offset.length() <= radius * (1.0 + 1e-5), "{offset:?} is outside the radius {radius}");
         let t = (focus - camera.view_distance(ray.origin)) / ray.direction.dot(camera.forward());
         let reached = ray.origin + ray.direction * t;
-        assert!((reached - at_focus).length() < 1e-5, "{reached:?} against {at_focus:?}");
+        prop_assert!((reached - at_focus).length() <= 4e-6 * scale, "{reached:?} against {at_focus:?}");
     }
 }
 
@@ -357,6 +376,17 @@ fn a_lens_render_is_the_same_on_any_thread_count_and_tile_size_and_when_explaine
         let other =
             render(&scene, &RenderSettings { threads: Some(threads), tile_size, ..base.clone() }, &Unobserved).unwrap();
         assert_eq!(bits(&reference.film), bits(&other.film), "{threads} threads, tiles of {tile_size}");
+    }
+    // A part of the image off the tile grid (as a Dask task renders one) has the render's
+    // pixels there.
+    let region = Tile { x0: 5, y0: 3, x1: 29, y1: 22 };
+    let part =
+        render_part(&scene, &base, &RenderPart { region, first_sample: 0, sample_count: 9 }, &Unobserved).unwrap();
+    for y in region.y0..region.y1 {
+        for x in region.x0..region.x1 {
+            let (got, want) = (part.film.pixel(x - region.x0, y - region.y0), reference.film.pixel(x, y));
+            assert_eq!(got.to_array().map(f32::to_bits), want.to_array().map(f32::to_bits), "pixel ({x}, {y})");
+        }
     }
     // The lens blurs: the render is not the pinhole's.
     let pinhole = render(&still_life(pinhole_looking_at_still_life()), &base, &Unobserved).unwrap();
