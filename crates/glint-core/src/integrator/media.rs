@@ -114,7 +114,9 @@ impl MediaStack {
         self.len -= 1;
     }
 
-    /// A ray enters `interior` through its front face.
+    /// A ray enters `interior` through its front face. Always inlined: once per hit on a
+    /// medium, and out of line it cost whitted 1 % of its instructions (callgrind).
+    #[inline(always)]
     pub fn enter(
         &self,
         interior: Interior,
@@ -134,7 +136,8 @@ impl MediaStack {
         Transition { is_false_hit, mu1, mu2: interior.ior, after, overflowed }
     }
 
-    /// A ray leaves `interior` through its back face.
+    /// A ray leaves `interior` through its back face; always inlined, as [`Self::enter`].
+    #[inline(always)]
     pub fn leave(
         &self,
         interior: Interior,

@@ -14,8 +14,9 @@ pub fn reflect(incident: Vec3A, normal: Vec3A) -> Vec3A {
 /// `mu = mu1 / mu2` and `cos phi = sqrt(1 - mu^2 (1 - (I . N)^2))`.
 ///
 /// Returns `None` for total internal reflection: the radicand is negative, `cos phi` is
-/// imaginary, and the seed says not to spawn a refracted ray.
-#[inline]
+/// imaginary, and the seed says not to spawn a refracted ray. Always inlined: out of line it
+/// cost whitted 0.4 % of its instructions (callgrind).
+#[inline(always)]
 pub fn refract(incident: Vec3A, normal: Vec3A, mu: f32) -> Option<Vec3A> {
     let i_dot_n = incident.dot(normal);
     let radicand = 1.0 - mu * mu * (1.0 - i_dot_n * i_dot_n);

@@ -2,7 +2,7 @@
 //! a plain render, and a recorder that splits each sample's colour at the camera ray's hit.
 
 use super::{
-    PixelRenderer, RenderError, RenderObserver, RenderSettings, RenderStats, TileOutcome, each_pixel, trace_tiles,
+    PixelRenderer, RenderError, RenderObserver, RenderSettings, RenderStats, TileOutcome, no_preparation, trace_tiles,
 };
 use crate::film::{LayerPixel, LayeredFilm, Tile, TileBands};
 use crate::integrator::{HitRecord, LightContribution, RayCounters, RayKind, TraceRecorder};
@@ -40,7 +40,8 @@ fn layers_in_current_pool(scene: &Scene, settings: &RenderSettings, observer: &d
         observer,
         &|_| false,
         |_, tile: &Tile, pixels: &[LayerPixel]| bands.place(tile, pixels),
-        each_pixel(|x, y, counters| layer_pixel(&renderer, x, y, counters)),
+        no_preparation,
+        |_, x, y, counters| layer_pixel(&renderer, x, y, counters),
     );
     drop(bands);
     let stats = traced.stats(settings, start.elapsed());

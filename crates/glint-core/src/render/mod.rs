@@ -215,15 +215,28 @@ impl<'scene> PixelRenderer<'scene> {
     ) -> Color {
         match self.sampling {
             PixelSampling::Stratified => self.pixel_samples_recorded(x, y, 0, &self.pixel_plan, counters, recorder),
-            PixelSampling::Adaptive { threshold } => {
-                let mut decision_counters = RayCounters::default();
-                let supersampled = is_supersampled(x, y, self.width, self.height, threshold, |cx, cy| {
-                    self.probes(cx, cy, &mut decision_counters, &mut NoRecorder)
-                });
-                counters.merge(&decision_counters);
-                self.adaptive_pixel(x, y, supersampled, counters, recorder)
-            }
+            PixelSampling::Adaptive { threshold } => self.lone_adaptive_pixel(x, y, threshold, counters, recorder),
         }
+    }
+
+    /// An adaptive pixel on its own, its neighbours' probes traced to decide it. Kept out of
+    /// line: inlined into every caller of [`Self::pixel_recorded`] it cost stratified renders
+    /// 3 % of their instructions (whitted, callgrind).
+    #[inline(never)]
+    fn lone_adaptive_pixel<R: TraceRecorder>(
+        &self,
+        x: u32,
+        y: u32,
+        threshold: f32,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
+        let mut decision_counters = RayCounters::default();
+        let supersampled = is_supersampled(x, y, self.width, self.height, threshold, |cx, cy| {
+            self.probes(cx, cy, &mut decision_counters, &mut NoRecorder)
+        });
+        counters.merge(&decision_counters);
+        self.adaptive_pixel(x, y, supersampled, counters, recorder)
     }
 
     /// Pixel `(x, y)` of a tile in adaptive sampling, decided by the probes of `grid` (the
@@ -297,24 +310,6 @@ impl<'scene> PixelRenderer<'scene> {
     /// The probes of `tile` and its ring, for [`Self::pixel_in_grid`].
     pub fn probe_grid(&self, tile: &Tile, counters: &mut RayCounters) -> ProbeGrid {
         ProbeGrid::trace(tile, self.width, self.height, |x, y| self.probes(x, y, counters, &mut NoRecorder))
-    }
-
-    /// Every pixel of `tile` in adaptive sampling, row by row, into `pixels`: the probes of
-    /// the tile and its ring traced once, then each pixel decided by them.
-    pub fn adaptive_tile<R: TraceRecorder>(
-        &self,
-        tile: &Tile,
-        threshold: f32,
-        counters: &mut RayCounters,
-        recorder: &mut R,
-        pixels: &mut Vec<Color>,
-    ) {
-        let grid = self.probe_grid(tile, counters);
-        for y in tile.y0..tile.y1 {
-            for x in tile.x0..tile.x1 {
-                pixels.push(self.pixel_in_grid(x, y, &grid, threshold, counters, recorder));
-            }
-        }
     }
 
     /// The mean of samples `first..first + plan.count()` of pixel `(x, y)`, counted as one
@@ -481,38 +476,40 @@ fn render_placed_in_current_pool(
         place(tile, pixels);
     };
     let traced = match (settings.sampling, settings.count_traversal) {
-        (PixelSampling::Stratified, true) => trace_tiles(
-            settings,
-            observer,
-            skip,
-            rendered,
-            each_pixel(|x, y, counters| renderer.pixel_recorded(x, y, counters, &mut CountTraversal)),
-        ),
+        (PixelSampling::Stratified, true) => {
+            trace_tiles(settings, observer, skip, rendered, no_preparation, |_, x, y, counters| {
+                renderer.pixel_recorded(x, y, counters, &mut CountTraversal)
+            })
+        }
         (PixelSampling::Stratified, false) => {
-            trace_tiles(settings, observer, skip, rendered, each_pixel(|x, y, counters| renderer.pixel(x, y, counters)))
+            trace_tiles(settings, observer, skip, rendered, no_preparation, |_, x, y, counters| {
+                renderer.pixel(x, y, counters)
+            })
         }
         (PixelSampling::Adaptive { threshold }, true) => trace_tiles(
             settings,
             observer,
             skip,
             rendered,
-            |tile: &Tile, counters: &mut RayCounters, pixels: &mut Vec<Color>| {
-                renderer.adaptive_tile(tile, threshold, counters, &mut CountTraversal, pixels)
-            },
+            |tile, counters| renderer.probe_grid(tile, counters),
+            |grid, x, y, counters| renderer.pixel_in_grid(x, y, grid, threshold, counters, &mut CountTraversal),
         ),
         (PixelSampling::Adaptive { threshold }, false) => trace_tiles(
             settings,
             observer,
             skip,
             rendered,
-            |tile: &Tile, counters: &mut RayCounters, pixels: &mut Vec<Color>| {
-                renderer.adaptive_tile(tile, threshold, counters, &mut NoRecorder, pixels)
-            },
+            |tile, counters| renderer.probe_grid(tile, counters),
+            |grid, x, y, counters| renderer.pixel_in_grid(x, y, grid, threshold, counters, &mut NoRecorder),
         ),
     };
     let stats = traced.stats(settings, start.elapsed());
     PlacedRender { stats, stopped: traced.stopped, tile_outcomes: traced.outcomes }
 }
+
+/// A tile preparation for [`trace_tiles`] where pixels share nothing.
+#[inline(always)]
+pub(crate) fn no_preparation(_: &Tile, _: &mut RayCounters) {}
 
 /// What became of a render's tiles, and the summed counters.
 pub(crate) struct TracedTiles {
@@ -537,21 +534,8 @@ impl TracedTiles {
     }
 }
 
-/// A tile's shading for [`trace_tiles`] from a shading of each of its pixels on its own, row
-/// by row.
-pub(crate) fn each_pixel<P>(
-    shade: impl Fn(u32, u32, &mut RayCounters) -> P + Sync,
-) -> impl Fn(&Tile, &mut RayCounters, &mut Vec<P>) + Sync {
-    move |tile, counters, pixels| {
-        for y in tile.y0..tile.y1 {
-            for x in tile.x0..tile.x1 {
-                pixels.push(shade(x, y, counters));
-            }
-        }
-    }
-}
-
-/// Runs `shade` on every tile `skip` leaves (it pushes the tile's pixels, row by row), on every thread of the current
+/// Runs `shade` on every pixel of every tile `skip` leaves, after `prepare` on the tile (what
+/// the tile's pixels share: adaptive sampling's probes), on every thread of the current
 /// rayon pool, handing each finished tile's pixels to `rendered` on the thread that made them
 /// (which copies them into place: no tile's pixels outlive it).
 ///
@@ -561,15 +545,17 @@ pub(crate) fn each_pixel<P>(
 /// are integers (counts and maxima), so the total is the same in any order, and as
 /// reproducible as the pixels. No tile's counters are kept until the render ends, to be
 /// written and read back (docs/performance.md).
-pub(crate) fn trace_tiles<P, F, R>(
+pub(crate) fn trace_tiles<P, T, G, F, R>(
     settings: &RenderSettings,
     observer: &dyn RenderObserver,
     skip: &(dyn Fn(usize) -> bool + Sync),
     rendered: R,
+    prepare: G,
     shade: F,
 ) -> TracedTiles
 where
-    F: Fn(&Tile, &mut RayCounters, &mut Vec<P>) + Sync,
+    G: Fn(&Tile, &mut RayCounters) -> T + Sync,
+    F: Fn(&T, u32, u32, &mut RayCounters) -> P + Sync,
     R: Fn(usize, &Tile, &[P]) + Sync,
 {
     let tiles = tiles(settings.width, settings.height, settings.tile_size);
@@ -588,8 +574,13 @@ where
             } else if observer.should_stop() {
                 TileOutcome::Stopped
             } else {
+                let prepared = prepare(tile, &mut rays);
                 let mut pixels = Vec::with_capacity(tile.pixel_count());
-                shade(tile, &mut rays, &mut pixels);
+                for y in tile.y0..tile.y1 {
+                    for x in tile.x0..tile.x1 {
+                        pixels.push(shade(&prepared, x, y, &mut rays));
+                    }
+                }
                 rendered(index, tile, &pixels);
                 let done = finished.fetch_add(1, Ordering::Relaxed) + 1;
                 observer.tile_finished(done, tiles.len());

@@ -6,11 +6,11 @@
 
 use super::PixelSampling;
 use super::{
-    PixelRenderer, RenderError, RenderObserver, RenderOutput, RenderSettings, RenderStats, SamplePlan, each_pixel,
+    PixelRenderer, RenderError, RenderObserver, RenderOutput, RenderSettings, RenderStats, SamplePlan, no_preparation,
     trace_tiles,
 };
 use crate::film::{Film, Tile, tiles};
-use crate::integrator::{CountTraversal, NoRecorder, RayCounters};
+use crate::integrator::{CountTraversal, NoRecorder};
 use crate::math::Color;
 use std::sync::{Mutex, PoisonError};
 use std::time::Instant;
@@ -139,49 +139,28 @@ fn part_in_current_pool(
             observer,
             &outside,
             rendered,
-            |tile: &Tile, counters: &mut RayCounters, pixels: &mut Vec<Color>| {
-                let shared = overlap(tile, &region);
-                let grid = shared.map(|shared| renderer.probe_grid(&shared, counters));
-                for y in tile.y0..tile.y1 {
-                    for x in tile.x0..tile.x1 {
-                        pixels.push(match &grid {
-                            Some(grid) if inside(x, y) => {
-                                renderer.pixel_in_grid(x, y, grid, threshold, counters, &mut NoRecorder)
-                            }
-                            _ => Color::BLACK,
-                        });
-                    }
-                }
+            |tile, counters| overlap(tile, &region).map(|shared| renderer.probe_grid(&shared, counters)),
+            |grid, x, y, counters| match grid {
+                Some(grid) if inside(x, y) => renderer.pixel_in_grid(x, y, grid, threshold, counters, &mut NoRecorder),
+                _ => Color::BLACK,
             },
         )
     } else if settings.count_traversal {
-        trace_tiles(
-            settings,
-            observer,
-            &outside,
-            rendered,
-            each_pixel(|x, y, counters| {
-                if inside(x, y) {
-                    renderer.pixel_samples_recorded(x, y, first, &plan, counters, &mut CountTraversal)
-                } else {
-                    Color::BLACK
-                }
-            }),
-        )
+        trace_tiles(settings, observer, &outside, rendered, no_preparation, |_, x, y, counters| {
+            if inside(x, y) {
+                renderer.pixel_samples_recorded(x, y, first, &plan, counters, &mut CountTraversal)
+            } else {
+                Color::BLACK
+            }
+        })
     } else {
-        trace_tiles(
-            settings,
-            observer,
-            &outside,
-            rendered,
-            each_pixel(|x, y, counters| {
-                if inside(x, y) {
-                    renderer.pixel_samples_recorded(x, y, first, &plan, counters, &mut NoRecorder)
-                } else {
-                    Color::BLACK
-                }
-            }),
-        )
+        trace_tiles(settings, observer, &outside, rendered, no_preparation, |_, x, y, counters| {
+            if inside(x, y) {
+                renderer.pixel_samples_recorded(x, y, first, &plan, counters, &mut NoRecorder)
+            } else {
+                Color::BLACK
+            }
+        })
     };
     let stats = RenderStats {
         rays: traced.rays,
