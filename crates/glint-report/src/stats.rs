@@ -130,6 +130,13 @@ pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &
         100.0 * derived.attenuated,
         100.0 * derived.blocked
     );
+    if rays.shadow_interpolated > 0 {
+        let _ = writeln!(
+            out,
+            "shadow samples blended      {} (adaptive area lights: between agreeing corners, no feeler)",
+            group(rays.shadow_interpolated)
+        );
+    }
     let _ = writeln!(
         out,
         "rays spawned per hit        {:.3} (the seed's bound n + 2 = {} with n = {lights} lights)",
@@ -205,6 +212,7 @@ pub fn json(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &S
             "free": rays.shadow_free,
             "attenuated": rays.shadow_attenuated,
             "blocked": rays.shadow_blocked,
+            "interpolated": rays.shadow_interpolated,
         },
         "spawned_per_hit": { "measured": derived.spawned_per_hit, "bound": derived.bound_per_hit, "lights": lights },
         "traversal": if stats.rays.camera_traversal.nodes > 0 { serde_json::Value::Object(traversal) } else { serde_json::Value::Null },

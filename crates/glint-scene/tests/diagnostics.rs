@@ -209,3 +209,37 @@ case!(
     )
 );
 case!(animation_without_frames, with_camera("animation_without_frames", "[animation]\nframe = 10\n"));
+case!(
+    rect_light_parallel_edges,
+    with_camera("rect_parallel", "[[light]]\ntype = \"rect\"\nposition = [0, 5, 0]\nu = [2, 0, 0]\nv = [1, 0, 0]\n")
+);
+case!(
+    unknown_light_type_suggests_rect,
+    with_camera("rectangle", "[[light]]\ntype = \"rectangle\"\nposition = [0, 5, 0]\n")
+);
+case!(
+    area_light_samples_out_of_range,
+    with_camera(
+        "area_samples",
+        "[[light]]\ntype = \"sphere\"\nposition = [0, 5, 0]\nradius = 1\nsamples = 0\nadaptive = 9\n"
+    )
+);
+case!(
+    area_light_misspelled_key,
+    with_camera(
+        "area_misspelled",
+        "[[light]]\ntype = \"rect\"\nposition = [0, 5, 0]\nu = [2, 0, 0]\nv = [0, 0, 2]\nsampels = 4\n"
+    )
+);
+case!(
+    disk_light_without_facing,
+    with_camera("disk_facing", "[[light]]\ntype = \"disk\"\nposition = [0, 5, 0]\nradius = -1\njitter = 1\n")
+);
+case!(
+    json_area_light_adaptive_not_a_level,
+    report(
+        "json_area.json",
+        SceneFormat::Json,
+        "{\n  \"camera\": { \"position\": [0, 1, -5], \"look_at\": [0, 1, 0] },\n  \"light\": [\n    { \"type\": \"disk\", \"position\": [0, 5, 0], \"radius\": 1,\n      \"normal\": [0, -1, 0], \"adaptive\": \"yes\" }\n  ]\n}\n"
+    )
+);

@@ -48,6 +48,7 @@ fn the_issue_lists_these_examples() {
         "dispersion",
         "absorption",
         "metals",
+        "soft-shadows",
     ] {
         assert!(names.iter().any(|name| name == required), "examples/{required}.toml is missing");
     }
@@ -77,7 +78,7 @@ fn many_spheres_has_at_least_a_thousand_spheres_and_three_lights() {
 
 #[test]
 fn thread_count_and_tile_size_never_change_a_bit() {
-    for name in ["whitted.toml", "water-glass.toml", "coloured-shadows.toml"] {
+    for name in ["whitted.toml", "water-glass.toml", "coloured-shadows.toml", "soft-shadows.toml"] {
         let loaded = load(&examples().into_iter().find(|p| p.ends_with(name)).unwrap());
         let base = small(&loaded, 48);
         let one_thread = RenderSettings { threads: Some(1), tile_size: 16, ..base.clone() };

@@ -33,6 +33,9 @@ pub struct RayCounters {
     pub shadow_free: u64,
     pub shadow_attenuated: u64,
     pub shadow_blocked: u64,
+    /// Samples of adaptive area lights that took their agreeing corners' blended shadow
+    /// instead of a feeler of their own.
+    pub shadow_interpolated: u64,
     /// Traversal work (nodes, items tested) of each kind of ray; false-hit continuations
     /// count with the ray they continue.
     pub camera_traversal: TraversalStats,
@@ -64,6 +67,7 @@ impl Default for RayCounters {
             shadow_free: 0,
             shadow_attenuated: 0,
             shadow_blocked: 0,
+            shadow_interpolated: 0,
             camera_traversal: TraversalStats::default(),
             reflected_traversal: TraversalStats::default(),
             refracted_traversal: TraversalStats::default(),
@@ -101,6 +105,7 @@ impl RayCounters {
         self.shadow_free += other.shadow_free;
         self.shadow_attenuated += other.shadow_attenuated;
         self.shadow_blocked += other.shadow_blocked;
+        self.shadow_interpolated += other.shadow_interpolated;
         self.camera_traversal.merge(&other.camera_traversal);
         self.reflected_traversal.merge(&other.reflected_traversal);
         self.refracted_traversal.merge(&other.refracted_traversal);

@@ -8,7 +8,7 @@ use super::recorder::{FeelerOutcome, LightContribution, TraceRecorder};
 use super::stream::{SamplePurpose, SampleStream};
 use crate::bvh::Uncounted;
 use crate::geometry::SurfaceHit;
-use crate::light::{DELTA_SAMPLE, LightTarget};
+use crate::light::{AreaSampling, DELTA_SAMPLE, LightTarget};
 use crate::material::{Material, SpecularModel};
 use crate::math::fresnel::conductor_reflectance_rgb;
 use crate::math::optics::reflect;
@@ -103,17 +103,30 @@ impl Tracer<'_> {
     ) -> Color {
         let mut color = Color::BLACK;
         for (index, light) in self.scene.lights().iter().enumerate() {
+            let area = light.area_sampling();
+            if let Some(sampling) = area
+                && let Some(level) = sampling.adaptive
+            {
+                let surface = SurfaceTerms { material, surface_color, specular };
+                color += self.adaptive_area_light(
+                    index, light, sampling, level, at, &surface, media, stream, counters, recorder,
+                );
+                continue;
+            }
             let feelers = light.feelers();
             let light_ambient = light.ambient() * material.ambient * surface_color;
             for feeler in 0..feelers {
                 // A delta light's one sample is certain: no number is drawn for it.
-                let (sample, share) = if light.is_delta() {
-                    let Some(sample) = light.sample_incident(at.point, DELTA_SAMPLE) else { continue };
-                    (sample, None)
-                } else {
-                    let numbers = stream.get_2d(SamplePurpose::Light { light: index as u32, feeler });
-                    let Some(sample) = light.sample_incident(at.point, numbers) else { continue };
-                    (sample, Some(1.0 / feelers as f32))
+                let (sample, share) = match area {
+                    None => {
+                        let Some(sample) = light.sample_incident(at.point, DELTA_SAMPLE) else { continue };
+                        (sample, None)
+                    }
+                    Some(sampling) => {
+                        let unit = area_sample(sampling, index, feeler, stream);
+                        let Some(sample) = light.sample_incident(at.point, unit) else { continue };
+                        (sample, Some(1.0 / feelers as f32))
+                    }
                 };
                 // The feeler's share of the estimate: the light's ambient averaged over the
                 // feelers, its radiance divided by the density as well.
@@ -138,16 +151,7 @@ impl Tracer<'_> {
                     continue;
                 }
                 let through = self.shadow_feeler::<R>(index, at, sample.target, media, counters);
-                let outcome = if through.is_black() {
-                    counters.shadow_blocked += 1;
-                    FeelerOutcome::Blocked
-                } else if through == Color::WHITE {
-                    counters.shadow_free += 1;
-                    FeelerOutcome::Free
-                } else {
-                    counters.shadow_attenuated += 1;
-                    FeelerOutcome::Attenuated(through)
-                };
+                let outcome = count_outcome(through, counters);
                 contribution.feeler = Some(outcome);
                 // In shadow only the ambient terms remain: the global one, added before.
                 if outcome != FeelerOutcome::Blocked {
@@ -169,7 +173,7 @@ impl Tracer<'_> {
 
     /// One shadow feeler to a light, starting in `media`: what fraction of its light arrives.
     #[inline(always)]
-    fn shadow_feeler<R: TraceRecorder>(
+    pub(super) fn shadow_feeler<R: TraceRecorder>(
         &self,
         light: usize,
         at: &ShadingPoint,
@@ -203,9 +207,45 @@ impl Tracer<'_> {
     }
 }
 
+/// What a feeler's transmittance `through` means, counted.
+#[inline(always)]
+pub(super) fn count_outcome(through: Color, counters: &mut RayCounters) -> FeelerOutcome {
+    if through.is_black() {
+        counters.shadow_blocked += 1;
+        FeelerOutcome::Blocked
+    } else if through == Color::WHITE {
+        counters.shadow_free += 1;
+        FeelerOutcome::Free
+    } else {
+        counters.shadow_attenuated += 1;
+        FeelerOutcome::Attenuated(through)
+    }
+}
+
+/// The material's terms at a hit that each light's share is made of.
+#[derive(Clone, Copy)]
+pub(super) struct SurfaceTerms<'a> {
+    pub material: &'a Material,
+    pub surface_color: Color,
+    /// The highlight colour (a metal's tinted by its Fresnel reflectance).
+    pub specular: Color,
+}
+
+/// The point of the unit square that feeler `feeler` to area light `light` samples: its
+/// stratum, jittered by the stream's numbers for it ([`AreaSampling::stratum`]).
+#[inline]
+pub(super) fn area_sample(sampling: &AreaSampling, light: usize, feeler: u32, stream: &SampleStream) -> [f32; 2] {
+    let numbers = if sampling.jitter {
+        stream.get_2d(SamplePurpose::Light { light: light as u32, feeler })
+    } else {
+        DELTA_SAMPLE
+    };
+    sampling.stratum(feeler, numbers)
+}
+
 /// The specular factor for a light at unit direction `to_light`.
 #[inline]
-fn highlight(material: &Material, at: &ShadingPoint, to_light: Vec3A) -> f32 {
+pub(super) fn highlight(material: &Material, at: &ShadingPoint, to_light: Vec3A) -> f32 {
     if material.specular.is_black() {
         return 0.0;
     }

@@ -6,6 +6,7 @@
 //! rays are depth 0), the stack of media it is inside, and its sample stream
 //! ([`SampleStream`]), from which every number drawn at its hit comes.
 
+mod area;
 mod book;
 mod counters;
 mod local;
@@ -15,6 +16,7 @@ mod recorder;
 mod secondary;
 mod stream;
 
+pub use area::ADAPTIVE_AGREEMENT;
 pub use book::BOOK_EPSILON;
 pub use counters::{MAX_DEPTH_LIMIT, RayCounters};
 pub use media::{MEDIA_STACK_CAPACITY, MediaStack, Transition};

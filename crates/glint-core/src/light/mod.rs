@@ -4,16 +4,26 @@
 //! and the probability density with which the sample picked it. This is pbrt-v4's
 //! `Light::SampleLi` (section 12.1): an area light (a later issue) draws its point from the
 //! sample, and a hit sends it [`Light::feelers`] feelers, each with its own sample
-//! ([`crate::integrator::SamplePurpose::Light`]); the point, spot and directional lights of
-//! today are its one-sample case, a delta distribution that ignores the sample, with density 1
-//! and one feeler.
+//! ([`crate::integrator::SamplePurpose::Light`]); the point, spot and directional lights are
+//! its one-sample case, a delta distribution that ignores the sample, with density 1 and one
+//! feeler. The rectangle, disk and sphere lights are sampled over their area in N x N strata
+//! (`area.rs`), each sample a point light of `1 / N^2` of the intensity, POV-Ray's
+//! `area_light` model.
 
+mod area;
 mod directional;
+mod disk;
 mod point;
+mod rect;
+mod sphere;
 mod spot;
 
+pub use area::{AreaSampling, MAX_AREA_SAMPLES_PER_AXIS};
 pub use directional::DirectionalLight;
+pub use disk::DiskLight;
 pub use point::PointLight;
+pub use rect::RectLight;
+pub use sphere::SphereLight;
 pub use spot::SpotLight;
 
 use crate::math::{Color, Vec3A};
@@ -76,19 +86,38 @@ pub enum Light {
     Point(PointLight),
     Directional(DirectionalLight),
     Spot(SpotLight),
+    Rect(RectLight),
+    Disk(DiskLight),
+    Sphere(SphereLight),
 }
 
 impl Light {
     /// The light at `point` from the light's point that `sample` picks (pbrt-v4's
     /// `SampleLi`), or `None` where it gives nothing at all (the point is the light's own
-    /// position). A delta light ([`Light::is_delta`]) ignores `sample`.
-    #[inline]
+    /// position). A delta light ([`Light::is_delta`]) ignores `sample`; an area light maps
+    /// it, a point of the unit square ([`AreaSampling::stratum`]), onto its area. Always
+    /// inlined, so a delta light's sample is as cheap as before area lights came; an area
+    /// light's own sampler is a call, small beside the feeler it aims.
+    #[inline(always)]
     pub fn sample_incident(&self, point: Vec3A, sample: [f32; 2]) -> Option<LightSample> {
-        let _ = sample;
         match self {
             Light::Point(light) => light.sample_incident(point),
             Light::Directional(light) => Some(light.sample_incident()),
             Light::Spot(light) => light.sample_incident(point),
+            Light::Rect(light) => light.sample_incident(point, sample),
+            Light::Disk(light) => light.sample_incident(point, sample),
+            Light::Sphere(light) => light.sample_incident(point, sample),
+        }
+    }
+
+    /// How an area light is sampled; `None` for a delta light.
+    #[inline]
+    pub fn area_sampling(&self) -> Option<&AreaSampling> {
+        match self {
+            Light::Point(_) | Light::Directional(_) | Light::Spot(_) => None,
+            Light::Rect(light) => Some(&light.sampling),
+            Light::Disk(light) => Some(&light.sampling),
+            Light::Sphere(light) => Some(&light.sampling),
         }
     }
 
@@ -98,15 +127,18 @@ impl Light {
     pub fn is_delta(&self) -> bool {
         match self {
             Light::Point(_) | Light::Directional(_) | Light::Spot(_) => true,
+            Light::Rect(_) | Light::Disk(_) | Light::Sphere(_) => false,
         }
     }
 
     /// How many shadow feelers a hit sends to the light, each with its own sample: one for a
-    /// delta light, more for an area light's soft shadow.
+    /// delta light, `N^2` for an area light's soft shadow (an adaptive one sends at most
+    /// that many, and always records that many samples).
     #[inline]
     pub fn feelers(&self) -> u32 {
-        match self {
-            Light::Point(_) | Light::Directional(_) | Light::Spot(_) => 1,
+        match self.area_sampling() {
+            None => 1,
+            Some(sampling) => sampling.feelers(),
         }
     }
 
@@ -117,6 +149,9 @@ impl Light {
             Light::Point(light) => light.ambient,
             Light::Directional(light) => light.ambient,
             Light::Spot(light) => light.ambient,
+            Light::Rect(light) => light.ambient,
+            Light::Disk(light) => light.ambient,
+            Light::Sphere(light) => light.ambient,
         }
     }
 
@@ -125,6 +160,9 @@ impl Light {
             Light::Point(_) => "point",
             Light::Directional(_) => "directional",
             Light::Spot(_) => "spot",
+            Light::Rect(_) => "rect",
+            Light::Disk(_) => "disk",
+            Light::Sphere(_) => "sphere",
         }
     }
 }

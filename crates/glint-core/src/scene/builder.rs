@@ -168,6 +168,7 @@ impl SceneBuilder {
                         Light::Directional(light) => {
                             aggregate.parallel_buffer(-light.direction).map(FeelerCells::Direction)
                         }
+                        Light::Rect(_) | Light::Disk(_) | Light::Sphere(_) => None,
                     })
                     .collect()
             },

@@ -67,6 +67,18 @@ fn light_json(index: usize, light: &Light) -> Value {
         Light::Directional(directional) => {
             json!({ "index": index, "kind": "directional", "direction": vector(directional.direction) })
         }
+        Light::Rect(rect) => json!({
+            "index": index, "kind": "rect", "position": vector(rect.position),
+            "u": vector(rect.u), "v": vector(rect.v), "samples": rect.sampling.samples_per_axis,
+        }),
+        Light::Disk(disk) => json!({
+            "index": index, "kind": "disk", "position": vector(disk.position), "normal": vector(disk.normal),
+            "radius": disk.radius, "samples": disk.sampling.samples_per_axis,
+        }),
+        Light::Sphere(sphere) => json!({
+            "index": index, "kind": "sphere", "position": vector(sphere.position),
+            "radius": sphere.radius, "samples": sphere.sampling.samples_per_axis,
+        }),
     }
 }
 

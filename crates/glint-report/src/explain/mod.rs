@@ -50,6 +50,9 @@ pub(crate) fn light_description(light: &Light) -> String {
         Light::Point(point) => format!("point light at {}", at(point.position)),
         Light::Spot(spot) => format!("spot light at {}", at(spot.position)),
         Light::Directional(directional) => format!("directional light along {}", at(directional.direction)),
+        Light::Rect(rect) => format!("rect light at {}", at(rect.position)),
+        Light::Disk(disk) => format!("disk light at {} of radius {}", at(disk.position), disk.radius),
+        Light::Sphere(sphere) => format!("sphere light at {} of radius {}", at(sphere.position), sphere.radius),
     }
 }
 

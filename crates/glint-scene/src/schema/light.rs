@@ -1,5 +1,6 @@
-//! `[[light]]`: point, directional and spot lights.
+//! `[[light]]`: point, directional and spot lights, and the area lights of `area_light.rs`.
 
+use super::area_light::{self, AreaShape, Emission};
 use crate::decode::Fields;
 use crate::decode::values::{Bound, choice, color, direction, number_in, vec3};
 use crate::diagnostic::Diagnostics;
@@ -12,9 +13,20 @@ enum Kind {
     Point,
     Directional,
     Spot,
+    Area(AreaShape),
 }
 
-const KINDS: [(&str, Kind); 3] = [("point", Kind::Point), ("directional", Kind::Directional), ("spot", Kind::Spot)];
+const KINDS: [(&str, Kind); 6] = [
+    ("point", Kind::Point),
+    ("directional", Kind::Directional),
+    ("spot", Kind::Spot),
+    ("rect", Kind::Area(AreaShape::Rect)),
+    ("disk", Kind::Area(AreaShape::Disk)),
+    ("sphere", Kind::Area(AreaShape::Sphere)),
+];
+
+/// The keys only area lights have: ignored by the others, which report none of them.
+const AREA_KEYS: [&str; 7] = ["u", "v", "radius", "normal", "samples", "jitter", "adaptive"];
 const FALLOFFS: [(&str, Falloff); 2] = [("none", Falloff::None), ("inverse_square", Falloff::InverseSquare)];
 
 pub fn decode(node: &Node, index: usize, diagnostics: &mut Diagnostics) -> Option<Light> {
@@ -31,6 +43,7 @@ pub fn decode(node: &Node, index: usize, diagnostics: &mut Diagnostics) -> Optio
     let light = match kind {
         Kind::Point => {
             fields.ignore(&["direction", "look_at", "inner_angle", "outer_angle"]);
+            fields.ignore(&AREA_KEYS);
             let position = fields.required("position", diagnostics).and_then(|n| vec3(n, diagnostics));
             let falloff = decode_falloff(&mut fields, diagnostics);
             Light::Point(PointLight {
@@ -43,6 +56,7 @@ pub fn decode(node: &Node, index: usize, diagnostics: &mut Diagnostics) -> Optio
         }
         Kind::Directional => {
             fields.ignore(&["position", "look_at", "inner_angle", "outer_angle", "falloff"]);
+            fields.ignore(&AREA_KEYS);
             let direction = fields.required("direction", diagnostics).and_then(|n| direction(n, diagnostics));
             Light::Directional(DirectionalLight {
                 direction: direction?,
@@ -51,7 +65,16 @@ pub fn decode(node: &Node, index: usize, diagnostics: &mut Diagnostics) -> Optio
                 ambient: ambient?,
             })
         }
-        Kind::Spot => decode_spot(&mut fields, diagnostics, light_color?, intensity?, ambient?)?,
+        Kind::Spot => {
+            fields.ignore(&AREA_KEYS);
+            decode_spot(&mut fields, diagnostics, light_color?, intensity?, ambient?)?
+        }
+        Kind::Area(shape) => {
+            let falloff = decode_falloff(&mut fields, diagnostics);
+            let emission =
+                Emission { color: light_color?, intensity: intensity?, falloff: falloff?, ambient: ambient? };
+            area_light::decode(shape, &mut fields, emission, diagnostics)?
+        }
     };
     fields.finish(diagnostics);
     Some(light)

@@ -3,6 +3,7 @@
 //! here and in `docs/scene-format.md`; the two must agree.
 
 mod animation;
+mod area_light;
 mod camera;
 mod frame;
 mod light;

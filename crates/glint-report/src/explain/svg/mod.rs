@@ -177,6 +177,10 @@ fn light_position(light: &Light) -> Option<Vec3A> {
     match light {
         Light::Point(point) => Some(point.position),
         Light::Spot(spot) => Some(spot.position),
+        // An area light's feelers go to points spread over it: drawn to its centre.
+        Light::Rect(rect) => Some(rect.position),
+        Light::Disk(disk) => Some(disk.position),
+        Light::Sphere(sphere) => Some(sphere.position),
         Light::Directional(_) => None,
     }
 }
