@@ -164,3 +164,16 @@ def test_the_builder_takes_the_optics_keys_as_the_file_does(tmp_path):
         .replace("attenuation_distance = 0.5\ndispersion = 1.0\ndispersion_samples = 5\n", "")
     )
     assert not np.array_equal(plain.render()[0], built)
+
+
+def test_a_rect_light_sends_its_strata_of_feelers():
+    # 3 x 3 strata: up to nine feelers from every point (none to the strata behind it), a
+    # soft shadow that grades between the blocked and the free.
+    scene = glint.Scene().set_camera((0, 3, -5), (0, 0, 0))
+    scene.add_rect_light(position=(0, 4, 0), u=(2, 0, 0), v=(0, 0, 2), samples=3)
+    scene.add_plane(material={"color": [0.8, 0.8, 0.8]})
+    scene.add_sphere(center=(0, 1, 0), radius=0.7, material={"color": [0.8, 0.3, 0.2]})
+    image, stats = scene.render(width=24, height=16, samples=1)
+    feelers = stats["shadow_feelers"]
+    assert 6 * stats["hits"] < stats["rays"]["shadow"] <= 9 * stats["hits"]
+    assert feelers["free"] > 0 and feelers["blocked"] > 0 and image.max() > 0

@@ -11,9 +11,9 @@
 
 use super::Tracer;
 use super::counters::RayCounters;
-use super::local::{ShadingPoint, SurfaceTerms, area_sample, count_outcome, highlight};
+use super::local::{SampleShare, ShadingPoint, Shadow, SurfaceTerms, area_sample, count_outcome};
 use super::media::MediaStack;
-use super::recorder::{FeelerOutcome, LightContribution, TraceRecorder};
+use super::recorder::TraceRecorder;
 use super::stream::SampleStream;
 use crate::light::{AreaSampling, Light, LightSample};
 use crate::math::Color;
@@ -33,6 +33,7 @@ enum Stratum {
 }
 
 impl Stratum {
+    #[cfg(test)]
     fn through(self) -> Option<Color> {
         match self {
             Stratum::Unknown => None,
@@ -135,19 +136,19 @@ fn agree(corners: &[Color; 4]) -> bool {
 }
 
 impl Tracer<'_> {
-    /// Area light `index`'s share at a hit, its shadow refined adaptively from `level` cuts
-    /// on. Each of the light's `N^2` strata is recorded as a sample of the light, as the full
-    /// grid's are: an interpolated one with the outcome of its blended transmittance, though
-    /// no feeler was cast for it (the counters count only the feelers cast, and the strata
-    /// interpolated in [`RayCounters::shadow_interpolated`]).
+    /// Area light `index`'s share at a hit: the mean of its `N^2` strata's samples, each a
+    /// feeler of its own, or with `adaptive` set, its shadow refined from the corners. Each
+    /// stratum is recorded as a sample of the light either way: an interpolated one with the
+    /// outcome of its blended transmittance, though no feeler was cast for it (the counters
+    /// count only the feelers cast, and the strata blended in
+    /// [`RayCounters::shadow_interpolated`]).
     #[allow(clippy::too_many_arguments)]
     #[inline(never)]
-    pub(super) fn adaptive_area_light<R: TraceRecorder>(
+    pub(super) fn area_light<R: TraceRecorder>(
         &self,
         index: usize,
         light: &Light,
         sampling: &AreaSampling,
-        level: u32,
         at: &ShadingPoint,
         surface: &SurfaceTerms,
         media: &MediaStack,
@@ -155,79 +156,80 @@ impl Tracer<'_> {
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
-        let side = sampling.samples_per_axis;
-        let feelers = side * side;
+        let feelers = sampling.feelers();
         let share = 1.0 / feelers as f32;
+        // The feeler's share of the estimate: the light's ambient averaged over the feelers,
+        // its radiance divided by the density as well.
         let light_ambient = light.ambient() * surface.material.ambient * surface.surface_color * share;
-        let samples: Vec<Option<LightSample>> = (0..feelers)
-            .map(|feeler| light.sample_incident(at.point, area_sample(sampling, index, feeler, stream)))
-            .collect();
-        let lights_surface =
-            |sample: &LightSample| at.shading_normal.dot(sample.to_light) > 0.0 && !sample.radiance.is_black();
+        let sample_of = |feeler: u32| light.sample_incident(at.point, area_sample(sampling, index, feeler, stream));
+        let mut color = Color::BLACK;
+        let Some(level) = sampling.adaptive else {
+            for feeler in 0..feelers {
+                let Some(sample) = sample_of(feeler) else { continue };
+                let radiance = sample.radiance * (share / sample.pdf);
+                let share = SampleShare { light: index, sample: feeler, samples: feelers };
+                color += self.light_sample(
+                    &share,
+                    &sample,
+                    radiance,
+                    light_ambient,
+                    Shadow::Feel,
+                    at,
+                    surface,
+                    media,
+                    counters,
+                    recorder,
+                );
+            }
+            return color;
+        };
+        let samples: Vec<Option<LightSample>> = (0..feelers).map(sample_of).collect();
+        let side = sampling.samples_per_axis;
         let mut grid = Grid { side, strata: vec![Stratum::Unknown; feelers as usize] };
         // A light that can add nothing anywhere (behind the surface, with no ambient) needs no
         // feeler at all, as the full grid's strata would each save theirs.
+        let lights_surface =
+            |sample: &LightSample| at.shading_normal.dot(sample.to_light) > 0.0 && !sample.radiance.is_black();
         if !light_ambient.is_black() || samples.iter().flatten().any(lights_surface) {
             let mut cast = |feeler: u32| match &samples[feeler as usize] {
-                Some(sample) => self.shadow_feeler::<R>(index, at, sample.target, media, counters),
+                Some(sample) => {
+                    let through = self.shadow_feeler::<R>(index, at, sample.target, media, counters);
+                    count_outcome(through, counters);
+                    through
+                }
                 None => Color::WHITE,
             };
             grid.refine((0, side - 1), (0, side - 1), 0, level, &mut cast);
         }
-        let mut color = Color::BLACK;
         for (feeler, sample) in (0..feelers).zip(samples.iter()) {
             let Some(sample) = sample else { continue };
             let radiance = sample.radiance * (share / sample.pdf);
-            let n_dot_l = at.shading_normal.dot(sample.to_light);
-            let lit = lights_surface(sample);
-            let mut contribution = LightContribution {
-                light: index,
-                sample: feeler,
-                samples: feelers,
-                feeler: None,
-                ambient: Color::BLACK,
-                diffuse: Color::BLACK,
-                specular: Color::BLACK,
-            };
-            let stratum = grid.strata[feeler as usize];
-            let Some(through) = stratum.through().filter(|_| lit || !light_ambient.is_black()) else {
-                recorder.light(&contribution);
-                continue;
-            };
-            let outcome = match stratum {
-                Stratum::Interpolated(_) => {
-                    counters.shadow_interpolated += 1;
-                    interpolated_outcome(through)
+            let through = match grid.strata[feeler as usize] {
+                Stratum::Cast(through) => through,
+                Stratum::Interpolated(through) => {
+                    if lights_surface(sample) || !light_ambient.is_black() {
+                        counters.shadow_interpolated += 1;
+                    }
+                    through
                 }
-                _ => count_outcome(through, counters),
+                // Not refined: the light adds nothing here, and `light_sample` sends nothing.
+                Stratum::Unknown => Color::BLACK,
             };
-            contribution.feeler = Some(outcome);
-            if outcome != FeelerOutcome::Blocked {
-                contribution.ambient = through * light_ambient;
-                if lit {
-                    let arriving = through * radiance;
-                    let material = surface.material;
-                    contribution.diffuse = arriving * (surface.surface_color * (material.diffuse * n_dot_l));
-                    contribution.specular = arriving * (surface.specular * highlight(material, at, sample.to_light));
-                }
-                color += contribution.ambient;
-                color += contribution.diffuse;
-                color += contribution.specular;
-            }
-            recorder.light(&contribution);
+            let share = SampleShare { light: index, sample: feeler, samples: feelers };
+            color += self.light_sample(
+                &share,
+                sample,
+                radiance,
+                light_ambient,
+                Shadow::Known(through),
+                at,
+                surface,
+                media,
+                counters,
+                recorder,
+            );
         }
         color
-    }
-}
-
-/// What an interpolated transmittance means, as a feeler's would (not counted as one).
-fn interpolated_outcome(through: Color) -> FeelerOutcome {
-    if through.is_black() {
-        FeelerOutcome::Blocked
-    } else if through == Color::WHITE {
-        FeelerOutcome::Free
-    } else {
-        FeelerOutcome::Attenuated(through)
     }
 }
 

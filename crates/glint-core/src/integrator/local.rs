@@ -8,7 +8,7 @@ use super::recorder::{FeelerOutcome, LightContribution, TraceRecorder};
 use super::stream::{SamplePurpose, SampleStream};
 use crate::bvh::Uncounted;
 use crate::geometry::SurfaceHit;
-use crate::light::{AreaSampling, DELTA_SAMPLE, LightTarget};
+use crate::light::{AreaSampling, DELTA_SAMPLE, LightSample, LightTarget};
 use crate::material::{Material, SpecularModel};
 use crate::math::fresnel::conductor_reflectance_rgb;
 use crate::math::optics::reflect;
@@ -83,11 +83,11 @@ impl Tracer<'_> {
     /// "For each light source: if not in shadow (generate shadow ray to determine if in
     /// shadow), add ambient (due to light source), reflected and specular local illumination."
     /// Each light is asked for [`crate::light::Light::feelers`] samples
-    /// ([`crate::light::Light::sample_incident`]), each a shadow feeler of its own with its
-    /// numbers from `stream`, and adds the mean of their estimates, `radiance / pdf`: for
-    /// today's lights, one certain sample, exactly the seed's one feeler. `specular` is the
-    /// material's highlight colour (a metal's tinted by its Fresnel reflectance), and `media`
-    /// those the hit is in, where the feelers start.
+    /// ([`crate::light::Light::sample_incident`]), each a shadow feeler of its own, and adds
+    /// the mean of their estimates, `radiance / pdf`: a delta light's one certain sample is
+    /// exactly the seed's one feeler, and an area light's strata are `area.rs`'s, with their
+    /// numbers from `stream`. `specular` is the material's highlight colour (a metal's tinted
+    /// by its Fresnel reflectance), and `media` those the hit is in, where the feelers start.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub(super) fn direct_light<R: TraceRecorder>(
@@ -101,73 +101,93 @@ impl Tracer<'_> {
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
+        let surface = SurfaceTerms { material, surface_color, specular };
         let mut color = Color::BLACK;
         for (index, light) in self.scene.lights().iter().enumerate() {
-            let area = light.area_sampling();
-            if let Some(sampling) = area
-                && let Some(level) = sampling.adaptive
-            {
-                let surface = SurfaceTerms { material, surface_color, specular };
-                color += self.adaptive_area_light(
-                    index, light, sampling, level, at, &surface, media, stream, counters, recorder,
-                );
-                continue;
-            }
-            let feelers = light.feelers();
-            let light_ambient = light.ambient() * material.ambient * surface_color;
-            for feeler in 0..feelers {
+            match light.area_sampling() {
                 // A delta light's one sample is certain: no number is drawn for it.
-                let (sample, share) = match area {
-                    None => {
-                        let Some(sample) = light.sample_incident(at.point, DELTA_SAMPLE) else { continue };
-                        (sample, None)
-                    }
-                    Some(sampling) => {
-                        let unit = area_sample(sampling, index, feeler, stream);
-                        let Some(sample) = light.sample_incident(at.point, unit) else { continue };
-                        (sample, Some(1.0 / feelers as f32))
-                    }
-                };
-                // The feeler's share of the estimate: the light's ambient averaged over the
-                // feelers, its radiance divided by the density as well.
-                let (radiance, light_ambient) = match share {
-                    None => (sample.radiance, light_ambient),
-                    Some(share) => (sample.radiance * (share / sample.pdf), light_ambient * share),
-                };
-                let n_dot_l = at.shading_normal.dot(sample.to_light);
-                let lights_surface = n_dot_l > 0.0 && !radiance.is_black();
-                let mut contribution = LightContribution {
-                    light: index,
-                    sample: feeler,
-                    samples: feelers,
-                    feeler: None,
-                    ambient: Color::BLACK,
-                    diffuse: Color::BLACK,
-                    specular: Color::BLACK,
-                };
-                if !lights_surface && light_ambient.is_black() {
-                    // Nothing this light could add: save the feeler.
-                    recorder.light(&contribution);
-                    continue;
+                None => {
+                    let Some(sample) = light.sample_incident(at.point, DELTA_SAMPLE) else { continue };
+                    let light_ambient = light.ambient() * material.ambient * surface_color;
+                    let share = SampleShare { light: index, sample: 0, samples: 1 };
+                    color += self.light_sample(
+                        &share,
+                        &sample,
+                        sample.radiance,
+                        light_ambient,
+                        Shadow::Feel,
+                        at,
+                        &surface,
+                        media,
+                        counters,
+                        recorder,
+                    );
                 }
-                let through = self.shadow_feeler::<R>(index, at, sample.target, media, counters);
-                let outcome = count_outcome(through, counters);
-                contribution.feeler = Some(outcome);
-                // In shadow only the ambient terms remain: the global one, added before.
-                if outcome != FeelerOutcome::Blocked {
-                    contribution.ambient = through * light_ambient;
-                    if lights_surface {
-                        let arriving = through * radiance;
-                        contribution.diffuse = arriving * (surface_color * (material.diffuse * n_dot_l));
-                        contribution.specular = arriving * (specular * highlight(material, at, sample.to_light));
-                    }
-                    color += contribution.ambient;
-                    color += contribution.diffuse;
-                    color += contribution.specular;
+                Some(sampling) => {
+                    color += self.area_light(index, light, sampling, at, &surface, media, stream, counters, recorder);
                 }
-                recorder.light(&contribution);
             }
         }
+        color
+    }
+
+    /// One sample of a light at a hit: its ambient, diffuse and highlight where its feeler
+    /// (cast here, or `shadow`'s known transmittance) lets light through, recorded. `radiance`
+    /// and `light_ambient` are the sample's share of the light's.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub(super) fn light_sample<R: TraceRecorder>(
+        &self,
+        share: &SampleShare,
+        sample: &LightSample,
+        radiance: Color,
+        light_ambient: Color,
+        shadow: Shadow,
+        at: &ShadingPoint,
+        surface: &SurfaceTerms,
+        media: &MediaStack,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
+        let n_dot_l = at.shading_normal.dot(sample.to_light);
+        let lights_surface = n_dot_l > 0.0 && !radiance.is_black();
+        let mut contribution = LightContribution {
+            light: share.light,
+            sample: share.sample,
+            samples: share.samples,
+            feeler: None,
+            ambient: Color::BLACK,
+            diffuse: Color::BLACK,
+            specular: Color::BLACK,
+        };
+        if !lights_surface && light_ambient.is_black() {
+            // Nothing this light could add: save the feeler.
+            recorder.light(&contribution);
+            return Color::BLACK;
+        }
+        let (through, outcome) = match shadow {
+            Shadow::Feel => {
+                let through = self.shadow_feeler::<R>(share.light, at, sample.target, media, counters);
+                (through, count_outcome(through, counters))
+            }
+            Shadow::Known(through) => (through, outcome_of(through)),
+        };
+        contribution.feeler = Some(outcome);
+        let mut color = Color::BLACK;
+        // In shadow only the ambient terms remain: the global one, added before.
+        if outcome != FeelerOutcome::Blocked {
+            contribution.ambient = through * light_ambient;
+            if lights_surface {
+                let arriving = through * radiance;
+                let material = surface.material;
+                contribution.diffuse = arriving * (surface.surface_color * (material.diffuse * n_dot_l));
+                contribution.specular = arriving * (surface.specular * highlight(material, at, sample.to_light));
+            }
+            color += contribution.ambient;
+            color += contribution.diffuse;
+            color += contribution.specular;
+        }
+        recorder.light(&contribution);
         color
     }
 
@@ -220,6 +240,34 @@ pub(super) fn count_outcome(through: Color, counters: &mut RayCounters) -> Feele
         counters.shadow_attenuated += 1;
         FeelerOutcome::Attenuated(through)
     }
+}
+
+/// What a transmittance known without a feeler of its own means (not counted).
+#[inline]
+pub(super) fn outcome_of(through: Color) -> FeelerOutcome {
+    if through.is_black() {
+        FeelerOutcome::Blocked
+    } else if through == Color::WHITE {
+        FeelerOutcome::Free
+    } else {
+        FeelerOutcome::Attenuated(through)
+    }
+}
+
+/// How one sample's shadow is found.
+#[derive(Clone, Copy)]
+pub(super) enum Shadow {
+    /// By a feeler of its own, cast and counted.
+    Feel,
+    /// Already known: a feeler cast (and counted) before, or an adaptive light's blend.
+    Known(Color),
+}
+
+/// Which sample of which light a contribution is: sample `sample` of `samples`.
+pub(super) struct SampleShare {
+    pub light: usize,
+    pub sample: u32,
+    pub samples: u32,
 }
 
 /// The material's terms at a hit that each light's share is made of.

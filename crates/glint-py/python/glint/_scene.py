@@ -213,14 +213,21 @@ class Scene:
         return self
 
     def add_light(self, type="point", **keys):
-        """Adds a ``[[light]]``: ``type`` "point" (position), "directional" (direction) or
-        "spot" (position, look_at or direction, inner_angle, outer_angle), and color,
-        intensity, ambient, falloff."""
+        """Adds a ``[[light]]``: ``type`` "point" (position), "directional" (direction),
+        "spot" (position, look_at or direction, inner_angle, outer_angle), or an area light,
+        "rect" (position, u, v), "disk" (position, radius, normal or look_at) or "sphere"
+        (position, radius), with samples, jitter and adaptive; and color, intensity,
+        ambient, falloff."""
         self._edit().setdefault("light", []).append(_plain({"type": type, **keys}))
         return self
 
     def add_point_light(self, position, **keys):
         return self.add_light("point", position=position, **keys)
+
+    def add_rect_light(self, position, u, v, samples=4, **keys):
+        """Adds a rectangle light centred on ``position`` with edge vectors ``u`` and ``v``,
+        sampled in ``samples`` x ``samples`` strata (docs/scene-format.md, Area lights)."""
+        return self.add_light("rect", position=position, u=u, v=v, samples=samples, **keys)
 
     def add_object(self, type, material=None, **keys):
         """Adds an ``[[object]]`` of any ``type`` with its keys. ``material`` is a name of

@@ -6,7 +6,8 @@ use super::{
     wavelength_description,
 };
 use glint_core::explain::{HitNode, RayEnd, RayNode};
-use glint_core::integrator::FeelerOutcome;
+use glint_core::integrator::{FeelerOutcome, LightContribution};
+use glint_core::math::Color;
 use std::fmt::Write;
 
 pub fn text(explained: &Explained) -> String {
@@ -88,6 +89,51 @@ fn node(out: &mut String, explained: &Explained, ray: &RayNode, lead: &str, inde
     }
 }
 
+/// `L light 0 (rect light at (0 5 0)): 16 samples, 9 visible, 3 attenuated, 4 blocked, mean
+/// 0.61; ambient ... diffuse ... specular ...`: the mean is of what got through (the largest
+/// channel) over the samples that sent a feeler, and the terms are the samples' sums, the
+/// light's whole share.
+fn area_light_line(out: &mut String, explained: &Explained, samples: &[LightContribution], body: &str) {
+    let first = &samples[0];
+    let what = explained.scene.lights().get(first.light).map_or_else(|| "light".to_string(), light_description);
+    let (mut visible, mut attenuated, mut blocked, mut through_sum) = (0u32, 0u32, 0u32, 0.0f32);
+    let (mut ambient, mut diffuse, mut specular) = (Color::BLACK, Color::BLACK, Color::BLACK);
+    for sample in samples {
+        match sample.feeler {
+            None => {}
+            Some(FeelerOutcome::Free) => {
+                visible += 1;
+                through_sum += 1.0;
+            }
+            Some(FeelerOutcome::Attenuated(through)) => {
+                attenuated += 1;
+                through_sum += through.max_channel();
+            }
+            Some(FeelerOutcome::Blocked) => blocked += 1,
+        }
+        ambient += sample.ambient;
+        diffuse += sample.diffuse;
+        specular += sample.specular;
+    }
+    let sent = visible + attenuated + blocked;
+    let _ = write!(
+        out,
+        "{body}L light {} ({what}): {} samples, {visible} visible, {attenuated} attenuated, {blocked} blocked",
+        first.light,
+        samples.len()
+    );
+    if sent < samples.len() as u32 {
+        let _ = write!(out, ", {} not sent (facing away)", samples.len() as u32 - sent);
+    }
+    if sent > 0 {
+        let _ = write!(out, ", mean {:.2}", through_sum / sent as f32);
+    }
+    if visible + attenuated > 0 {
+        let _ = write!(out, "; ambient {} diffuse {} specular {}", rgb(ambient), rgb(diffuse), rgb(specular));
+    }
+    let _ = writeln!(out);
+}
+
 fn hit_lines(out: &mut String, explained: &Explained, hit: &HitNode, body: &str) {
     match hit.local {
         Some(local) => {
@@ -102,7 +148,18 @@ fn hit_lines(out: &mut String, explained: &Explained, hit: &HitNode, body: &str)
             let _ = writeln!(out, "{body}no local colour (seed: none inside a transparent object)");
         }
     }
-    for light in &hit.lights {
+    let mut lights = hit.lights.as_slice();
+    while let Some(first) = lights.first() {
+        // An area light's samples are one line: how many saw it, and the sums they added.
+        if first.samples > 1 {
+            let count = lights.iter().take_while(|light| light.light == first.light).count();
+            let (samples, rest) = lights.split_at(count);
+            area_light_line(out, explained, samples, body);
+            lights = rest;
+            continue;
+        }
+        lights = &lights[1..];
+        let light = first;
         let what = explained.scene.lights().get(light.light).map_or_else(|| "light".to_string(), light_description);
         let seen = match light.feeler {
             None => "no feeler sent (faces away, nothing to add)".to_string(),
