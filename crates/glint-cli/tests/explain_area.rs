@@ -60,7 +60,7 @@ fn the_text_groups_an_area_lights_samples_into_one_line() {
     let output = explain(dir.path(), "50,34", &[]);
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     let text = String::from_utf8_lossy(&output.stdout).into_owned();
-    let prefix = "L light 0 (rect light at (0.5 5 0.5)): 25 samples, ";
+    let prefix = "L light 0 (rect light at (-2.5 5 3)): 25 samples, ";
     let line = text.lines().find(|line| line.contains(prefix)).unwrap_or_else(|| panic!("no `{prefix}` in:\n{text}"));
     // "<v> visible, <a> attenuated, <b> blocked[, <n> not sent (facing away)], mean <m>".
     let counts: Vec<u32> = line
