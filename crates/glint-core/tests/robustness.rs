@@ -13,7 +13,9 @@ use common::{shape, torus, unit_vector, vector};
 use glint_core::camera::Camera;
 use glint_core::geometry::Shape;
 use glint_core::integrator::{ShadingModel, TracerOptions};
-use glint_core::light::{DirectionalLight, Falloff, Light, PointLight};
+use glint_core::light::{
+    AreaSampling, DirectionalLight, DiskLight, Falloff, Light, PointLight, RectLight, SphereLight,
+};
 use glint_core::material::{Absorption, Conductor, Dispersion, FresnelMode, Material, Metal};
 use glint_core::math::{Color, Transform, Vec3A};
 use glint_core::render::{RenderSettings, Unobserved, render};
@@ -105,6 +107,44 @@ fn light() -> impl Strategy<Value = Light> {
             intensity,
             ambient: Color::BLACK,
         })),
+        // Area lights of any size, from a speck to larger than the scene, full or adaptive.
+        (vector(20.0), vector(4.0), vector(4.0), 1u32..4, prop::option::of(0u32..3)).prop_map(
+            |(position, u, v, samples_per_axis, adaptive)| Light::Rect(RectLight {
+                position,
+                u,
+                v,
+                color: Color::WHITE,
+                intensity: 1.0,
+                falloff: Falloff::InverseSquare,
+                ambient: Color::gray(0.05),
+                sampling: AreaSampling { samples_per_axis, jitter: true, adaptive },
+            })
+        ),
+        (vector(20.0), unit_vector(), 0.001f32..5.0, 1u32..4).prop_map(
+            |(position, normal, radius, samples_per_axis)| {
+                Light::Disk(DiskLight {
+                    position,
+                    normal,
+                    radius,
+                    color: Color::WHITE,
+                    intensity: 1.0,
+                    falloff: Falloff::None,
+                    ambient: Color::BLACK,
+                    sampling: AreaSampling { samples_per_axis, jitter: true, adaptive: None },
+                })
+            }
+        ),
+        (vector(20.0), 0.001f32..30.0, 1u32..4).prop_map(|(position, radius, samples_per_axis)| {
+            Light::Sphere(SphereLight {
+                position,
+                radius,
+                color: Color::WHITE,
+                intensity: 1.0,
+                falloff: Falloff::InverseSquare,
+                ambient: Color::BLACK,
+                sampling: AreaSampling { samples_per_axis, jitter: false, adaptive: Some(1) },
+            })
+        }),
     ]
 }
 
