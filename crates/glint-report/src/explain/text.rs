@@ -211,10 +211,21 @@ fn summary(out: &mut String, explained: &Explained, tree: &RayNode) {
         tree.feelers(),
         tree.walk().map(|node| node.depth).max().unwrap_or(0),
     );
-    let _ = writeln!(
-        out,
-        "rays spawned at hits: {spawned}; the seed's bound is n + 2 = {} per hit with n = {lights} lights, {} in all",
-        lights + 2,
-        hits * (lights + 2)
-    );
+    // An area light sends a hit one feeler a stratum: n counts feelers, not lights.
+    let feelers: usize = explained.scene.lights().iter().map(|light| light.feelers() as usize).sum();
+    if feelers == lights {
+        let _ = writeln!(
+            out,
+            "rays spawned at hits: {spawned}; the seed's bound is n + 2 = {} per hit with n = {lights} lights, {} in all",
+            lights + 2,
+            hits * (lights + 2)
+        );
+    } else {
+        let _ = writeln!(
+            out,
+            "rays spawned at hits: {spawned}; the bound is n + 2 = {} per hit with n = {feelers} feelers to {lights} lights, {} in all",
+            feelers + 2,
+            hits * (feelers + 2)
+        );
+    }
 }
