@@ -140,7 +140,9 @@ impl RayNode {
     pub fn feelers(&self) -> usize {
         self.walk()
             .filter_map(|node| match &node.end {
-                RayEnd::Hit(hit) => Some(hit.lights.iter().filter(|light| light.feeler.is_some()).count()),
+                RayEnd::Hit(hit) => {
+                    Some(hit.lights.iter().filter(|light| light.feeler.is_some() && !light.blended).count())
+                }
                 RayEnd::Missed { .. } => None,
             })
             .sum()

@@ -204,16 +204,16 @@ impl Tracer<'_> {
         for (feeler, sample) in (0..feelers).zip(samples.iter()) {
             let Some(sample) = sample else { continue };
             let radiance = sample.radiance * (share / sample.pdf);
-            let through = match grid.strata[feeler as usize] {
-                Stratum::Cast(through) => through,
+            let shadow = match grid.strata[feeler as usize] {
+                Stratum::Cast(through) => Shadow::Cast(through),
                 Stratum::Interpolated(through) => {
                     if lights_surface(sample) || !light_ambient.is_black() {
                         counters.shadow_interpolated += 1;
                     }
-                    through
+                    Shadow::Blended(through)
                 }
                 // Not refined: the light adds nothing here, and `light_sample` sends nothing.
-                Stratum::Unknown => Color::BLACK,
+                Stratum::Unknown => Shadow::Cast(Color::BLACK),
             };
             let share = SampleShare { light: index, sample: feeler, samples: feelers };
             color += self.light_sample(
@@ -221,7 +221,7 @@ impl Tracer<'_> {
                 sample,
                 radiance,
                 light_ambient,
-                Shadow::Known(through),
+                shadow,
                 at,
                 surface,
                 media,

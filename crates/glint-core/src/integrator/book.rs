@@ -168,6 +168,7 @@ impl Tracer<'_> {
                 sample: 0,
                 samples: 1,
                 feeler: Some(FeelerOutcome::Free),
+                blended: false,
                 ambient: effective * material.ambient,
                 diffuse: Color::BLACK,
                 specular: Color::BLACK,

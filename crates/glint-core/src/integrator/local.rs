@@ -156,6 +156,7 @@ impl Tracer<'_> {
             sample: share.sample,
             samples: share.samples,
             feeler: None,
+            blended: matches!(shadow, Shadow::Blended(_)),
             ambient: Color::BLACK,
             diffuse: Color::BLACK,
             specular: Color::BLACK,
@@ -170,7 +171,7 @@ impl Tracer<'_> {
                 let through = self.shadow_feeler::<R>(share.light, at, sample.target, media, counters);
                 (through, count_outcome(through, counters))
             }
-            Shadow::Known(through) => (through, outcome_of(through)),
+            Shadow::Cast(through) | Shadow::Blended(through) => (through, outcome_of(through)),
         };
         contribution.feeler = Some(outcome);
         let mut color = Color::BLACK;
@@ -259,8 +260,10 @@ pub(super) fn outcome_of(through: Color) -> FeelerOutcome {
 pub(super) enum Shadow {
     /// By a feeler of its own, cast and counted.
     Feel,
-    /// Already known: a feeler cast (and counted) before, or an adaptive light's blend.
-    Known(Color),
+    /// A feeler's, cast (and counted) before: an adaptive light's corner.
+    Cast(Color),
+    /// An adaptive light's blend of agreeing corners: no feeler of its own.
+    Blended(Color),
 }
 
 /// Which sample of which light a contribution is: sample `sample` of `samples`.

@@ -55,6 +55,9 @@ pub struct LightContribution {
     pub samples: u32,
     /// `None` when no feeler was sent (the light is behind the surface, or gives nothing).
     pub feeler: Option<FeelerOutcome>,
+    /// The outcome is an adaptive area light's blend of agreeing corners, not a feeler of
+    /// this sample's own (integrator/area.rs).
+    pub blended: bool,
     /// The seed's "ambient due to light source", as added.
     pub ambient: Color,
     /// Lambert diffuse, as added.

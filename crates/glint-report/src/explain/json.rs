@@ -168,6 +168,10 @@ fn light_contribution(light: &LightContribution) -> Value {
     {
         fields.insert("sample".to_owned(), json!(light.sample));
         fields.insert("samples".to_owned(), json!(light.samples));
+        // An adaptive area light's stratum that took its corners' blend: no feeler was cast.
+        if light.blended {
+            fields.insert("blended".to_owned(), json!(true));
+        }
     }
     value
 }
@@ -182,6 +186,7 @@ mod tests {
             sample,
             samples,
             feeler: Some(FeelerOutcome::Free),
+            blended: false,
             ambient: Color::BLACK,
             diffuse: Color::WHITE,
             specular: Color::BLACK,

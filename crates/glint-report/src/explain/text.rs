@@ -97,6 +97,7 @@ fn area_light_line(out: &mut String, explained: &Explained, samples: &[LightCont
     let first = &samples[0];
     let what = explained.scene.lights().get(first.light).map_or_else(|| "light".to_string(), light_description);
     let (mut visible, mut attenuated, mut blocked, mut through_sum) = (0u32, 0u32, 0u32, 0.0f32);
+    let blended = samples.iter().filter(|sample| sample.blended && sample.feeler.is_some()).count();
     let (mut ambient, mut diffuse, mut specular) = (Color::BLACK, Color::BLACK, Color::BLACK);
     for sample in samples {
         match sample.feeler {
@@ -124,6 +125,9 @@ fn area_light_line(out: &mut String, explained: &Explained, samples: &[LightCont
     );
     if sent < samples.len() as u32 {
         let _ = write!(out, ", {} not sent (facing away)", samples.len() as u32 - sent);
+    }
+    if blended > 0 {
+        let _ = write!(out, " ({blended} of them blended from agreeing corners, no feeler)");
     }
     if sent > 0 {
         let _ = write!(out, ", mean {:.2}", through_sum / sent as f32);
