@@ -189,3 +189,16 @@ def test_a_built_thin_lens_is_the_file_s_and_aperture_zero_is_the_pinhole(tmp_pa
     assert np.array_equal(lensed.view(np.uint32), from_file.view(np.uint32))
     with pytest.raises(glint.SceneError, match="not in front of the camera"):
         lens_scene(aperture=0.2, focus_distance=-1).render()
+
+
+def test_a_rect_light_sends_its_strata_of_feelers():
+    # 3 x 3 strata: up to nine feelers from every point (none to the strata behind it), a
+    # soft shadow that grades between the blocked and the free.
+    scene = glint.Scene().set_camera((0, 3, -5), (0, 0, 0))
+    scene.add_rect_light(position=(0, 4, 0), u=(2, 0, 0), v=(0, 0, 2), samples=3)
+    scene.add_plane(material={"color": [0.8, 0.8, 0.8]})
+    scene.add_sphere(center=(0, 1, 0), radius=0.7, material={"color": [0.8, 0.3, 0.2]})
+    image, stats = scene.render(width=24, height=16, samples=1)
+    feelers = stats["shadow_feelers"]
+    assert 6 * stats["hits"] < stats["rays"]["shadow"] <= 9 * stats["hits"]
+    assert feelers["free"] > 0 and feelers["blocked"] > 0 and image.max() > 0
