@@ -153,6 +153,14 @@ pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &
             rays.camera as f64 / pixels.max(1) as f64
         );
     }
+    if rays.glossy > 0 {
+        let _ = writeln!(
+            out,
+            "glossy rays (in R and T)    {} ({:.1}% of R and T)",
+            group(rays.glossy),
+            100.0 * rays.glossy as f64 / (rays.reflected + rays.refracted).max(1) as f64
+        );
+    }
     let _ = writeln!(out, "rays pruned by min_weight   {}", group(rays.pruned));
     let _ = writeln!(out, "total internal reflections  {}", group(rays.total_internal_reflections));
     let _ = writeln!(out, "deepest level reached       {}", rays.deepest);
@@ -204,6 +212,7 @@ pub fn json(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &S
             "camera": rays.camera,
             "reflected": rays.reflected,
             "refracted": rays.refracted,
+            "glossy": rays.glossy,
             "shadow": rays.shadow,
             "continued": rays.continued,
             "total": rays.total(),

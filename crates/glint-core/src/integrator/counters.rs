@@ -11,6 +11,8 @@ pub struct RayCounters {
     pub camera: u64,
     pub reflected: u64,
     pub refracted: u64,
+    /// The reflected and refracted rays among them that a rough surface sent over its lobe.
+    pub glossy: u64,
     pub shadow: u64,
     /// Rays continued past a false hit (a surface inside a higher-priority medium).
     pub continued: u64,
@@ -53,6 +55,7 @@ impl Default for RayCounters {
             camera: 0,
             reflected: 0,
             refracted: 0,
+            glossy: 0,
             shadow: 0,
             continued: 0,
             pruned: 0,
@@ -87,6 +90,7 @@ impl RayCounters {
         self.camera += other.camera;
         self.reflected += other.reflected;
         self.refracted += other.refracted;
+        self.glossy += other.glossy;
         self.shadow += other.shadow;
         self.continued += other.continued;
         self.pruned += other.pruned;

@@ -8,6 +8,7 @@
 
 mod book;
 mod counters;
+mod glossy;
 mod local;
 pub mod media;
 mod optics;
@@ -296,13 +297,15 @@ impl<'scene> Tracer<'scene> {
         } else {
             (material.reflective, material.transparency)
         };
-        if let Some(reflected) = self.reflected(ray, state, &at, found.media, reflected_weight, counters, recorder) {
+        if let Some(reflected) =
+            self.reflected(ray, state, &at, found.media, reflected_weight, material, counters, recorder)
+        {
             color += reflected;
         }
         match transmission {
             Transmission::Refracted { ray: refracted, media } => {
                 if let Some(refracted) =
-                    self.refracted(&refracted, media, state, &at, transmitted_weight, counters, recorder)
+                    self.refracted(&refracted, media, state, &at, transmitted_weight, material, counters, recorder)
                 {
                     color += refracted;
                 }

@@ -1,10 +1,10 @@
 //! The seed's two secondary rays of a hit: "if (material is reflective)" the reflected ray,
 //! "if (material is transparent) if (not total internal reflection)" the refracted one, each
-//! traced by [`Tracer::trace`] and weighted by its coefficient. Each is its own step, so that
-//! glossy reflection and translucency (a lobe drawn from the ray's
-//! [`super::SampleStream`]) extend it rather than [`Tracer::trace`].
+//! traced by [`Tracer::trace`] and weighted by its coefficient. Each is its own step: a rough
+//! surface's ray is spread over a lobe there (`glossy.rs`) rather than in [`Tracer::trace`].
 
 use super::counters::RayCounters;
+use super::glossy::Gloss;
 use super::local::ShadingPoint;
 use super::media::MediaStack;
 use super::media::Transition;
@@ -32,9 +32,15 @@ impl Tracer<'_> {
         at: &ShadingPoint,
         media: MediaStack,
         weight: Color,
+        material: &Material,
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Option<Color> {
+        if material.reflect_roughness > 0.0 {
+            let axis = reflect(ray.direction, at.shading_normal);
+            let gloss = Gloss { roughness: material.reflect_roughness, glossy_samples: material.glossy_samples };
+            return self.glossy(RayKind::Reflected, axis, gloss, state, at, media, weight, counters, recorder);
+        }
         let mut child = self.child(state, RayKind::Reflected, weight, media, counters, recorder)?;
         let direction = reflect(ray.direction, at.shading_normal).normalize();
         let reflected = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
@@ -56,9 +62,24 @@ impl Tracer<'_> {
         state: &RayState,
         at: &ShadingPoint,
         transparency: Color,
+        material: &Material,
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Option<Color> {
+        if material.transmit_roughness > 0.0 {
+            let gloss = Gloss { roughness: material.transmit_roughness, glossy_samples: material.glossy_samples };
+            return self.glossy(
+                RayKind::Refracted,
+                refracted.direction,
+                gloss,
+                state,
+                at,
+                media,
+                transparency,
+                counters,
+                recorder,
+            );
+        }
         let mut child = self.child(state, RayKind::Refracted, transparency, media, counters, recorder)?;
         child.left_behind = self.scene.left_behind(at.object, at.outward_normal, refracted.direction);
         counters.refracted += 1;
@@ -176,7 +197,7 @@ impl Tracer<'_> {
             let refracted = spawn_ray(at.point, at.point_error, at.geometric_normal, direction);
             let at_wavelength = RayState { spectrum, ..*state };
             if let Some(share) =
-                self.refracted(&refracted, transition.after, &at_wavelength, at, weight, counters, recorder)
+                self.refracted(&refracted, transition.after, &at_wavelength, at, weight, material, counters, recorder)
             {
                 color += share;
             }

@@ -42,9 +42,11 @@ pub enum SamplePurpose {
     Time,
     /// Which wavelength the sample carries (sample dimension 5).
     Wavelength,
-    /// Which of the material's lobes a secondary ray at the hit follows, and where in it (hit
-    /// dimensions 0 to 2: the choice first, then a 2-D direction).
-    Lobe,
+    /// Which of the material's lobes a secondary ray at the hit follows, and where in it, for
+    /// glossy ray `sample` of those the hit sends (hit dimensions 0 to 2 for sample 0: the
+    /// choice first, then a 2-D direction; `2^63 + 4 sample` and the next two for the
+    /// others, above every light's).
+    Lobe { sample: u32 },
     /// The point on light `light` (its index in the scene) that shadow feeler `feeler` of
     /// those the hit sends it goes to: hit dimensions `4 + 2 (light + 2^31 feeler)` and the
     /// next, distinct for every light and feeler below 2^31.
@@ -57,6 +59,10 @@ const PATH_SEED_DIMENSION: u64 = 15;
 /// The first hit dimension of [`SamplePurpose::Light`]; those below are the lobe's.
 const FIRST_LIGHT_DIMENSION: u64 = 4;
 
+/// The hit dimensions of glossy rays after the first: above every light's, which stay
+/// below `4 + 2 (2^31 + 2^62) < 2^63`.
+const FIRST_LOBE_SAMPLE_DIMENSION: u64 = 1 << 63;
+
 impl SamplePurpose {
     /// The purpose's first dimension, and whether it is a dimension of the sample (rather
     /// than of a hit).
@@ -67,7 +73,8 @@ impl SamplePurpose {
             SamplePurpose::Lens => (2, true),
             SamplePurpose::Time => (4, true),
             SamplePurpose::Wavelength => (5, true),
-            SamplePurpose::Lobe => (0, false),
+            SamplePurpose::Lobe { sample: 0 } => (0, false),
+            SamplePurpose::Lobe { sample } => (FIRST_LOBE_SAMPLE_DIMENSION + 4 * u64::from(sample), false),
             SamplePurpose::Light { light, feeler } => {
                 (FIRST_LIGHT_DIMENSION + 2 * (u64::from(light) + (u64::from(feeler) << 31)), false)
             }
@@ -107,6 +114,16 @@ impl SampleStream {
             RayKind::Camera => 3,
         };
         Self { path: self.path.rotate_left(2) ^ edge, ..self }
+    }
+
+    /// The stream of glossy ray `sample` of a hit's rays along an edge of `kind`: the
+    /// child's path, exclusive-or the sample index times an odd constant (the golden
+    /// ratio's, a bijection) shifted past the newest edge, so every glossy ray of a hit has
+    /// its own path and its subtree its own numbers. Sample 0 is the plain child.
+    #[inline]
+    pub fn glossy_child(self, kind: RayKind, sample: u32) -> Self {
+        let child = self.child(kind);
+        Self { path: child.path ^ (u64::from(sample).wrapping_mul(0x9E37_79B9_7F4A_7C15) << 2), ..child }
     }
 
     /// The path from the camera ray, as a number: 1 for the camera ray, then two bits an
@@ -216,7 +233,7 @@ mod tests {
         assert_eq!(stream.bits(SamplePurpose::Light { light: 2, feeler: 0 }, 1), split_mix(seed ^ (4 + 2 * 2 + 1)));
         let third_feeler = 4 + 2 * (2 + (2u64 << 31));
         assert_eq!(stream.bits(SamplePurpose::Light { light: 2, feeler: 2 }, 0), split_mix(seed ^ third_feeler));
-        assert_eq!(stream.bits(SamplePurpose::Lobe, 2), split_mix(seed ^ 2));
+        assert_eq!(stream.bits(SamplePurpose::Lobe { sample: 0 }, 2), split_mix(seed ^ 2));
     }
 
     #[test]
@@ -233,7 +250,12 @@ mod tests {
         assert!(seen.insert(root.bits(SamplePurpose::Wavelength, 0)));
         for path in [root, root.child(RayKind::Reflected), root.child(RayKind::Refracted)] {
             for offset in 0..3 {
-                assert!(seen.insert(path.bits(SamplePurpose::Lobe, offset)));
+                assert!(seen.insert(path.bits(SamplePurpose::Lobe { sample: 0 }, offset)));
+            }
+            for sample in 1..16 {
+                for offset in 0..3 {
+                    assert!(seen.insert(path.bits(SamplePurpose::Lobe { sample }, offset)));
+                }
             }
             for light in 0..20 {
                 for feeler in 0..4 {
@@ -243,7 +265,29 @@ mod tests {
                 }
             }
         }
-        assert_eq!(seen.len(), 6 + 3 * (3 + 20 * 4 * 2));
+        assert_eq!(seen.len(), 6 + 3 * (3 + 15 * 3 + 20 * 4 * 2));
+    }
+
+    #[test]
+    fn glossy_rays_of_a_hit_have_their_own_paths_and_numbers() {
+        let hit = SampleStream::new(4, 9, 1).child(RayKind::Reflected);
+        assert_eq!(hit.glossy_child(RayKind::Reflected, 0), hit.child(RayKind::Reflected));
+        let hand = hit.child(RayKind::Refracted).path() ^ (3u64.wrapping_mul(0x9E37_79B9_7F4A_7C15) << 2);
+        assert_eq!(hit.glossy_child(RayKind::Refracted, 3).path(), hand);
+        let mut paths = HashSet::new();
+        let mut numbers = HashSet::new();
+        for sample in 0..256 {
+            for kind in [RayKind::Reflected, RayKind::Refracted] {
+                let child = hit.glossy_child(kind, sample);
+                assert!(paths.insert(child.path()));
+                assert!(numbers.insert(child.bits(SamplePurpose::Lobe { sample: 0 }, 1)));
+            }
+            assert!(numbers.insert(hit.bits(SamplePurpose::Lobe { sample }, 1)));
+        }
+        // Sample 0's numbers are the lobe's of before.
+        assert_eq!(hit.bits(SamplePurpose::Lobe { sample: 0 }, 1), split_mix(hit.path_seed() ^ 1));
+        let sample_five = hit.bits(SamplePurpose::Lobe { sample: 5 }, 2);
+        assert_eq!(sample_five, split_mix(hit.path_seed() ^ ((1u64 << 63) + 20 + 2)));
     }
 
     /// A path of up to 31 edges from its choices: false for R, true for T.
@@ -270,7 +314,7 @@ mod tests {
                 first.bits(SamplePurpose::Light { light, feeler }, 1),
                 again.bits(SamplePurpose::Light { light, feeler }, 1)
             );
-            prop_assert_eq!(first.get_2d(SamplePurpose::Lobe), again.get_2d(SamplePurpose::Lobe));
+            prop_assert_eq!(first.get_2d(SamplePurpose::Lobe { sample: 0 }), again.get_2d(SamplePurpose::Lobe { sample: 0 }));
         }
 
         /// Keys that differ in the pixel, the sample, the path or the dimension give

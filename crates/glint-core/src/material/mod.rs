@@ -65,6 +65,34 @@ pub struct Material {
     /// A metal: the reflected weight and the highlight are tinted by the conductor's Fresnel
     /// reflectance, whatever `fresnel` says.
     pub conductor: Option<Conductor>,
+    /// How rough the reflection is, in `[0, 1]`: 0 is the seed's mirror ray, more spreads it
+    /// into [`Material::glossy_samples`] rays over a Phong lobe ([`crate::math::lobe`]).
+    pub reflect_roughness: f32,
+    /// How rough the refraction is, in `[0, 1]`, as `reflect_roughness` is for reflection.
+    pub transmit_roughness: f32,
+    /// How many glossy rays a rough surface sends at the first hit of a camera ray; fewer
+    /// deeper ([`glossy_rays_at_depth`]).
+    pub glossy_samples: u32,
+}
+
+/// The default [`Material::glossy_samples`].
+pub const DEFAULT_GLOSSY_SAMPLES: u32 = 16;
+
+/// The most [`Material::glossy_samples`] a material may ask for.
+pub const MAX_GLOSSY_SAMPLES: u32 = 1024;
+
+/// The glossy rays a rough surface sends at a hit of a ray at tree depth `depth` (camera
+/// rays are 0): all `glossy_samples` at depth 0, at most 4 at depth 1, one deeper. A tree of
+/// depth `d` then has at most `N * 4` glossy rays at its first two levels and no further
+/// growth from gloss below, so the cost stays bounded by `4 N` times the mirror's.
+#[inline]
+pub fn glossy_rays_at_depth(glossy_samples: u32, depth: u32) -> u32 {
+    match depth {
+        0 => glossy_samples,
+        1 => glossy_samples.min(4),
+        _ => 1,
+    }
+    .max(1)
 }
 
 impl Default for Material {
@@ -86,6 +114,9 @@ impl Default for Material {
             absorption: Absorption::None,
             dispersion: None,
             conductor: None,
+            reflect_roughness: 0.0,
+            transmit_roughness: 0.0,
+            glossy_samples: DEFAULT_GLOSSY_SAMPLES,
         }
     }
 }

@@ -8,6 +8,7 @@ mod bounds;
 mod color;
 pub mod float;
 pub mod fresnel;
+pub mod lobe;
 pub mod optics;
 mod ray;
 pub mod roots;

@@ -1,5 +1,6 @@
 //! `[materials.NAME]` and inline `material = { ... }` tables.
 
+use super::gloss::{self, GlossDto};
 use super::optics::{self, OpticsDto};
 use super::texture;
 use crate::decode::Fields;
@@ -39,6 +40,8 @@ pub struct MaterialDto {
     pub priority: Option<i32>,
     /// Fresnel, absorption, dispersion and metal keys (`optics.rs`).
     pub optics: OpticsDto,
+    /// Roughness keys (`gloss.rs`).
+    pub gloss: GlossDto,
 }
 
 impl MaterialDto {
@@ -58,7 +61,8 @@ impl MaterialDto {
             priority: self.priority.unwrap_or(base.priority),
             ..base
         };
-        self.optics.apply(material, self.reflective.is_some(), self.transparency.is_some())
+        let material = self.optics.apply(material, self.reflective.is_some(), self.transparency.is_some());
+        self.gloss.apply(material)
     }
 }
 
@@ -105,6 +109,7 @@ pub fn decode(node: &Node, context: &str, diagnostics: &mut Diagnostics) -> Opti
             .and_then(|n| integer_in(n, -1000, 1000, diagnostics))
             .map(|priority| priority as i32),
         optics: optics::decode(&mut fields, diagnostics),
+        gloss: gloss::decode(&mut fields, diagnostics),
     };
     fields.finish(diagnostics);
     Some(dto)

@@ -5,6 +5,7 @@
 mod animation;
 mod camera;
 mod frame;
+mod gloss;
 mod light;
 mod lower;
 mod material;
