@@ -63,8 +63,15 @@ fn optics() -> impl Strategy<Value = (FresnelMode, Absorption, Option<Dispersion
     (fresnel, absorption, dispersion, conductor)
 }
 
+/// Roughness: smooth half the time (the seed's rays), else anywhere in `(0, 1]`, with 1 to 4
+/// glossy rays a hit to keep the trees small.
+fn gloss() -> impl Strategy<Value = (f32, f32, u32)> {
+    let roughness = || prop_oneof![Just(0.0f32), 1e-6f32..=1.0];
+    (roughness(), roughness(), 1u32..=4)
+}
+
 fn material() -> impl Strategy<Value = Material> {
-    (0.0f32..1.0, 0.0f32..1.0, 0.0f32..1.0, 1.0f32..3.0, 1.0f32..2000.0, 0.0f32..1.0, optics()).prop_map(
+    (0.0f32..1.0, 0.0f32..1.0, 0.0f32..1.0, 1.0f32..3.0, 1.0f32..2000.0, 0.0f32..1.0, optics(), gloss()).prop_map(
         |(
             reflective,
             transparency,
@@ -73,6 +80,7 @@ fn material() -> impl Strategy<Value = Material> {
             shininess,
             specular,
             (fresnel, absorption, dispersion, conductor),
+            (reflect_roughness, transmit_roughness, glossy_samples),
         )| Material {
             color: Texture::Solid(Color::new(0.9, 0.6, 0.3)),
             diffuse,
@@ -85,6 +93,9 @@ fn material() -> impl Strategy<Value = Material> {
             absorption,
             dispersion,
             conductor,
+            reflect_roughness,
+            transmit_roughness,
+            glossy_samples,
             ..Material::default()
         },
     )
