@@ -69,6 +69,31 @@ case!(
     too_many_dispersion_samples,
     with_camera("too_many_dispersion_samples", "[materials.fiery]\ndispersion = 0.4\ndispersion_samples = 500\n")
 );
+case!(roughness_above_one, with_camera("roughness_above_one", "[materials.satin]\nreflective = 1\nroughness = 1.5\n"));
+case!(
+    negative_transmit_roughness,
+    with_camera("negative_transmit_roughness", "[materials.frosted]\npreset = \"glass\"\ntransmit_roughness = -0.1\n")
+);
+case!(
+    too_many_glossy_samples,
+    with_camera("too_many_glossy_samples", "[materials.satin]\nreflect_roughness = 0.2\nglossy_samples = 5000\n")
+);
+case!(
+    zero_glossy_samples,
+    with_camera("zero_glossy_samples", "[materials.satin]\nroughness = 0.2\nglossy_samples = 0\n")
+);
+case!(
+    misspelt_reflect_roughness,
+    with_camera("misspelt_reflect_roughness", "[materials.satin]\nreflective = 1\nreflect_rougness = 0.2\n")
+);
+case!(
+    json_roughness_not_a_number,
+    report(
+        "json_roughness_not_a_number.json",
+        SceneFormat::Json,
+        "{\n  \"camera\": { \"position\": [0, 1, -5], \"look_at\": [0, 1, 0] },\n  \"materials\": { \"satin\": { \"roughness\": \"high\" } }\n}\n"
+    )
+);
 case!(unknown_metal, with_camera("unknown_metal", "[materials.ring]\nmetal = \"gld\"\n"));
 case!(
     metal_index_not_positive,
