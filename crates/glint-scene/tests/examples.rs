@@ -49,6 +49,7 @@ fn the_issue_lists_these_examples() {
         "absorption",
         "metals",
         "depth-of-field",
+        "glossy",
     ] {
         assert!(names.iter().any(|name| name == required), "examples/{required}.toml is missing");
     }

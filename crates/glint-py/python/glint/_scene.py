@@ -212,7 +212,9 @@ class Scene:
         law) or POV-Ray's ``fade_distance``, ``fade_power`` and ``fade_color``;
         ``dispersion=`` (glTF's 20 / V_d) or ``abbe=`` (V_d), with ``dispersion_samples=N``;
         and ``metal="gold"`` (a measured metal, as ``glint presets`` lists them) or
-        ``metal={"n": [r, g, b], "k": [r, g, b]}``."""
+        ``metal={"n": [r, g, b], "k": [r, g, b]}``. Glossy surfaces: ``roughness=`` (both
+        sides) or ``reflect_roughness=`` and ``transmit_roughness=`` (0 to 1), with
+        ``glossy_samples=N``."""
         self._edit().setdefault("materials", {})[name] = _plain({"preset": preset, **keys})
         return self
 
