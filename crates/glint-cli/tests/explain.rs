@@ -291,3 +291,23 @@ fn docs_ray_tree_shows_what_the_commands_print() {
         );
     }
 }
+
+#[test]
+fn a_rough_balls_glossy_rays_are_grouped_with_their_mean() {
+    // examples/glossy.toml at 64x32: pixel (50, 14) is on the roughest chrome ball (roughness
+    // 0.4), whose 16 glossy rays at a camera ray's hit all go up to the sky: the mean of what
+    // they return is the background, (0.550 0.680 0.860). Chrome's reflective 0.66 over 16 is
+    // each one's weight.
+    let dir = tempfile::tempdir().unwrap();
+    let scene = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/glossy.toml");
+    let scene = scene.to_string_lossy().into_owned();
+    let arguments = ["explain", scene.as_str(), "--pixel", "50,14", "--width", "64", "--height", "32"];
+    let output = glint(dir.path(), &arguments);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    let group = text.lines().find(|line| line.contains("glossy R rays")).unwrap_or_else(|| panic!("{text}"));
+    assert!(group.contains("16 glossy R rays, weight 0.0413 each: 0 hit, 16 missed"), "{group}");
+    assert!(group.ends_with("mean returned (0.550 0.680 0.860)"), "{group}");
+    let children = text.lines().filter(|line| line.contains("─ R depth 1")).count();
+    assert_eq!(children, 16, "{text}");
+}

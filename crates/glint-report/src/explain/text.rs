@@ -82,10 +82,45 @@ fn node(out: &mut String, explained: &Explained, ray: &RayNode, lead: &str, inde
         );
     }
     for (index, child) in ray.children.iter().enumerate() {
+        if let Some(group) = glossy_group_at(&ray.children, index) {
+            glossy_group_line(out, group, &body);
+        }
         let last = index + 1 == ray.children.len();
         let (branch, under) = if last { ("└─ ", "   ") } else { ("├─ ", "│  ") };
         node(out, explained, child, &format!("{indent}{branch}"), &format!("{indent}{under}"));
     }
+}
+
+/// The glossy rays of a hit that start at child `index`: a run of two or more children of one
+/// kind and wavelength (a smooth surface sends one of each kind, a dispersive split one a
+/// wavelength), or `None` where no run starts there.
+fn glossy_group_at(children: &[RayNode], index: usize) -> Option<&[RayNode]> {
+    let first = &children[index];
+    let same = |other: &RayNode| other.kind == first.kind && other.wavelength == first.wavelength;
+    if index > 0 && same(&children[index - 1]) {
+        return None;
+    }
+    let length = children[index..].iter().take_while(|child| same(child)).count();
+    (length > 1).then(|| &children[index..index + length])
+}
+
+/// One line for a hit's glossy rays together: how many, how many hit, and their mean colour.
+fn glossy_group_line(out: &mut String, group: &[RayNode], body: &str) {
+    let hits = group.iter().filter(|child| child.hit().is_some()).count();
+    let mut mean = glint_core::math::Color::BLACK;
+    for child in group {
+        mean += child.color;
+    }
+    mean = mean * (1.0 / group.len() as f32);
+    let _ = writeln!(
+        out,
+        "{body}{} glossy {} rays, weight {:.4} each: {hits} hit, {} missed; mean returned {}",
+        group.len(),
+        kind_label(group[0].kind),
+        group[0].weight.max_channel(),
+        group.len() - hits,
+        rgb(mean)
+    );
 }
 
 fn hit_lines(out: &mut String, explained: &Explained, hit: &HitNode, body: &str) {
