@@ -50,6 +50,7 @@ fn the_issue_lists_these_examples() {
         "metals",
         "depth-of-field",
         "soft-shadows",
+        "glossy",
     ] {
         assert!(names.iter().any(|name| name == required), "examples/{required}.toml is missing");
     }

@@ -6,6 +6,7 @@ mod animation;
 mod area_light;
 mod camera;
 mod frame;
+mod gloss;
 mod light;
 mod lower;
 mod material;
