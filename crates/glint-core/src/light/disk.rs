@@ -1,4 +1,4 @@
-use super::{AreaSampling, Falloff, LightSample, LightTarget, towards};
+use super::{AreaSampling, Falloff, LightSample, sample_from};
 use crate::math::{Color, Vec3A};
 
 /// A disk of light of `radius` about `position`, facing `normal`, emitting from both faces as
@@ -25,14 +25,7 @@ impl DiskLight {
         let [a, b] = concentric_disk(sample);
         let (tangent, bitangent) = self.normal.any_orthonormal_pair();
         let position = self.position + self.radius * (a * tangent + b * bitangent);
-        let (to_light, distance) = towards(point, position)?;
-        Some(LightSample {
-            to_light,
-            distance,
-            target: LightTarget::Point(position),
-            radiance: self.color * (self.intensity * self.falloff.attenuation(distance)),
-            pdf: 1.0,
-        })
+        sample_from(point, position, self.color, self.intensity, self.falloff)
     }
 }
 

@@ -167,6 +167,21 @@ impl Light {
     }
 }
 
+/// What a light of `color` and `intensity` at `position` sends `point` before any shadowing
+/// (its falloff by distance), as the one certain sample of a point light or one stratum's of
+/// an area light; `None` where the two points coincide.
+#[inline(always)]
+fn sample_from(point: Vec3A, position: Vec3A, color: Color, intensity: f32, falloff: Falloff) -> Option<LightSample> {
+    let (to_light, distance) = towards(point, position)?;
+    Some(LightSample {
+        to_light,
+        distance,
+        target: LightTarget::Point(position),
+        radiance: color * (intensity * falloff.attenuation(distance)),
+        pdf: 1.0,
+    })
+}
+
 /// Direction and distance from `point` to `position`, or `None` when they coincide.
 #[inline]
 fn towards(point: Vec3A, position: Vec3A) -> Option<(Vec3A, f32)> {

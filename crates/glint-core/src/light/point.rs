@@ -1,4 +1,4 @@
-use super::{Falloff, LightSample, LightTarget, towards};
+use super::{Falloff, LightSample, sample_from};
 use crate::math::{Color, Vec3A};
 
 /// A light at a point, shining equally in every direction.
@@ -15,13 +15,6 @@ impl PointLight {
     /// The one sample of [`super::Light::sample_incident`]: the light's position, certainly.
     #[inline]
     pub fn sample_incident(&self, point: Vec3A) -> Option<LightSample> {
-        let (to_light, distance) = towards(point, self.position)?;
-        Some(LightSample {
-            to_light,
-            distance,
-            target: LightTarget::Point(self.position),
-            radiance: self.color * (self.intensity * self.falloff.attenuation(distance)),
-            pdf: 1.0,
-        })
+        sample_from(point, self.position, self.color, self.intensity, self.falloff)
     }
 }

@@ -1,4 +1,4 @@
-use super::{AreaSampling, Falloff, LightSample, LightTarget, towards};
+use super::{AreaSampling, Falloff, LightSample, sample_from};
 use crate::math::{Color, Vec3A};
 
 /// A rectangle of light: the parallelogram `position + a u + b v` for `a, b` in
@@ -24,13 +24,6 @@ impl RectLight {
     #[inline(never)]
     pub fn sample_incident(&self, point: Vec3A, sample: [f32; 2]) -> Option<LightSample> {
         let position = self.position + (sample[0] - 0.5) * self.u + (sample[1] - 0.5) * self.v;
-        let (to_light, distance) = towards(point, position)?;
-        Some(LightSample {
-            to_light,
-            distance,
-            target: LightTarget::Point(position),
-            radiance: self.color * (self.intensity * self.falloff.attenuation(distance)),
-            pdf: 1.0,
-        })
+        sample_from(point, position, self.color, self.intensity, self.falloff)
     }
 }

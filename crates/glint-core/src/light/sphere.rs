@@ -1,4 +1,4 @@
-use super::{AreaSampling, Falloff, LightSample, LightTarget, towards};
+use super::{AreaSampling, Falloff, LightSample, sample_from, towards};
 use crate::math::{Color, Vec3A};
 
 /// A ball of light of `radius` about `position`. A point outside it sees a disc: the cone of
@@ -46,20 +46,14 @@ impl SphereLight {
             let t = along - (self.radius * self.radius - across2).max(0.0).sqrt();
             point + t.max(0.0) * direction
         };
-        let (to_light, distance) = towards(point, position)?;
-        Some(LightSample {
-            to_light,
-            distance,
-            target: LightTarget::Point(position),
-            radiance: self.color * (self.intensity * self.falloff.attenuation(distance)),
-            pdf: 1.0,
-        })
+        sample_from(point, position, self.color, self.intensity, self.falloff)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::light::LightTarget;
 
     fn ball() -> SphereLight {
         SphereLight {
