@@ -90,6 +90,13 @@ pub struct ImageArgs {
     #[arg(long, value_name = "THRESHOLD", num_args = 0..=1, require_equals = true, default_missing_value = "0.1")]
     pub adaptive: Option<f32>,
 
+    /// Sample each pixel until the standard error of its mean is at most TARGET in every
+    /// channel (displayed values, 0 to 1: 0.01 is about 40 dB PSNR), checked every 4
+    /// samples from 8, up to the --samples grid: for soft shadows, glossy rays and focal
+    /// blur, where a settled pixel then costs a few samples.
+    #[arg(long, value_name = "TARGET", conflicts_with = "adaptive")]
+    pub noise_target: Option<f32>,
+
     /// Deepest recursion level (reflected and refracted bounces).
     #[arg(short = 'd', long, value_name = "N")]
     pub max_depth: Option<u32>,

@@ -4,17 +4,8 @@ use glint_core::math::Color;
 
 mod thresholds;
 
-/// Encodes a linear value to sRGB, both in `[0, 1]`.
-#[inline]
-pub fn srgb_from_linear(linear: f32) -> f32 {
-    if linear <= 0.003_130_8 { 12.92 * linear } else { 1.055 * linear.powf(1.0 / 2.4) - 0.055 }
-}
-
-/// Decodes an sRGB value to linear, both in `[0, 1]`.
-#[inline]
-pub fn linear_from_srgb(encoded: f32) -> f32 {
-    if encoded <= 0.040_45 { encoded / 12.92 } else { ((encoded + 0.055) / 1.055).powf(2.4) }
-}
+/// The transfer function itself lives in glint-core, which measures noise in it.
+pub use glint_core::math::srgb::{linear_from_srgb, srgb_from_linear};
 
 /// A linear value as an 8-bit sRGB code: clamped to `[0, 1]`, encoded, rounded half up.
 /// The same rounding as POV-Ray's PNG output, so the two can be compared code for code.

@@ -160,6 +160,18 @@ pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &
             rays.camera as f64 / pixels.max(1) as f64
         );
     }
+    if let PixelSampling::NoiseTarget { target } = stats.sampling {
+        let pixels = u64::from(stats.width) * u64::from(stats.height);
+        let _ = writeln!(
+            out,
+            "noise target                {target}: {} of {} pixels settled before {} samples ({:.1}%), {:.2} camera rays per pixel",
+            group(rays.settled_pixels),
+            group(pixels),
+            stats.samples_per_pixel,
+            100.0 * rays.settled_pixels as f64 / pixels.max(1) as f64,
+            rays.camera as f64 / pixels.max(1) as f64
+        );
+    }
     if rays.glossy > 0 {
         let _ = writeln!(
             out,
@@ -245,6 +257,11 @@ pub fn json(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &S
             PixelSampling::Adaptive { threshold } => serde_json::json!({
                 "threshold": threshold,
                 "supersampled_pixels": rays.supersampled_pixels,
+                "camera_rays_per_pixel": rays.camera as f64 / (u64::from(stats.width) * u64::from(stats.height)).max(1) as f64,
+            }),
+            PixelSampling::NoiseTarget { target } => serde_json::json!({
+                "noise_target": target,
+                "settled_pixels": rays.settled_pixels,
                 "camera_rays_per_pixel": rays.camera as f64 / (u64::from(stats.width) * u64::from(stats.height)).max(1) as f64,
             }),
             PixelSampling::Stratified => serde_json::Value::Null,

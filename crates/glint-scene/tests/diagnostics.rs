@@ -276,6 +276,11 @@ case!(
 case!(animation_without_frames, with_camera("animation_without_frames", "[animation]\nframe = 10\n"));
 case!(adaptive_threshold_out_of_range, with_camera("adaptive_threshold", "[render]\nsamples = 3\nadaptive = 4\n"));
 case!(adaptive_threshold_not_a_number, with_camera("adaptive_kind", "[render]\nadaptive = \"yes\"\n"));
+case!(noise_target_out_of_range, with_camera("noise_target_range", "[render]\nsamples = 8\nnoise_target = 0\n"));
+case!(
+    noise_target_with_adaptive,
+    with_camera("noise_target_adaptive", "[render]\nadaptive = 0.1\nnoise_target = 0.01\n")
+);
 case!(
     rect_light_parallel_edges,
     with_camera("rect_parallel", "[[light]]\ntype = \"rect\"\nposition = [0, 5, 0]\nu = [2, 0, 0]\nv = [1, 0, 0]\n")

@@ -50,6 +50,8 @@ pub struct RayCounters {
     pub pixels: u64,
     /// Pixels adaptive sampling gave their full grid (the rest took one centre sample).
     pub supersampled_pixels: u64,
+    /// Pixels a noise target stopped before their whole grid.
+    pub settled_pixels: u64,
 }
 
 impl Default for RayCounters {
@@ -80,6 +82,7 @@ impl Default for RayCounters {
             most_tree_rays_per_pixel: 0,
             pixels: 0,
             supersampled_pixels: 0,
+            settled_pixels: 0,
         }
     }
 }
@@ -120,6 +123,7 @@ impl RayCounters {
         self.most_tree_rays_per_pixel = self.most_tree_rays_per_pixel.max(other.most_tree_rays_per_pixel);
         self.pixels += other.pixels;
         self.supersampled_pixels += other.supersampled_pixels;
+        self.settled_pixels += other.settled_pixels;
     }
 
     /// Camera, reflected and refracted rays: the nodes of the ray trees.

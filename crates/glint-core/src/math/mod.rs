@@ -14,6 +14,7 @@ mod ray;
 pub mod roots;
 mod spawn;
 pub mod spectrum;
+pub mod srgb;
 mod transform;
 
 pub use bounds::Bounds3;

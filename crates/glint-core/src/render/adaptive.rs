@@ -45,6 +45,9 @@ pub enum PixelSampling {
     /// Two probe samples; the `n x n` grid where they, or their mean and a neighbour's,
     /// differ by more than `threshold` (see the module's notes).
     Adaptive { threshold: f32 },
+    /// The grid's strata in a stratified order until the standard error of the pixel's
+    /// mean, in displayed values, is at most `target` (`noise_target.rs`).
+    NoiseTarget { target: f32 },
 }
 
 /// A pixel's two probe samples: its grid's first and last.

@@ -7,6 +7,7 @@
 mod adaptive;
 mod layers;
 mod memory;
+mod noise_target;
 mod part;
 mod pool;
 mod sample_tree;
@@ -16,6 +17,7 @@ mod stats;
 pub use adaptive::{DEFAULT_ADAPTIVE_THRESHOLD, PixelSampling, ProbeGrid, Probes, probes_differ};
 pub use layers::{LayeredOutput, layer_pixel, render_layers};
 pub use memory::image_bytes;
+pub use noise_target::{CHECK_EVERY, MAX_NOISE_TARGET, MIN_SAMPLES, PixelNoise, StratumOrder};
 pub use part::{PartError, RenderPart, render_part};
 pub use pool::RenderPool;
 pub use sample_tree::{SamplePlan, combine_means, sample_halves};
@@ -92,6 +94,8 @@ pub enum RenderError {
     MinWeight(f32),
     #[error("the adaptive sampling threshold must be a number from 0 to 3, not {0}")]
     AdaptiveThreshold(f32),
+    #[error("the noise target must be a number above 0 and at most {MAX_NOISE_TARGET}, not {0}")]
+    NoiseTarget(f32),
     #[error("cannot start {threads} render threads: {reason}")]
     ThreadPool { threads: usize, reason: String },
 }
@@ -122,6 +126,11 @@ impl RenderSettings {
             && !(0.0..=3.0).contains(&threshold)
         {
             return Err(RenderError::AdaptiveThreshold(threshold));
+        }
+        if let PixelSampling::NoiseTarget { target } = self.sampling
+            && !(target > 0.0 && target <= MAX_NOISE_TARGET)
+        {
+            return Err(RenderError::NoiseTarget(target));
         }
         Ok(())
     }
@@ -180,6 +189,8 @@ pub struct PixelRenderer<'scene> {
     height: u32,
     /// The halving tree of all of a pixel's samples.
     pixel_plan: SamplePlan,
+    /// The order of the grid's strata for a noise target (of a 1 x 1 grid otherwise).
+    stratum_order: StratumOrder,
 }
 
 impl<'scene> PixelRenderer<'scene> {
@@ -194,6 +205,10 @@ impl<'scene> PixelRenderer<'scene> {
             width: settings.width,
             height: settings.height,
             pixel_plan: SamplePlan::new(settings.samples_per_axis * settings.samples_per_axis),
+            stratum_order: StratumOrder::new(match settings.sampling {
+                PixelSampling::NoiseTarget { .. } => settings.samples_per_axis,
+                PixelSampling::Stratified | PixelSampling::Adaptive { .. } => 1,
+            }),
         }
     }
 
@@ -216,7 +231,38 @@ impl<'scene> PixelRenderer<'scene> {
         match self.sampling {
             PixelSampling::Stratified => self.pixel_samples_recorded(x, y, 0, &self.pixel_plan, counters, recorder),
             PixelSampling::Adaptive { threshold } => self.lone_adaptive_pixel(x, y, threshold, counters, recorder),
+            PixelSampling::NoiseTarget { target } => self.noise_target_pixel(x, y, target, counters, recorder),
         }
+    }
+
+    /// A pixel sampled until its noise is at most `target` (`noise_target.rs`): the mean of
+    /// the samples it took. Out of line, as [`Self::lone_adaptive_pixel`] is.
+    #[inline(never)]
+    fn noise_target_pixel<R: TraceRecorder>(
+        &self,
+        x: u32,
+        y: u32,
+        target: f32,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
+        let order = &self.stratum_order;
+        let total = order.len();
+        let tree_rays_before = counters.tree_rays();
+        let mut noise = PixelNoise::default();
+        for position in 0..total {
+            noise.add(self.sample_in_stratum(x, y, position, order.stratum(position), counters, recorder));
+            if noise.settled(total, target) {
+                break;
+            }
+        }
+        if noise.count() < total {
+            counters.settled_pixels += 1;
+        }
+        let tree_rays = counters.tree_rays() - tree_rays_before;
+        counters.most_tree_rays_per_pixel = counters.most_tree_rays_per_pixel.max(tree_rays);
+        counters.pixels += 1;
+        noise.mean()
     }
 
     /// An adaptive pixel on its own, its neighbours' probes traced to decide it. Kept out of
@@ -352,11 +398,27 @@ impl<'scene> PixelRenderer<'scene> {
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
+        self.sample_in_stratum(x, y, index, index, counters, recorder)
+    }
+
+    /// Sample `index` of pixel `(x, y)` (its stream's index) in stratum `stratum` of the
+    /// grid: [`Self::sample_recorded`] has them equal, a noise target takes the strata in
+    /// its own order.
+    #[inline(always)]
+    fn sample_in_stratum<R: TraceRecorder>(
+        &self,
+        x: u32,
+        y: u32,
+        index: u32,
+        stratum: u32,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
         // Every number the sample draws comes from its stream, keyed by the pixel and the
         // sample alone (principle 9): here its place in the pixel (and, for a camera with a
         // lens or a shutter, its point on the lens and its time), below at each hit.
         let stream = SampleStream::new(x, y, index);
-        let (dx, dy) = pixel_position(&stream, index, self.samples_per_axis);
+        let (dx, dy) = pixel_position(&stream, stratum, self.samples_per_axis);
         let (film_x, film_y) = (x as f32 + dx, y as f32 + dy);
         // A pinhole draws no lens numbers and computes its ray as it always has; a thin
         // lens takes its point from the sample's own Lens dimensions.
@@ -476,12 +538,12 @@ fn render_placed_in_current_pool(
         place(tile, pixels);
     };
     let traced = match (settings.sampling, settings.count_traversal) {
-        (PixelSampling::Stratified, true) => {
+        (PixelSampling::Stratified | PixelSampling::NoiseTarget { .. }, true) => {
             trace_tiles(settings, observer, skip, rendered, no_preparation, |_, x, y, counters| {
                 renderer.pixel_recorded(x, y, counters, &mut CountTraversal)
             })
         }
-        (PixelSampling::Stratified, false) => {
+        (PixelSampling::Stratified | PixelSampling::NoiseTarget { .. }, false) => {
             trace_tiles(settings, observer, skip, rendered, no_preparation, |_, x, y, counters| {
                 renderer.pixel(x, y, counters)
             })

@@ -51,6 +51,10 @@ impl RenderPart {
         if matches!(settings.sampling, PixelSampling::Adaptive { .. }) && (first, count) != (0, samples) {
             return Err(PartError::AdaptiveSamples { first, count, samples });
         }
+        // A noise target decides how many of its samples a pixel takes: one unit of work too.
+        if matches!(settings.sampling, PixelSampling::NoiseTarget { .. }) && (first, count) != (0, samples) {
+            return Err(PartError::NoiseTargetSamples { first, count, samples });
+        }
         Ok(())
     }
 }
@@ -72,6 +76,12 @@ pub enum PartError {
         u64::from(*first) + u64::from(*count) - 1
     )]
     AdaptiveSamples { first: u32, count: u32, samples: u32 },
+    #[error(
+        "a noise target renders all of a pixel's samples at once (0 to {}), not samples {first} to {}",
+        samples - 1,
+        u64::from(*first) + u64::from(*count) - 1
+    )]
+    NoiseTargetSamples { first: u32, count: u32, samples: u32 },
 }
 
 fn samples_message(first: u32, count: u32, samples: u32) -> String {
@@ -129,8 +139,10 @@ fn part_in_current_pool(
     };
     let adaptive_threshold = match settings.sampling {
         PixelSampling::Adaptive { threshold } => Some(threshold),
-        PixelSampling::Stratified => None,
+        PixelSampling::Stratified | PixelSampling::NoiseTarget { .. } => None,
     };
+    // A noise target's pixel is the whole pixel (validate refuses runs of its samples).
+    let noise_target = matches!(settings.sampling, PixelSampling::NoiseTarget { .. });
     let traced = if let Some(threshold) = adaptive_threshold {
         // The region's pixels of each tile, decided by the probes of those pixels and their
         // ring, as in a whole render.
@@ -145,6 +157,10 @@ fn part_in_current_pool(
                 _ => Color::BLACK,
             },
         )
+    } else if noise_target {
+        trace_tiles(settings, observer, &outside, rendered, no_preparation, |_, x, y, counters| {
+            if inside(x, y) { renderer.pixel(x, y, counters) } else { Color::BLACK }
+        })
     } else if settings.count_traversal {
         trace_tiles(settings, observer, &outside, rendered, no_preparation, |_, x, y, counters| {
             if inside(x, y) {

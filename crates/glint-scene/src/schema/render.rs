@@ -4,7 +4,7 @@ use crate::diagnostic::Diagnostics;
 use crate::document::Node;
 use glint_core::integrator::{MAX_DEPTH_LIMIT, TirMode};
 use glint_core::math::Color;
-use glint_core::render::{MAX_IMAGE_SIDE, MAX_SAMPLES_PER_AXIS, PixelSampling, RenderSettings};
+use glint_core::render::{MAX_IMAGE_SIDE, MAX_NOISE_TARGET, MAX_SAMPLES_PER_AXIS, PixelSampling, RenderSettings};
 use glint_core::scene::Environment;
 
 /// `[render]`: image size, sampling, recursion and the environment.
@@ -45,6 +45,19 @@ pub fn decode(node: &Node, diagnostics: &mut Diagnostics) -> RenderDto {
         .and_then(|n| number_in(n, Bound::Inclusive(0.0), Bound::Inclusive(3.0), diagnostics));
     if let Some(threshold) = adaptive {
         settings.sampling = PixelSampling::Adaptive { threshold };
+    }
+    // Sampling until the pixel's noise is below a target (render/noise_target.rs).
+    let noise_key = fields.optional("noise_target");
+    if let Some(node) = noise_key {
+        if adaptive.is_some() {
+            diagnostics
+                .error(node.span.clone(), "`noise_target` and `adaptive` are two ways to choose a pixel's samples")
+                .set_label("give one of them");
+        } else if let Some(target) =
+            number_in(node, Bound::Exclusive(0.0), Bound::Inclusive(f64::from(MAX_NOISE_TARGET)), diagnostics)
+        {
+            settings.sampling = PixelSampling::NoiseTarget { target };
+        }
     }
     let depth = fields.optional("max_depth").and_then(|n| integer_in(n, 0, i64::from(MAX_DEPTH_LIMIT), diagnostics));
     if let Some(value) = depth {
