@@ -78,7 +78,8 @@ fn the_explained_colour_of_a_pixel_is_the_rendered_one_bit_for_bit() {
 fn a_noise_target_beside_adaptive_sampling_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let scene = depth_of_field();
-    let output = glint(dir.path(), &["render", scene.as_str(), "--adaptive=0.1", "--noise-target", "0.01", "-o", "x.png"]);
+    let output =
+        glint(dir.path(), &["render", scene.as_str(), "--adaptive=0.1", "--noise-target", "0.01", "-o", "x.png"]);
     assert!(!output.status.success());
     let message = String::from_utf8_lossy(&output.stderr);
     assert!(message.contains("--noise-target") && message.contains("--adaptive"), "{message}");
