@@ -42,7 +42,7 @@ camera {
 
 // [[light]] point lights, intensity = white * intensity, no falloff
 light_source {
-  <-6.0, 9.0, -6.0> color rgb 0.85
+  <1.0, 7.0, 9.0> color rgb 0.85   // behind the balls: their shadows fall towards the camera
   area_light <Area_Axis, 0, 0>, <0, 0, Area_Axis>, Area_N, Area_N
   adaptive Area_Adaptive
   jitter
