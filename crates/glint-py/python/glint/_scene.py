@@ -189,7 +189,9 @@ class Scene:
 
     def set_render(self, **keys):
         """Sets ``[render]`` keys: width, height, samples, max_depth, min_weight,
-        background, ambient, tir, shade_inside, outside_ior."""
+        background, ambient, tir, shade_inside, outside_ior, and one of ``adaptive=``
+        (adaptive anti-aliasing's threshold) or ``noise_target=`` (sample each pixel until
+        its noise is this low; docs/scene-format.md)."""
         self._edit().setdefault("render", {}).update(_plain(keys))
         return self
 
