@@ -6,12 +6,14 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
+mod common;
+
+use common::scenes;
 use glint_core::camera::Camera;
 use glint_core::explain::explain_pixel;
 use glint_core::film::{Film, Tile};
-use glint_core::geometry::{AxisBox, Plane, Shape, Sphere};
+use glint_core::geometry::{AxisBox, Shape};
 use glint_core::integrator::{RayKind, SamplePurpose, SampleStream};
-use glint_core::light::{Falloff, Light, PointLight};
 use glint_core::material::{Material, ReadyMaterial, glossy_rays_at_depth};
 use glint_core::math::lobe::{PhongLobe, stratified};
 use glint_core::math::{Color, Transform, Vec3A};
@@ -194,35 +196,15 @@ fn roughness_zero_is_the_mirror_bit_for_bit_and_a_tiny_roughness_is_close() {
     assert_eq!(one.stats.rays, other.stats.rays);
 }
 
-/// A mirror ball, a glass ball and a matte ball on a grey floor under a point light, the
-/// first two of `mirror` and `glass`.
+/// The still life (tests/common) with `mirror` and `glass` balls, on a floor that reflects
+/// 0.3, rough (0.3) where the mirror is.
 fn still_life(mirror: Material, glass: Material) -> Scene {
-    let camera = Camera::look_at(Vec3A::new(0.0, 1.2, -5.0), Vec3A::new(0.0, 0.8, 0.0), Vec3A::Y, 40.0).unwrap();
-    let mut builder = SceneBuilder::new(camera);
-    builder.environment(Environment { background: Color::new(0.3, 0.5, 0.8), ..Environment::default() });
-    let floor = builder.add_material(Material {
-        color: Texture::Solid(Color::gray(0.7)),
+    let floor = Material {
         reflective: Color::gray(0.3),
         reflect_roughness: if mirror.reflect_roughness > 0.0 { 0.3 } else { 0.0 },
-        ..Material::default()
-    });
-    let matte =
-        builder.add_material(Material { color: Texture::Solid(Color::new(0.9, 0.3, 0.2)), ..Material::default() });
-    let mirror = builder.add_material(mirror);
-    let glass = builder.add_material(glass);
-    builder.add_object("floor", Shape::Plane(Plane), Transform::IDENTITY, floor, true).unwrap();
-    let ball = |x: f32, z: f32| Shape::Sphere(Sphere::new(Vec3A::new(x, 0.8, z), 0.8));
-    builder.add_object("mirror", ball(-1.0, 0.0), Transform::IDENTITY, mirror, true).unwrap();
-    builder.add_object("glass", ball(1.2, -1.5), Transform::IDENTITY, glass, true).unwrap();
-    builder.add_object("matte", ball(0.5, 3.0), Transform::IDENTITY, matte, true).unwrap();
-    builder.add_light(Light::Point(PointLight {
-        position: Vec3A::new(-3.0, 5.0, -4.0),
-        color: Color::WHITE,
-        intensity: 1.0,
-        falloff: Falloff::None,
-        ambient: Color::BLACK,
-    }));
-    builder.build()
+        ..scenes::still_life_floor()
+    };
+    scenes::still_life(scenes::still_life_camera(), floor, mirror, glass, scenes::still_life_light())
 }
 
 #[test]

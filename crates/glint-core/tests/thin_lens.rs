@@ -7,13 +7,15 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
+mod common;
+
+use common::scenes;
 use glint_core::camera::{Aperture, Camera, CameraError, ThinLens, concentric_disk, polygon_point};
 use glint_core::explain::explain_pixel;
 use glint_core::film::Film;
 use glint_core::film::Tile;
-use glint_core::geometry::{AxisBox, Plane, Shape, Sphere};
+use glint_core::geometry::{AxisBox, Shape};
 use glint_core::integrator::{SamplePurpose, SampleStream};
-use glint_core::light::{Falloff, Light, PointLight};
 use glint_core::material::{Material, ReadyMaterial};
 use glint_core::math::{Color, Transform, Vec3A};
 use glint_core::render::{RenderPart, RenderSettings, Unobserved, render, render_layers, render_part};
@@ -332,31 +334,19 @@ fn the_polygon_sampler_is_uniform_by_area() {
 }
 
 fn pinhole_looking_at_still_life() -> Camera {
-    Camera::look_at(Vec3A::new(0.0, 1.2, -5.0), Vec3A::new(0.0, 0.8, 0.0), Vec3A::Y, 40.0).unwrap()
+    scenes::still_life_camera()
 }
 
-/// A mirror ball, a glass ball and a matte ball on a grey floor under a point light.
+/// The still life (tests/common): a mirror ball, a glass ball and a matte ball on a grey
+/// floor under a point light.
 fn still_life(camera: Camera) -> Scene {
-    let mut builder = SceneBuilder::new(camera);
-    builder.environment(Environment { background: Color::new(0.3, 0.5, 0.8), ..Environment::default() });
-    let floor = builder.add_material(Material { color: Texture::Solid(Color::gray(0.7)), ..Material::default() });
-    let matte =
-        builder.add_material(Material { color: Texture::Solid(Color::new(0.9, 0.3, 0.2)), ..Material::default() });
-    let mirror = builder.add_material(ReadyMaterial::Mirror.material());
-    let glass = builder.add_material(ReadyMaterial::Glass.material());
-    builder.add_object("floor", Shape::Plane(Plane), Transform::IDENTITY, floor, true).unwrap();
-    let ball = |x: f32, z: f32| Shape::Sphere(Sphere::new(Vec3A::new(x, 0.8, z), 0.8));
-    builder.add_object("mirror", ball(-1.0, 0.0), Transform::IDENTITY, mirror, true).unwrap();
-    builder.add_object("glass", ball(1.2, -1.5), Transform::IDENTITY, glass, true).unwrap();
-    builder.add_object("matte", ball(0.5, 3.0), Transform::IDENTITY, matte, true).unwrap();
-    builder.add_light(Light::Point(PointLight {
-        position: Vec3A::new(-3.0, 5.0, -4.0),
-        color: Color::WHITE,
-        intensity: 1.0,
-        falloff: Falloff::None,
-        ambient: Color::BLACK,
-    }));
-    builder.build()
+    scenes::still_life(
+        camera,
+        scenes::still_life_floor(),
+        ReadyMaterial::Mirror.material(),
+        ReadyMaterial::Glass.material(),
+        scenes::still_life_light(),
+    )
 }
 
 #[test]
