@@ -3,14 +3,17 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
+mod common;
+
 use approx::assert_relative_eq;
+use common::scenes;
 use glint_core::camera::Camera;
-use glint_core::explain::{PixelExplanation, RayEnd, RayNode, explain_pixel};
+use glint_core::explain::{GlossyGroup, HitNode, PixelExplanation, RayEnd, RayNode, explain_pixel};
 use glint_core::film::LayerPixel;
-use glint_core::geometry::{AxisBox, Shape, Sphere};
+use glint_core::geometry::{AxisBox, Plane, Shape, Sphere};
 use glint_core::integrator::{FeelerOutcome, Interface, RayKind};
-use glint_core::light::{Falloff, Light, PointLight};
-use glint_core::material::Material;
+use glint_core::light::{AreaSampling, Falloff, Light, LightTarget, PointLight, RectLight};
+use glint_core::material::{Material, ReadyMaterial, glossy_rays_at_depth};
 use glint_core::math::{Color, Transform, Vec3A};
 use glint_core::render::{RenderSettings, Unobserved, render, render_layers};
 use glint_core::scene::{Environment, Scene, SceneBuilder};
@@ -240,4 +243,201 @@ fn every_sample_of_a_supersampled_pixel_has_its_tree_and_they_average_to_the_pix
 fn a_pixel_outside_the_image_is_an_error() {
     let error = explain_pixel(&slab_scene(), &one_pixel(), 1, 0).unwrap_err();
     assert_eq!(error.to_string(), "pixel (1, 0) is outside the 1x1 image (x runs 0 to 0, y 0 to 0)");
+}
+
+/// A white matte floor seen at (0, 0, 0) by a one-pixel camera, under a 2 x 2 rectangle light
+/// 4 above it sampled at the centres of 4 x 4 strata (no jitter); with `hidden`, an opaque
+/// sheet at height 1.9 to 2 covering `x < 0` hides the half of the light at `x < 0`.
+fn half_hidden_rect_light(hidden: bool) -> Scene {
+    let mut builder = SceneBuilder::new(camera([0.0, 1.0, -3.0], [0.0, 0.0, 0.0]));
+    builder.environment(Environment { background: Color::BLACK, ambient: Color::BLACK, outside_ior: 1.0 });
+    let matte = Material {
+        color: Texture::Solid(Color::WHITE),
+        ambient: Color::BLACK,
+        diffuse: 0.8,
+        specular: Color::BLACK,
+        ..Material::default()
+    };
+    let floor = builder.add_material(matte.clone());
+    builder.add_object("floor", Shape::Plane(Plane), Transform::IDENTITY, floor, true).unwrap();
+    if hidden {
+        let sheet = builder.add_material(matte);
+        let shape = Shape::Box(AxisBox::new(Vec3A::new(-10.0, 1.9, -10.0), Vec3A::new(0.0, 2.0, 10.0)));
+        builder.add_object("sheet", shape, Transform::IDENTITY, sheet, true).unwrap();
+    }
+    builder.add_light(Light::Rect(RectLight {
+        position: Vec3A::new(0.0, 4.0, 0.0),
+        u: Vec3A::new(2.0, 0.0, 0.0),
+        v: Vec3A::new(0.0, 0.0, 2.0),
+        color: Color::WHITE,
+        intensity: 1.0,
+        falloff: Falloff::None,
+        ambient: Color::BLACK,
+        sampling: AreaSampling { samples_per_axis: 4, jitter: false, adaptive: None },
+    }));
+    builder.build()
+}
+
+#[test]
+fn a_half_hidden_area_light_is_one_group_of_sixteen_samples_eight_of_them_blocked() {
+    // The feeler from the origin to the light's point (x, 4, z) crosses height 2 at x / 2:
+    // the sheet blocks it exactly where x < 0. The strata centres are at x = +-0.25, +-0.75:
+    // two columns of four are blocked, two seen. The scene is symmetric about x = 0, so the
+    // seen half adds half the open light's diffuse.
+    let open = explained(&half_hidden_rect_light(false), &one_pixel());
+    let hidden = explained(&half_hidden_rect_light(true), &one_pixel());
+    let open_hit = open.trees[0].hit().unwrap();
+    let hit = hidden.trees[0].hit().unwrap();
+    let groups: Vec<_> = hit.light_groups().collect();
+    assert_eq!(groups.len(), 1);
+    let group = &groups[0];
+    assert!(group.is_sampled());
+    assert_eq!(group.samples.len(), 16);
+    let tally = group.tally();
+    assert_eq!((tally.visible, tally.attenuated, tally.blocked, tally.not_sent, tally.blended), (8, 0, 8, 0, 0));
+    assert_relative_eq!(tally.mean(), 0.5);
+    for sample in group.samples {
+        let LightTarget::Point(point) = sample.target else { panic!("a rect light's sample is a point") };
+        assert_relative_eq!(point.y, 4.0);
+        let expected = if point.x < 0.0 { FeelerOutcome::Blocked } else { FeelerOutcome::Free };
+        assert_eq!(sample.feeler, Some(expected), "sample {} at {point}", sample.sample);
+        assert!([0.25_f32, 0.75].iter().any(|x| (point.x.abs() - x).abs() < 1e-6), "{point}");
+    }
+    let open_tally = open_hit.light_groups().next().unwrap().tally();
+    assert_eq!(open_tally.visible, 16);
+    assert_color(tally.diffuse * 2.0, open_tally.diffuse.to_array());
+    // The listed samples' terms add up to the group's, which is all the hit's local colour
+    // (no ambient anywhere), which is the sample.
+    let listed = group.samples.iter().fold(Color::BLACK, |sum, sample| sum + sample.ambient + sample.diffuse);
+    assert_color(listed, tally.total().to_array());
+    assert_color(hit.local_total(), tally.total().to_array());
+    assert_color(hidden.trees[0].color, tally.total().to_array());
+    // The counters saw the same 16 feelers, all to the area light.
+    let rays = &hidden.rays;
+    assert_eq!((rays.shadow, rays.area_shadow, rays.shadow_free, rays.shadow_blocked), (16, 16, 8, 8));
+}
+
+#[test]
+fn a_still_life_under_an_area_light_explains_every_sample_of_the_light() {
+    // The still life (tests/common) under a jittered 3 x 3 rect light instead of its point
+    // light: at every hit of every pixel the light is one group of 9 samples whose outcomes
+    // add up to 9 and whose terms add up to the group's, and over a pixel's trees the
+    // outcomes are the counters'. The balls' shadows have penumbrae.
+    let light = Light::Rect(RectLight {
+        position: Vec3A::new(-3.0, 5.0, -4.0),
+        u: Vec3A::new(1.5, 0.0, 0.0),
+        v: Vec3A::new(0.0, 0.0, 1.5),
+        color: Color::WHITE,
+        intensity: 1.0,
+        falloff: Falloff::None,
+        ambient: Color::BLACK,
+        sampling: AreaSampling { samples_per_axis: 3, jitter: true, adaptive: None },
+    });
+    let scene = scenes::still_life(
+        scenes::still_life_camera(),
+        scenes::still_life_floor(),
+        ReadyMaterial::Mirror.material(),
+        ReadyMaterial::Glass.material(),
+        light,
+    );
+    let settings = RenderSettings { width: 24, height: 18, samples_per_axis: 2, ..RenderSettings::default() };
+    let rendered = render(&scene, &settings, &Unobserved).unwrap();
+    let mut penumbra = 0;
+    for (x, y) in (0..18).flat_map(|y| (0..24).map(move |x| (x, y))) {
+        let explanation = explain_pixel(&scene, &settings, x, y).unwrap();
+        let bits = |color: Color| color.to_array().map(f32::to_bits);
+        assert_eq!(bits(explanation.pixel_color), bits(rendered.film.pixel(x, y)), "pixel ({x}, {y})");
+        let (mut free, mut blocked, mut attenuated) = (0, 0, 0);
+        for tree in &explanation.trees {
+            assert_color(contributions(tree), tree.color.to_array());
+            for hit in tree.walk().filter_map(RayNode::hit) {
+                for group in hit.light_groups() {
+                    assert_eq!(group.samples.len(), 9);
+                    let tally = group.tally();
+                    assert_eq!(tally.sent() + tally.not_sent, 9);
+                    let listed =
+                        group.samples.iter().fold(Color::BLACK, |sum, s| sum + s.ambient + s.diffuse + s.specular);
+                    assert_color(listed, tally.total().to_array());
+                    if tally.visible > 0 && tally.blocked > 0 {
+                        penumbra += 1;
+                    }
+                    free += tally.visible;
+                    blocked += tally.blocked;
+                    attenuated += tally.attenuated;
+                }
+            }
+        }
+        let rays = &explanation.rays;
+        assert_eq!(
+            (rays.shadow_free, rays.shadow_blocked, rays.shadow_attenuated),
+            (free.into(), blocked.into(), attenuated.into())
+        );
+        assert_eq!(rays.area_shadow, rays.shadow);
+    }
+    assert!(penumbra > 0, "some hit is in a penumbra");
+}
+
+/// Every glossy group of the tree with the hit it belongs to and its parent ray.
+fn glossy_groups(tree: &RayNode) -> Vec<(&RayNode, &HitNode, &GlossyGroup)> {
+    tree.walk()
+        .filter_map(|node| node.hit().map(|hit| (node, hit)))
+        .flat_map(|(node, hit)| hit.glossy.iter().map(move |group| (node, hit, group)))
+        .collect()
+}
+
+#[test]
+fn a_rough_mirror_s_hit_groups_its_glossy_rays_and_they_shrink_with_depth() {
+    // The still life with a rough mirror (0.2, 9 rays) over a rough floor (0.3, 16 rays): a
+    // camera ray on the mirror ball spreads its R ray into 9 of weight 0.9 / 9 each; a
+    // glossy ray that meets the floor spreads into glossy_rays_at_depth(16, 1) = 4, and so on.
+    let mirror = Material { reflect_roughness: 0.2, glossy_samples: 9, ..ReadyMaterial::Mirror.material() };
+    let floor = Material { reflective: Color::gray(0.3), reflect_roughness: 0.3, ..scenes::still_life_floor() };
+    let scene = scenes::still_life(
+        scenes::still_life_camera(),
+        floor,
+        mirror,
+        ReadyMaterial::Glass.material(),
+        scenes::still_life_light(),
+    );
+    let settings = RenderSettings { width: 40, height: 30, samples_per_axis: 1, ..RenderSettings::default() };
+    let rendered = render(&scene, &settings, &Unobserved).unwrap();
+    let mut on_the_mirror = 0;
+    for x in (4..36).step_by(4) {
+        let explanation = explain_pixel(&scene, &settings, x, 15).unwrap();
+        let rendered = rendered.film.pixel(x, 15).to_array().map(f32::to_bits);
+        assert_eq!(explanation.pixel_color.to_array().map(f32::to_bits), rendered);
+        let tree = &explanation.trees[0];
+        assert_color(contributions(tree), tree.color.to_array());
+        let groups = glossy_groups(tree);
+        let listed: u64 = groups.iter().map(|(_, _, group)| u64::from(group.count)).sum();
+        assert_eq!(listed, explanation.rays.glossy, "pixel ({x}, 15)");
+        for (parent, hit, group) in &groups {
+            let material = scene.material_of(hit.object);
+            assert_eq!(group.kind, RayKind::Reflected);
+            assert_eq!(group.roughness, material.reflect_roughness);
+            assert_eq!(group.count, glossy_rays_at_depth(material.glossy_samples, parent.depth));
+            let rays = group.rays(parent);
+            assert_eq!(rays.len(), group.count as usize);
+            // Each carries 1 / N of the reflective weight, and the mean of what they return
+            // times that weight is what the parent got from them.
+            let share = material.reflective * (1.0 / group.count as f32);
+            for ray in rays {
+                assert_color(ray.coefficient, share.to_array());
+            }
+            let tally = group.tally(parent);
+            assert_eq!(tally.hits + tally.misses, group.count);
+            let subtrees = rays.iter().fold(Color::BLACK, |sum, ray| sum + contributions(ray));
+            assert_color(tally.contribution, subtrees.to_array());
+        }
+        let camera_hit = tree.hit().unwrap();
+        if scene.object(camera_hit.object).name == "mirror" {
+            on_the_mirror += 1;
+            assert_eq!(
+                camera_hit.glossy,
+                [GlossyGroup { kind: RayKind::Reflected, count: 9, roughness: 0.2, first_child: 0 }]
+            );
+            assert_eq!(tree.children.len(), 9);
+        }
+    }
+    assert!(on_the_mirror > 0, "a pixel of row 15 is on the mirror ball");
 }

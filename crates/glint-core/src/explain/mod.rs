@@ -2,8 +2,10 @@
 //! [`PixelRenderer::pixel_recorded`] a render calls, so the explained colour is the
 //! rendered one bit for bit.
 
+mod groups;
 mod tree;
 
+pub use groups::{GlossyGroup, GlossyTally, LightGroup, SampleTally};
 pub use tree::{Absorbed, HitNode, LocalColor, PrunedRay, RayEnd, RayNode, TreeRecorder};
 
 use crate::integrator::RayCounters;

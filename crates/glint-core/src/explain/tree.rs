@@ -2,6 +2,7 @@
 //! point or in the background; R and T edges lead to the reflected and refracted child
 //! rays, and L edges (the [`LightContribution`]s of a hit) to the lights.
 
+use super::groups::GlossyGroup;
 use crate::integrator::{HitRecord, Interface, LightContribution, RayKind, Spectrum, TraceRecorder};
 use crate::math::{Color, Ray, Vec3A};
 use crate::scene::{MaterialId, ObjectId};
@@ -69,8 +70,11 @@ pub struct HitNode {
     pub false_hits: u32,
     /// The local colour, or `None` where the seed adds none (inside a transparent object).
     pub local: Option<LocalColor>,
-    /// One entry per light: the L edges.
+    /// One entry per feeler of each light, in the order of the lights: the L edges (an area
+    /// light's samples follow each other; [`HitNode::light_groups`] groups them).
     pub lights: Vec<LightContribution>,
+    /// The rough surface's glossy rays among the children, a group a kind.
+    pub glossy: Vec<GlossyGroup>,
     /// What the surface did to the transmitted light, if the material is transparent.
     pub interface: Option<Interface>,
     /// The Fresnel reflectance `F` the secondary rays were weighted by, for a material with
@@ -231,6 +235,7 @@ impl TraceRecorder for TreeRecorder {
                 false_hits: hit.false_hits,
                 local: None,
                 lights: Vec::new(),
+                glossy: Vec::new(),
                 interface: None,
                 fresnel: None,
                 at_depth_limit: false,
@@ -253,6 +258,14 @@ impl TraceRecorder for TreeRecorder {
     fn interface(&mut self, interface: Interface) {
         if let Some(hit) = self.current_hit() {
             hit.interface = Some(interface);
+        }
+    }
+
+    fn glossy(&mut self, kind: RayKind, count: u32, roughness: f32) {
+        let Some(node) = self.open.last_mut() else { return };
+        let first_child = node.children.len();
+        if let RayEnd::Hit(hit) = &mut node.end {
+            hit.glossy.push(GlossyGroup { kind, count, roughness, first_child });
         }
     }
 

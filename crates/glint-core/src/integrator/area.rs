@@ -156,6 +156,28 @@ impl Tracer<'_> {
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
+        // The feelers this light's strata cast, counted apart from the delta lights'.
+        let shadow_before = counters.shadow;
+        let color = self.area_light_strata(index, light, sampling, at, surface, media, stream, counters, recorder);
+        counters.area_shadow += counters.shadow - shadow_before;
+        color
+    }
+
+    /// [`Tracer::area_light`]'s strata, with or without adaptive refinement.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn area_light_strata<R: TraceRecorder>(
+        &self,
+        index: usize,
+        light: &Light,
+        sampling: &AreaSampling,
+        at: &ShadingPoint,
+        surface: &SurfaceTerms,
+        media: &MediaStack,
+        stream: &SampleStream,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
         let feelers = sampling.feelers();
         let share = 1.0 / feelers as f32;
         // The feeler's share of the estimate: the light's ambient averaged over the feelers,

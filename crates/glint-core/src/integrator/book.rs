@@ -167,6 +167,7 @@ impl Tracer<'_> {
                 light: index,
                 sample: 0,
                 samples: 1,
+                target: sample.target,
                 feeler: Some(FeelerOutcome::Free),
                 blended: false,
                 ambient: effective * material.ambient,

@@ -14,6 +14,9 @@ pub struct RayCounters {
     /// The reflected and refracted rays among them that a rough surface sent over its lobe.
     pub glossy: u64,
     pub shadow: u64,
+    /// The shadow feelers among them that went to area lights (a hit sends one a stratum
+    /// cast; an adaptive light's blended strata send none).
+    pub area_shadow: u64,
     /// Rays continued past a false hit (a surface inside a higher-priority medium).
     pub continued: u64,
     /// Reflected and refracted rays not traced because their weight fell below the cutoff.
@@ -60,6 +63,7 @@ impl Default for RayCounters {
             refracted: 0,
             glossy: 0,
             shadow: 0,
+            area_shadow: 0,
             continued: 0,
             pruned: 0,
             by_depth: [0; MAX_DEPTH_LIMIT as usize + 1],
@@ -96,6 +100,7 @@ impl RayCounters {
         self.refracted += other.refracted;
         self.glossy += other.glossy;
         self.shadow += other.shadow;
+        self.area_shadow += other.area_shadow;
         self.continued += other.continued;
         self.pruned += other.pruned;
         for (mine, theirs) in self.by_depth.iter_mut().zip(other.by_depth.iter()) {

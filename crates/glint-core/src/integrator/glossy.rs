@@ -57,6 +57,7 @@ impl Tracer<'_> {
         let lobe = PhongLobe::from_roughness(gloss.roughness);
         let axis = axis.normalize();
         let share = coefficient * (1.0 / count as f32);
+        recorder.glossy(kind, count, gloss.roughness);
         let mut sum = Color::BLACK;
         for sample in 0..count {
             let numbers = stratified(sample, count, state.stream.get_2d(SamplePurpose::Lobe { sample }));

@@ -155,6 +155,7 @@ impl Tracer<'_> {
             light: share.light,
             sample: share.sample,
             samples: share.samples,
+            target: sample.target,
             feeler: None,
             blended: matches!(shadow, Shadow::Blended(_)),
             ambient: Color::BLACK,

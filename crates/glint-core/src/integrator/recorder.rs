@@ -7,6 +7,7 @@
 
 use super::Spectrum;
 use crate::geometry::SurfaceHit;
+use crate::light::LightTarget;
 use crate::math::{Color, Ray, Vec3A};
 use crate::scene::{MaterialId, ObjectId};
 
@@ -53,6 +54,9 @@ pub struct LightContribution {
     pub sample: u32,
     /// How many feelers the hit sent to the light ([`crate::light::Light::feelers`]).
     pub samples: u32,
+    /// The sample's point on the light (or, for a light in a direction, that direction):
+    /// where its feeler went, or would have gone where none was sent.
+    pub target: LightTarget,
     /// `None` when no feeler was sent (the light is behind the surface, or gives nothing).
     pub feeler: Option<FeelerOutcome>,
     /// The outcome is an adaptive area light's blend of agreeing corners, not a feeler of
@@ -93,7 +97,8 @@ pub enum Interface {
 
 /// Receives the events of one ray tree, depth first, in the order they happen: `ray`, then
 /// `missed`, or `hit`, `local`, a `light` per light, then `depth_limit` or (`interface`,
-/// `pruned` and the children's events), and `done` with what the ray returned. A ray of one
+/// `pruned` and the children's events), and `done` with what the ray returned. A rough
+/// surface reports `glossy` before the glossy rays it spreads a child into. A ray of one
 /// wavelength reports `spectrum` after `ray`; one through an absorbing medium reports
 /// `absorbed` before `hit` or after `missed`; a Fresnel hit reports `fresnel` after
 /// `interface`.
@@ -124,6 +129,10 @@ pub trait TraceRecorder {
     /// The light the ray (just started) carries: after a dispersive refraction split its
     /// parent's light, one wavelength ([`Spectrum::Wavelength`]).
     fn spectrum(&mut self, _spectrum: Spectrum) {}
+    /// The hit's next `count` children are the glossy rays of `kind` that a rough surface
+    /// spread over a Phong lobe of `roughness` (integrator/glossy.rs), each weighted `1 /
+    /// count` of the one ray they stand for.
+    fn glossy(&mut self, _kind: RayKind, _count: u32, _roughness: f32) {}
     /// A child ray of `kind` was not traced: its weight was below the cutoff.
     fn pruned(&mut self, _kind: RayKind, _weight: Color) {}
     /// The hit is at the seed's maxRecursion: it spawns no reflected or refracted ray.
