@@ -197,6 +197,12 @@ pub struct ExplainArgs {
     #[arg(long, value_enum, default_value_t = ExplainView::Top)]
     pub view: ExplainView,
 
+    /// List each shadow sample of an area light (its point on the light and what its feeler
+    /// found) and each glossy ray with its subtree, instead of one summary a group: a line in
+    /// the text, a `sample_list` in the JSON, every L edge in the DOT and the SVG.
+    #[arg(long)]
+    pub all_samples: bool,
+
     /// Write to this file instead of standard output.
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<PathBuf>,

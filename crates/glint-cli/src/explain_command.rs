@@ -24,8 +24,14 @@ pub fn run(args: &ExplainArgs) -> Result<(), Failure> {
     }
     let scene_name =
         args.scene.as_ref().map_or_else(|| "the built-in scene".to_string(), |path| path.display().to_string());
-    let explained =
-        Explained { scene_name: &scene_name, scene, settings: &settings, explanation: &explanation, sample };
+    let explained = Explained {
+        scene_name: &scene_name,
+        scene,
+        settings: &settings,
+        explanation: &explanation,
+        sample,
+        all_samples: args.all_samples,
+    };
     let document = match args.format {
         ExplainFormat::Text => text(&explained),
         ExplainFormat::Json => format!("{:#}\n", json(&explained)),

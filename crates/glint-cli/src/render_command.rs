@@ -99,7 +99,7 @@ pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
         });
     }
     let stats = &ended.stats;
-    let lights = loaded.built.scene.lights().len();
+    let bound = glint_report::spawn_bound::SpawnBound::of(&loaded.built.scene);
     if !args.quiet {
         eprintln!(
             "glint: wrote {} ({}x{}, {} samples per pixel, {:.2} s, {:.1} Mrays/s)",
@@ -120,8 +120,8 @@ pub fn run(args: &RenderArgs, startup: &Startup) -> Result<(), Failure> {
         }
     }
     match args.stats {
-        Some(StatsFormat::Table) => print!("{}", stats_report::table(stats, loaded.format, lights, &startup.times())),
-        Some(StatsFormat::Json) => println!("{}", stats_report::json(stats, loaded.format, lights, &startup.times())),
+        Some(StatsFormat::Table) => print!("{}", stats_report::table(stats, loaded.format, &bound, &startup.times())),
+        Some(StatsFormat::Json) => println!("{}", stats_report::json(stats, loaded.format, &bound, &startup.times())),
         None => {}
     }
     Ok(())

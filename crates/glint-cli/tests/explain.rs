@@ -296,8 +296,10 @@ fn docs_ray_tree_shows_what_the_commands_print() {
 fn a_rough_balls_glossy_rays_are_grouped_with_their_mean() {
     // examples/glossy.toml at 64x32: pixel (50, 14) is on the roughest chrome ball (roughness
     // 0.4), whose 16 glossy rays at a camera ray's hit all go up to the sky: the mean of what
-    // they return is the background, (0.550 0.680 0.860). Chrome's reflective 0.66 over 16 is
-    // each one's weight.
+    // they return is the background, (0.550 0.680 0.860). Chrome's reflective (0.60 0.62
+    // 0.66) over 16 is each one's weight (0.0413 its largest channel), so together they add
+    // the reflective times the background: (0.330 0.422 0.568).
+    // Without --all-samples the group is that one line; with it, the 16 rays follow it.
     let dir = tempfile::tempdir().unwrap();
     let scene = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/glossy.toml");
     let scene = scene.to_string_lossy().into_owned();
@@ -306,8 +308,46 @@ fn a_rough_balls_glossy_rays_are_grouped_with_their_mean() {
     assert!(output.status.success(), "{}", stderr(&output));
     let text = stdout(&output);
     let group = text.lines().find(|line| line.contains("glossy R rays")).unwrap_or_else(|| panic!("{text}"));
-    assert!(group.contains("16 glossy R rays, weight 0.0413 each: 0 hit, 16 missed"), "{group}");
-    assert!(group.ends_with("mean returned (0.550 0.680 0.860)"), "{group}");
-    let children = text.lines().filter(|line| line.contains("─ R depth 1")).count();
-    assert_eq!(children, 16, "{text}");
+    let counts = "16 glossy R rays (roughness 0.4), weight 0.0413 each: 0 hit, 16 missed";
+    assert!(group.contains(counts), "{group}");
+    assert!(group.contains("; mean returned (0.550 0.680 0.860)"), "{group}");
+    assert!(group.ends_with("; their subtrees add (0.330 0.422 0.568) (--all-samples lists them)"), "{group}");
+    assert_eq!(text.lines().filter(|line| line.contains("─ R depth 1")).count(), 0, "{text}");
+
+    let mut all = arguments.to_vec();
+    all.push("--all-samples");
+    let output = glint(dir.path(), &all);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    let group = text.lines().find(|line| line.contains("glossy R rays")).unwrap_or_else(|| panic!("{text}"));
+    assert!(group.contains(counts) && group.ends_with("mean returned (0.550 0.680 0.860)"), "{group}");
+    let children: Vec<&str> =
+        text.lines().filter(|line| line.contains("─ R depth 1 weight 0.041, direction (")).collect();
+    assert_eq!(children.len(), 16, "{text}");
+    assert!(children.iter().all(|line| line.ends_with("hits nothing, background (0.550 0.680 0.860)")), "{text}");
+}
+
+#[test]
+fn stats_count_glossy_rays_and_bound_a_hit_by_them() {
+    // examples/glossy.toml: two point lights (two feelers a hit), and the rough glass's 16
+    // glossy R and 16 glossy T rays are the most a hit may spawn: the bound is 2 + 32 = 34.
+    let dir = tempfile::tempdir().unwrap();
+    let scene = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/glossy.toml");
+    let scene = scene.to_string_lossy().into_owned();
+    let image = dir.path().join("g.png").to_string_lossy().into_owned();
+    let arguments = ["render", scene.as_str(), "-W", "48", "-H", "24", "-s", "1", "--quiet", "-o", &image];
+    let output = glint(dir.path(), &[&arguments[..], &["--stats=json"]].concat());
+    assert!(output.status.success(), "{}", stderr(&output));
+    let stats: serde_json::Value = serde_json::from_str(&stdout(&output)).unwrap();
+    let bound = &stats["spawned_per_hit"];
+    assert_eq!((bound["lights"].as_u64(), bound["feelers"].as_u64()), (Some(2), Some(2)));
+    assert_eq!((bound["secondary"].as_u64(), bound["bound"].as_u64()), (Some(32), Some(34)));
+    let rays = &stats["rays"];
+    let glossy = rays["glossy"].as_u64().unwrap();
+    assert!(glossy > 0 && glossy <= rays["reflected"].as_u64().unwrap() + rays["refracted"].as_u64().unwrap());
+    assert_eq!(rays["area_shadow"], 0);
+    let output = glint(dir.path(), &[&arguments[..], &["--stats"]].concat());
+    let table = stdout(&output);
+    assert!(table.contains("(the bound 2 + 32 = 34 (2 feelers to 2 lights, 32 R and T rays"), "{table}");
+    assert!(!table.contains("area-light feelers"), "{table}");
 }

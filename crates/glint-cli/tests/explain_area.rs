@@ -75,3 +75,138 @@ fn the_text_groups_an_area_lights_samples_into_one_line() {
     // One line a light: the rect light's 25 samples are not listed one by one.
     assert_eq!(text.matches("L light 0 ").count(), text.matches(prefix).count(), "{text}");
 }
+
+/// Every node of a JSON tree, depth first.
+fn nodes(tree: &serde_json::Value) -> Vec<&serde_json::Value> {
+    let mut found = Vec::new();
+    let mut pending = vec![tree];
+    while let Some(node) = pending.pop() {
+        found.push(node);
+        pending.extend(node["children"].as_array().unwrap());
+    }
+    found
+}
+
+fn color(value: &serde_json::Value) -> [f64; 3] {
+    let channels: Vec<f64> = value.as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    [channels[0], channels[1], channels[2]]
+}
+
+fn add(sum: &mut [f64; 3], value: &serde_json::Value) {
+    for (sum, value) in sum.iter_mut().zip(color(value)) {
+        *sum += value;
+    }
+}
+
+fn assert_near(got: [f64; 3], expected: [f64; 3], what: &str) {
+    for (got, expected) in got.into_iter().zip(expected) {
+        assert!((got - expected).abs() < 1e-5, "{what}: {got} against {expected}");
+    }
+}
+
+#[test]
+fn json_groups_an_area_lights_samples_and_all_samples_lists_them_adding_up_to_the_group() {
+    // Pixel (27, 30): the floor in the clay ball's penumbra (docs/ray-tree.md: 10 of the rect
+    // light's 25 strata seen; the adaptive sphere light's 25 all seen, 16 of them blended).
+    let dir = tempfile::tempdir().unwrap();
+    let grouped = explain(dir.path(), "27,30", &["--format", "json"]);
+    let listed = explain(dir.path(), "27,30", &["--format", "json", "--all-samples"]);
+    for output in [&grouped, &listed] {
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    }
+    let grouped: serde_json::Value = serde_json::from_slice(&grouped.stdout).unwrap();
+    let listed: serde_json::Value = serde_json::from_slice(&listed.stdout).unwrap();
+    assert_eq!(grouped["version"], 3);
+    // The flag changes what is shown, not what was traced.
+    assert_eq!(grouped["pixel"], listed["pixel"]);
+    let hit = &listed["tree"]["hit"];
+    let lights = hit["lights"].as_array().unwrap();
+    assert_eq!(lights.len(), 2, "one group a light");
+    let expected = [(0, 10, 0, 15, 0), (1, 25, 0, 0, 16)];
+    for (group, (light, visible, attenuated, blocked, blended)) in lights.iter().zip(expected) {
+        assert_eq!(group["light"], light);
+        assert_eq!(group["samples"], 25);
+        let counts = ["visible", "attenuated", "blocked", "blended"].map(|key| group[key].as_u64().unwrap());
+        assert_eq!(counts, [visible, attenuated, blocked, blended], "light {light}");
+        assert_eq!(group["not_sent"], 0);
+        assert!((group["mean"].as_f64().unwrap() - visible as f64 / 25.0).abs() < 1e-6, "{group}");
+        // The grouped document has the same group, without its list.
+        let same = &grouped["tree"]["hit"]["lights"][light];
+        assert!(same.get("sample_list").is_none(), "{same}");
+        for key in ["visible", "blocked", "total", "diffuse"] {
+            assert_eq!(same[key], group[key], "{key}");
+        }
+        let samples = group["sample_list"].as_array().unwrap();
+        assert_eq!(samples.len(), 25);
+        let (mut terms, mut outcomes) = ([0.0; 3], std::collections::BTreeMap::new());
+        for (index, sample) in samples.iter().enumerate() {
+            assert_eq!(sample["sample"], index);
+            assert_eq!(sample["point"].as_array().map(Vec::len), Some(3), "{sample}");
+            *outcomes.entry(sample["feeler"].as_str().unwrap().to_string()).or_insert(0) += 1;
+            for key in ["ambient", "diffuse", "specular"] {
+                add(&mut terms, &sample[key]);
+            }
+        }
+        assert_near(terms, color(&group["total"]), "the listed samples' terms against the group's total");
+        assert_eq!(outcomes.get("free").copied().unwrap_or(0), visible);
+        assert_eq!(outcomes.get("blocked").copied().unwrap_or(0), blocked);
+        let rect_points = samples.iter().filter(|s| s["point"][1].as_f64() == Some(5.0)).count();
+        assert_eq!(rect_points, if light == 0 { 25 } else { 0 }, "the rect light lies at height 5");
+    }
+    // The groups' totals and the local terms are the hit's contribution, and the nodes' sum
+    // is the sample.
+    let mut local = color(&hit["local"]["emissive_and_ambient"]);
+    for group in lights {
+        add(&mut local, &group["total"]);
+    }
+    assert_near(local, color(&listed["tree"]["contribution"]), "the camera ray's hit");
+    let mut total = [0.0; 3];
+    for node in nodes(&listed["tree"]) {
+        add(&mut total, &node["contribution"]);
+    }
+    assert_near(total, color(&listed["sample"]["color"]), "the nodes' contributions");
+}
+
+#[test]
+fn all_samples_prints_each_sample_under_its_summary_and_their_outcomes_are_the_counts() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = explain(dir.path(), "27,30", &["--all-samples"]);
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let text = String::from_utf8_lossy(&output.stdout).into_owned();
+    let lines: Vec<&str> = text.lines().collect();
+    let summary = lines.iter().position(|line| line.contains("L light 0 (rect light")).unwrap();
+    assert!(lines[summary].contains(": 25 samples, 10 visible, 0 attenuated, 15 blocked, mean 0.40"), "{text}");
+    let samples = &lines[summary + 1..summary + 26];
+    for (index, line) in samples.iter().enumerate() {
+        assert!(line.trim_start().starts_with(&format!("sample {index} at (")), "{line}");
+        assert!(line.contains(" 5.000 "), "the rect light's points are at height 5: {line}");
+    }
+    assert_eq!(samples.iter().filter(|line| line.contains(": visible; ambient")).count(), 10, "{text}");
+    assert_eq!(samples.iter().filter(|line| line.ends_with(": blocked (in shadow)")).count(), 15, "{text}");
+    // The sphere light's 16 blended samples say so.
+    assert_eq!(text.matches("(blended from agreeing corners, no feeler)").count(), 16, "{text}");
+}
+
+#[test]
+fn stats_count_area_light_feelers_and_bound_a_hit_by_feelers() {
+    // Both lights are area lights of 5 x 5: every feeler goes to one, and a hit may send
+    // 25 + 25 feelers and an R and a T ray: 52.
+    let dir = tempfile::tempdir().unwrap();
+    let scene = soft_shadows();
+    let arguments = ["render", scene.as_str(), "--width", "48", "--height", "30", "-s", "1", "--quiet", "-o", "s.png"];
+    let output = glint(dir.path(), &[&arguments[..], &["--stats=json"]].concat());
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let stats: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let rays = &stats["rays"];
+    assert!(rays["shadow"].as_u64().unwrap() > 0);
+    assert_eq!(rays["area_shadow"], rays["shadow"]);
+    let bound = &stats["spawned_per_hit"];
+    assert_eq!([&bound["lights"], &bound["feelers"], &bound["secondary"], &bound["bound"]], [2, 50, 2, 52]);
+    assert!(bound["measured"].as_f64().unwrap() <= 52.0);
+    let output = glint(dir.path(), &[&arguments[..], &["--stats"]].concat());
+    let table = String::from_utf8_lossy(&output.stdout).into_owned();
+    assert!(table.contains("(the bound 50 + 2 = 52 (50 feelers to 2 lights, 2 R and T rays"), "{table}");
+    let line =
+        table.lines().find(|line| line.starts_with("area-light feelers (in L)")).unwrap_or_else(|| panic!("{table}"));
+    assert!(line.ends_with("(100.0% of L)"), "{line}");
+}

@@ -58,7 +58,8 @@ fn explain(toml: &str, format: &str) -> String {
 
 fn explain_json(toml: &str) -> Value {
     let json: Value = serde_json::from_str(&explain(toml, "json")).unwrap();
-    assert_eq!(json["version"], 2);
+    // Version 3 (issue 31's groups) reads the optics fields as version 2 did.
+    assert_eq!(json["version"], 3);
     json
 }
 

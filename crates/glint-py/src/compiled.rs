@@ -186,11 +186,11 @@ impl CompiledScene {
             Ok((output, bytes))
         })?;
         let (output, bytes) = rendered.map_err(value_error)?;
-        let lights = scene.lights().len();
+        let bound = glint_report::spawn_bound::SpawnBound::of(scene);
         let stats = glint_report::stats::json(
             &output.stats,
             self.loaded.format,
-            lights,
+            &bound,
             &glint_report::stats::StartupTimes::default(),
         );
         Ok((PyByteArray::new(py, &bytes), output.film.width(), output.film.height(), stats))
@@ -226,8 +226,14 @@ impl CompiledScene {
                 count.saturating_sub(1)
             )));
         }
-        let explained =
-            Explained { scene_name: &self.name, scene, settings: &settings, explanation: &explanation, sample };
+        let explained = Explained {
+            scene_name: &self.name,
+            scene,
+            settings: &settings,
+            explanation: &explanation,
+            sample,
+            all_samples: false,
+        };
         Ok(format.document(&explained))
     }
 }

@@ -99,7 +99,7 @@ def test_explain_s_json_carries_fresnel_absorption_and_wavelengths(run_glint, tm
     path.write_text(OPTICS)
     explained = glint.load(path).explain(1, 1, format="json")
     assert explained == json.loads(run_glint("explain", path, "--pixel", "1,1", "--format", "json").stdout)
-    assert explained["version"] == 2
+    assert explained["version"] == 3  # version 2's optics fields, unchanged in 3
     tree = explained["tree"]
     # Face-on: F = ((1.5 - 1) / (1.5 + 1))^2 (Hecht, Optics, 4.6.2), the same in every channel.
     assert tree["hit"]["fresnel"] == pytest.approx([0.04] * 3, abs=1e-6)

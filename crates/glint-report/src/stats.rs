@@ -1,6 +1,7 @@
 //! `glint render --stats` and the Python module's render statistics: what the render did,
 //! as a table for people or JSON for scripts.
 
+use crate::spawn_bound::SpawnBound;
 use glint_core::bvh::TraversalStats;
 use glint_core::render::{PixelSampling, RenderStats};
 use glint_scene::SceneFormat;
@@ -26,13 +27,14 @@ struct Derived {
     free: f64,
     attenuated: f64,
     blocked: f64,
-    /// Rays spawned per hit (feelers, R and T), against the seed's n + 2.
+    /// Rays spawned per hit (feelers, R and T, glossy ones included), against the seed's
+    /// n + 2 with n counting feelers.
     spawned_per_hit: f64,
     bound_per_hit: usize,
 }
 
 impl Derived {
-    fn of(stats: &RenderStats, lights: usize) -> Self {
+    fn of(stats: &RenderStats, bound: &SpawnBound) -> Self {
         let rays = &stats.rays;
         let share = |count: u64| if rays.shadow > 0 { count as f64 / rays.shadow as f64 } else { 0.0 };
         Self {
@@ -46,7 +48,7 @@ impl Derived {
             } else {
                 0.0
             },
-            bound_per_hit: lights + 2,
+            bound_per_hit: bound.per_hit(),
         }
     }
 }
@@ -88,7 +90,8 @@ fn depth_rows(stats: &RenderStats) -> impl Iterator<Item = (usize, u64, u64)> + 
     (0..=rays.deepest as usize).map(|depth| (depth, rays.by_depth[depth], rays.refracted_by_depth[depth]))
 }
 
-pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &StartupTimes) -> String {
+/// The statistics as a table; `bound` is the scene's most rays a hit may spawn.
+pub fn table(stats: &RenderStats, format: SceneFormat, bound: &SpawnBound, startup: &StartupTimes) -> String {
     let rays = &stats.rays;
     let total = rays.total().max(1) as f64;
     let mut out = String::new();
@@ -117,7 +120,7 @@ pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &
             group(refracted)
         );
     }
-    let derived = Derived::of(stats, lights);
+    let derived = Derived::of(stats, bound);
     let _ = writeln!(
         out,
         "tree rays per pixel         {:.2} on average, {} at most",
@@ -137,11 +140,7 @@ pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &
             group(rays.shadow_interpolated)
         );
     }
-    let _ = writeln!(
-        out,
-        "rays spawned per hit        {:.3} (the seed's bound n + 2 = {} with n = {lights} lights)",
-        derived.spawned_per_hit, derived.bound_per_hit
-    );
+    let _ = writeln!(out, "rays spawned per hit        {:.3} ({})", derived.spawned_per_hit, bound.description());
     if stats.rays.camera_traversal.nodes > 0 || stats.rays.camera_traversal.items > 0 {
         let _ = writeln!(out, "BVH work per ray            {:>10}  {:>10}", "nodes", "tests");
         for (label, count, traversal) in traversal_rows(stats) {
@@ -168,6 +167,14 @@ pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &
             100.0 * rays.glossy as f64 / (rays.reflected + rays.refracted).max(1) as f64
         );
     }
+    if rays.area_shadow > 0 {
+        let _ = writeln!(
+            out,
+            "area-light feelers (in L)   {} ({:.1}% of L)",
+            group(rays.area_shadow),
+            100.0 * rays.area_shadow as f64 / rays.shadow.max(1) as f64
+        );
+    }
     let _ = writeln!(out, "rays pruned by min_weight   {}", group(rays.pruned));
     let _ = writeln!(out, "total internal reflections  {}", group(rays.total_internal_reflections));
     let _ = writeln!(out, "deepest level reached       {}", rays.deepest);
@@ -187,11 +194,12 @@ pub fn table(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &
     out
 }
 
-pub fn json(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &StartupTimes) -> String {
+/// The statistics as JSON (docs/ray-tree.md names the keys); `bound` as for [`table`].
+pub fn json(stats: &RenderStats, format: SceneFormat, bound: &SpawnBound, startup: &StartupTimes) -> String {
     let rays = &stats.rays;
     let by_depth: Vec<u64> = depth_rows(stats).map(|(_, count, _)| count).collect();
     let refracted_by_depth: Vec<u64> = depth_rows(stats).map(|(_, _, refracted)| refracted).collect();
-    let derived = Derived::of(stats, lights);
+    let derived = Derived::of(stats, bound);
     let traversal: serde_json::Map<String, serde_json::Value> = traversal_rows(stats)
         .into_iter()
         .zip(["camera", "reflected", "refracted", "shadow"])
@@ -221,6 +229,7 @@ pub fn json(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &S
             "refracted": rays.refracted,
             "glossy": rays.glossy,
             "shadow": rays.shadow,
+            "area_shadow": rays.area_shadow,
             "continued": rays.continued,
             "total": rays.total(),
         },
@@ -234,7 +243,13 @@ pub fn json(stats: &RenderStats, format: SceneFormat, lights: usize, startup: &S
             "blocked": rays.shadow_blocked,
             "interpolated": rays.shadow_interpolated,
         },
-        "spawned_per_hit": { "measured": derived.spawned_per_hit, "bound": derived.bound_per_hit, "lights": lights },
+        "spawned_per_hit": {
+            "measured": derived.spawned_per_hit,
+            "bound": derived.bound_per_hit,
+            "lights": bound.lights,
+            "feelers": bound.feelers,
+            "secondary": bound.secondary,
+        },
         "traversal": if stats.rays.camera_traversal.nodes > 0 { serde_json::Value::Object(traversal) } else { serde_json::Value::Null },
         "pruned": rays.pruned,
         "total_internal_reflections": rays.total_internal_reflections,

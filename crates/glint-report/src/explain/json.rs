@@ -3,14 +3,14 @@
 //! docs/explain-schema.md; bump [`SCHEMA_VERSION`] with any change a reader would notice.
 
 use super::Explained;
-use glint_core::explain::{HitNode, RayEnd, RayNode};
+use glint_core::explain::{GlossyGroup, HitNode, LightGroup, RayEnd, RayNode};
 use glint_core::integrator::{FeelerOutcome, Interface, LightContribution, RayKind};
-use glint_core::light::Light;
+use glint_core::light::{Light, LightTarget};
 use glint_core::math::{Color, Vec3A};
 use serde_json::{Value, json};
 
 /// The version of docs/explain-schema.md this writes.
-pub const SCHEMA_VERSION: u32 = 2;
+pub const SCHEMA_VERSION: u32 = 3;
 
 pub fn json(explained: &Explained) -> Value {
     let explanation = explained.explanation;
@@ -111,6 +111,10 @@ fn node(explained: &Explained, ray: &RayNode) -> Value {
         RayEnd::Hit(hit) => {
             value["end"] = json!("hit");
             value["hit"] = hit_json(explained, hit);
+            // Only a rough surface's hit has glossy groups.
+            if !hit.glossy.is_empty() {
+                value["hit"]["glossy"] = hit.glossy.iter().map(|group| glossy_json(ray, group)).collect();
+            }
         }
     }
     value
@@ -130,7 +134,7 @@ fn hit_json(explained: &Explained, hit: &HitNode) -> Value {
             "surface_color": rgb(local.surface_color),
             "emissive_and_ambient": rgb(local.emissive_and_ambient),
         })),
-        "lights": hit.lights.iter().map(light_contribution).collect::<Vec<_>>(),
+        "lights": hit.light_groups().map(|group| light_group(&group, explained.all_samples)).collect::<Vec<_>>(),
         "interface": hit.interface.map(|interface| match interface {
             Interface::Refraction { mu1, mu2 } => json!({ "kind": "refraction", "mu1": mu1, "mu2": mu2 }),
             Interface::TotalInternalReflection { mu1, mu2 } => {
@@ -144,6 +148,61 @@ fn hit_json(explained: &Explained, hit: &HitNode) -> Value {
         value["fresnel"] = rgb(reflectance);
     }
     value
+}
+
+/// One light's entry at a hit: a delta light's one record as it always was, or an area
+/// light's samples as one group, listed one by one with `all_samples`.
+fn light_group(group: &LightGroup, all_samples: bool) -> Value {
+    if !group.is_sampled() {
+        return group.samples.first().map_or(Value::Null, light_contribution);
+    }
+    let tally = group.tally();
+    let mut value = json!({
+        "light": group.light,
+        "samples": group.samples.len(),
+        "visible": tally.visible,
+        "attenuated": tally.attenuated,
+        "blocked": tally.blocked,
+        "not_sent": tally.not_sent,
+        "blended": tally.blended,
+        "mean": tally.mean(),
+        "transmittance": rgb(tally.mean_transmittance()),
+        "ambient": rgb(tally.ambient),
+        "diffuse": rgb(tally.diffuse),
+        "specular": rgb(tally.specular),
+        "total": rgb(tally.total()),
+    });
+    if all_samples {
+        value["sample_list"] = group.samples.iter().map(listed_sample).collect();
+    }
+    value
+}
+
+/// One sample of an area light in a group's `sample_list`: its record and where it went.
+fn listed_sample(sample: &LightContribution) -> Value {
+    let mut value = light_contribution(sample);
+    match sample.target {
+        LightTarget::Point(position) => value["point"] = vector(position),
+        LightTarget::Direction(direction) => value["direction"] = vector(direction),
+    }
+    value
+}
+
+/// A hit's glossy rays of one kind: how many, the lobe, and which of the children they are.
+fn glossy_json(parent: &RayNode, group: &GlossyGroup) -> Value {
+    let tally = group.tally(parent);
+    let weight = group.rays(parent).first().map_or(Color::BLACK, |ray| ray.weight);
+    json!({
+        "kind": kind(group.kind),
+        "count": group.count,
+        "roughness": group.roughness,
+        "weight": rgb(weight),
+        "hits": tally.hits,
+        "missed": tally.misses,
+        "mean_returned": rgb(tally.mean_returned),
+        "contribution": rgb(tally.contribution),
+        "rays": group.children().collect::<Vec<_>>(),
+    })
 }
 
 fn light_contribution(light: &LightContribution) -> Value {
@@ -185,6 +244,7 @@ mod tests {
             light: 2,
             sample,
             samples,
+            target: LightTarget::Point(Vec3A::new(1.0, 2.0, 3.0)),
             feeler: Some(FeelerOutcome::Free),
             blended: false,
             ambient: Color::BLACK,

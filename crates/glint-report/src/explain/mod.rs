@@ -30,6 +30,30 @@ pub struct Explained<'a> {
     pub explanation: &'a PixelExplanation,
     /// Which sample's tree is shown.
     pub sample: usize,
+    /// `--all-samples`: list each shadow sample of an area light and each glossy ray, where
+    /// without it their group is one summary (a line, a JSON object, a badge).
+    pub all_samples: bool,
+}
+
+/// `16 samples: 9 visible / 3 attenuated / 4 blocked`: an area light's samples at a hit, in
+/// the SVG's badge and the DOT's light node.
+pub(crate) fn sample_counts(tally: &glint_core::explain::SampleTally) -> String {
+    let mut counts = format!(
+        "{} samples: {} visible / {} attenuated / {} blocked",
+        tally.sent() + tally.not_sent,
+        tally.visible,
+        tally.attenuated,
+        tally.blocked
+    );
+    if tally.not_sent > 0 {
+        counts.push_str(&format!(" / {} not sent", tally.not_sent));
+    }
+    counts
+}
+
+/// `(1.500 2.000 -3.000)`: a point or direction to three places.
+pub(crate) fn coordinates(vector: glint_core::math::Vec3A) -> String {
+    format!("({:.3} {:.3} {:.3})", vector.x, vector.y, vector.z)
 }
 
 /// `(0.123 0.456 0.789)`.

@@ -2,12 +2,13 @@
 //! ray, in the seed's vocabulary.
 
 use super::{
-    Explained, absorption_description, fresnel_description, interface_description, kind_label, light_description, rgb,
-    wavelength_description,
+    Explained, absorption_description, coordinates, fresnel_description, interface_description, kind_label,
+    light_description, rgb, wavelength_description,
 };
-use glint_core::explain::{HitNode, RayEnd, RayNode};
+use crate::spawn_bound::SpawnBound;
+use glint_core::explain::{GlossyGroup, HitNode, LightGroup, RayEnd, RayNode};
 use glint_core::integrator::{FeelerOutcome, LightContribution};
-use glint_core::math::Color;
+use glint_core::light::LightTarget;
 use std::fmt::Write;
 
 pub fn text(explained: &Explained) -> String {
@@ -36,21 +37,29 @@ pub fn text(explained: &Explained) -> String {
         rgb(explanation.pixel_color)
     );
     let _ = writeln!(out);
-    node(&mut out, explained, tree, "", "");
+    node(&mut out, explained, tree, "", "", false);
     let _ = writeln!(out);
     summary(&mut out, explained, tree);
     out
 }
 
-/// One ray and its subtree. `lead` starts the ray's own line, `indent` every line under it.
-fn node(out: &mut String, explained: &Explained, ray: &RayNode, lead: &str, indent: &str) {
+/// One ray and its subtree. `lead` starts the ray's own line, `indent` every line under it;
+/// a `glossy` ray (one of a group, listed by --all-samples) names its direction too.
+fn node(out: &mut String, explained: &Explained, ray: &RayNode, lead: &str, indent: &str, glossy: bool) {
     let weight = ray.weight.max_channel();
     let mut head = format!("{lead}{} depth {} weight {weight:.3}", kind_label(ray.kind), ray.depth);
+    if glossy {
+        head.push_str(&format!(", direction {}", coordinates(ray.direction)));
+    }
     if let Some(wavelength) = ray.wavelength {
         head.push_str(", ");
         head.push_str(&wavelength_description(wavelength));
     }
-    let children = !ray.children.is_empty();
+    let groups = ray.hit().map_or(&[][..], |hit| hit.glossy.as_slice());
+    let grouped = |index: usize| groups.iter().find(|group| group.count > 1 && group.children().contains(&index));
+    let drawn: Vec<usize> =
+        (0..ray.children.len()).filter(|index| explained.all_samples || grouped(*index).is_none()).collect();
+    let children = !drawn.is_empty();
     // Lines under this ray carry a bar while children follow.
     let body = format!("{indent}{}   ", if children { "│" } else { " " });
     let absorbed = ray.absorption.map(|absorbed| format!("{body}{}", absorption_description(&absorbed)));
@@ -82,95 +91,122 @@ fn node(out: &mut String, explained: &Explained, ray: &RayNode, lead: &str, inde
             pruned.weight.max_channel()
         );
     }
-    for (index, child) in ray.children.iter().enumerate() {
-        if let Some(group) = glossy_group_at(&ray.children, index) {
-            glossy_group_line(out, group, &body);
+    // Without --all-samples a glossy group is its summary line, in the ray's body, and only
+    // the other children are drawn.
+    if !explained.all_samples {
+        for group in groups.iter().filter(|group| group.count > 1) {
+            glossy_group_line(out, ray, group, &body, false);
         }
-        let last = index + 1 == ray.children.len();
+    }
+    for (position, &index) in drawn.iter().enumerate() {
+        if explained.all_samples
+            && let Some(group) = grouped(index).filter(|group| group.first_child == index)
+        {
+            glossy_group_line(out, ray, group, &body, true);
+        }
+        let last = position + 1 == drawn.len();
         let (branch, under) = if last { ("└─ ", "   ") } else { ("├─ ", "│  ") };
-        node(out, explained, child, &format!("{indent}{branch}"), &format!("{indent}{under}"));
+        let glossy = groups.iter().any(|group| group.children().contains(&index));
+        node(out, explained, &ray.children[index], &format!("{indent}{branch}"), &format!("{indent}{under}"), glossy);
     }
 }
 
 /// `L light 0 (rect light at (0 5 0)): 16 samples, 9 visible, 3 attenuated, 4 blocked, mean
 /// 0.61; ambient ... diffuse ... specular ...`: the mean is of what got through (the largest
 /// channel) over the samples that sent a feeler, and the terms are the samples' sums, the
-/// light's whole share.
-fn area_light_line(out: &mut String, explained: &Explained, samples: &[LightContribution], body: &str) {
-    let first = &samples[0];
-    let what = explained.scene.lights().get(first.light).map_or_else(|| "light".to_string(), light_description);
-    let (mut visible, mut attenuated, mut blocked, mut through_sum) = (0u32, 0u32, 0u32, 0.0f32);
-    let blended = samples.iter().filter(|sample| sample.blended && sample.feeler.is_some()).count();
-    let (mut ambient, mut diffuse, mut specular) = (Color::BLACK, Color::BLACK, Color::BLACK);
-    for sample in samples {
-        match sample.feeler {
-            None => {}
-            Some(FeelerOutcome::Free) => {
-                visible += 1;
-                through_sum += 1.0;
-            }
-            Some(FeelerOutcome::Attenuated(through)) => {
-                attenuated += 1;
-                through_sum += through.max_channel();
-            }
-            Some(FeelerOutcome::Blocked) => blocked += 1,
-        }
-        ambient += sample.ambient;
-        diffuse += sample.diffuse;
-        specular += sample.specular;
-    }
-    let sent = visible + attenuated + blocked;
+/// light's whole share. With `all_samples`, a line for each sample follows.
+fn area_light_line(out: &mut String, explained: &Explained, group: &LightGroup, body: &str) {
+    let what = explained.scene.lights().get(group.light).map_or_else(|| "light".to_string(), light_description);
+    let tally = group.tally();
+    let sent = tally.sent();
     let _ = write!(
         out,
-        "{body}L light {} ({what}): {} samples, {visible} visible, {attenuated} attenuated, {blocked} blocked",
-        first.light,
-        samples.len()
+        "{body}L light {} ({what}): {} samples, {} visible, {} attenuated, {} blocked",
+        group.light,
+        group.samples.len(),
+        tally.visible,
+        tally.attenuated,
+        tally.blocked
     );
-    if sent < samples.len() as u32 {
-        let _ = write!(out, ", {} not sent (facing away)", samples.len() as u32 - sent);
+    if tally.not_sent > 0 {
+        let _ = write!(out, ", {} not sent (facing away)", tally.not_sent);
     }
-    if blended > 0 {
-        let _ = write!(out, " ({blended} of them blended from agreeing corners, no feeler)");
+    if tally.blended > 0 {
+        let _ = write!(out, " ({} of them blended from agreeing corners, no feeler)", tally.blended);
     }
     if sent > 0 {
-        let _ = write!(out, ", mean {:.2}", through_sum / sent as f32);
+        let _ = write!(out, ", mean {:.2}", tally.mean());
     }
-    if visible + attenuated > 0 {
-        let _ = write!(out, "; ambient {} diffuse {} specular {}", rgb(ambient), rgb(diffuse), rgb(specular));
+    if tally.visible + tally.attenuated > 0 {
+        let _ = write!(
+            out,
+            "; ambient {} diffuse {} specular {}",
+            rgb(tally.ambient),
+            rgb(tally.diffuse),
+            rgb(tally.specular)
+        );
     }
     let _ = writeln!(out);
+    if explained.all_samples {
+        for sample in group.samples {
+            let at = match sample.target {
+                LightTarget::Point(position) => format!("at {}", coordinates(position)),
+                LightTarget::Direction(direction) => format!("along {}", coordinates(direction)),
+            };
+            let blended = if sample.blended { " (blended from agreeing corners, no feeler)" } else { "" };
+            let _ = write!(out, "{body}    sample {} {at}: {}{blended}", sample.sample, outcome(sample));
+            terms(out, sample);
+            let _ = writeln!(out);
+        }
+    }
 }
 
-/// The glossy rays of a hit that start at child `index`: a run of two or more children of one
-/// kind and wavelength (a smooth surface sends one of each kind, a dispersive split one a
-/// wavelength), or `None` where no run starts there.
-fn glossy_group_at(children: &[RayNode], index: usize) -> Option<&[RayNode]> {
-    let first = &children[index];
-    let same = |other: &RayNode| other.kind == first.kind && other.wavelength == first.wavelength;
-    if index > 0 && same(&children[index - 1]) {
-        return None;
+/// What one feeler found, in words.
+fn outcome(light: &LightContribution) -> String {
+    match light.feeler {
+        None => "no feeler sent (faces away, nothing to add)".to_string(),
+        Some(FeelerOutcome::Free) => "visible".to_string(),
+        Some(FeelerOutcome::Blocked) => "blocked (in shadow)".to_string(),
+        Some(FeelerOutcome::Attenuated(through)) => {
+            format!("attenuated to {:.1}% {}", 100.0 * through.max_channel(), rgb(through))
+        }
     }
-    let length = children[index..].iter().take_while(|child| same(child)).count();
-    (length > 1).then(|| &children[index..index + length])
 }
 
-/// One line for a hit's glossy rays together: how many, how many hit, and their mean colour.
-fn glossy_group_line(out: &mut String, group: &[RayNode], body: &str) {
-    let hits = group.iter().filter(|child| child.hit().is_some()).count();
-    let mut mean = glint_core::math::Color::BLACK;
-    for child in group {
-        mean += child.color;
+/// `; ambient ... diffuse ... specular ...` where some light got through.
+fn terms(out: &mut String, light: &LightContribution) {
+    if matches!(light.feeler, Some(FeelerOutcome::Free | FeelerOutcome::Attenuated(_))) {
+        let _ = write!(
+            out,
+            "; ambient {} diffuse {} specular {}",
+            rgb(light.ambient),
+            rgb(light.diffuse),
+            rgb(light.specular)
+        );
     }
-    mean = mean * (1.0 / group.len() as f32);
-    let _ = writeln!(
+}
+
+/// One line for a hit's glossy rays together: how many, the lobe, how many hit, their mean
+/// colour and what their subtrees add; without `all_samples`, it stands for the rays.
+fn glossy_group_line(out: &mut String, parent: &RayNode, group: &GlossyGroup, body: &str, all_samples: bool) {
+    let rays = group.rays(parent);
+    let Some(first) = rays.first() else { return };
+    let tally = group.tally(parent);
+    let _ = write!(
         out,
-        "{body}{} glossy {} rays, weight {:.4} each: {hits} hit, {} missed; mean returned {}",
-        group.len(),
-        kind_label(group[0].kind),
-        group[0].weight.max_channel(),
-        group.len() - hits,
-        rgb(mean)
+        "{body}{} glossy {} rays (roughness {}), weight {:.4} each: {} hit, {} missed; mean returned {}",
+        group.count,
+        kind_label(group.kind),
+        group.roughness,
+        first.weight.max_channel(),
+        tally.hits,
+        tally.misses,
+        rgb(tally.mean_returned)
     );
+    if !all_samples {
+        let _ = write!(out, "; their subtrees add {} (--all-samples lists them)", rgb(tally.contribution));
+    }
+    let _ = writeln!(out);
 }
 
 fn hit_lines(out: &mut String, explained: &Explained, hit: &HitNode, body: &str) {
@@ -187,38 +223,18 @@ fn hit_lines(out: &mut String, explained: &Explained, hit: &HitNode, body: &str)
             let _ = writeln!(out, "{body}no local colour (seed: none inside a transparent object)");
         }
     }
-    let mut lights = hit.lights.as_slice();
-    while let Some(first) = lights.first() {
+    for group in hit.light_groups() {
         // An area light's samples are one line: how many saw it, and the sums they added.
-        if first.samples > 1 {
-            let count = lights.iter().take_while(|light| light.light == first.light).count();
-            let (samples, rest) = lights.split_at(count);
-            area_light_line(out, explained, samples, body);
-            lights = rest;
+        if group.is_sampled() {
+            area_light_line(out, explained, &group, body);
             continue;
         }
-        lights = &lights[1..];
-        let light = first;
-        let what = explained.scene.lights().get(light.light).map_or_else(|| "light".to_string(), light_description);
-        let seen = match light.feeler {
-            None => "no feeler sent (faces away, nothing to add)".to_string(),
-            Some(FeelerOutcome::Free) => "visible".to_string(),
-            Some(FeelerOutcome::Blocked) => "blocked (in shadow)".to_string(),
-            Some(FeelerOutcome::Attenuated(through)) => {
-                format!("attenuated to {:.1}% {}", 100.0 * through.max_channel(), rgb(through))
-            }
-        };
-        let _ = write!(out, "{body}L light {} ({what}): {seen}", light.light);
-        if matches!(light.feeler, Some(FeelerOutcome::Free | FeelerOutcome::Attenuated(_))) {
-            let _ = write!(
-                out,
-                "; ambient {} diffuse {} specular {}",
-                rgb(light.ambient),
-                rgb(light.diffuse),
-                rgb(light.specular)
-            );
+        for light in group.samples {
+            let what = explained.scene.lights().get(light.light).map_or_else(|| "light".to_string(), light_description);
+            let _ = write!(out, "{body}L light {} ({what}): {}", light.light, outcome(light));
+            terms(out, light);
+            let _ = writeln!(out);
         }
-        let _ = writeln!(out);
     }
     if let Some(interface) = &hit.interface {
         let _ = writeln!(out, "{body}{}", interface_description(interface));
@@ -250,21 +266,32 @@ fn summary(out: &mut String, explained: &Explained, tree: &RayNode) {
         tree.feelers(),
         tree.walk().map(|node| node.depth).max().unwrap_or(0),
     );
-    // An area light sends a hit one feeler a stratum: n counts feelers, not lights.
-    let feelers: usize = explained.scene.lights().iter().map(|light| light.feelers() as usize).sum();
-    if feelers == lights {
+    // An area light sends a hit one feeler a stratum, a rough surface its glossy rays: the
+    // bound counts them, not lights and 2.
+    let bound = SpawnBound::of(explained.scene);
+    let per_hit = bound.per_hit();
+    if bound.is_the_seeds() {
         let _ = writeln!(
             out,
-            "rays spawned at hits: {spawned}; the seed's bound is n + 2 = {} per hit with n = {lights} lights, {} in all",
-            lights + 2,
-            hits * (lights + 2)
+            "rays spawned at hits: {spawned}; the seed's bound is n + 2 = {per_hit} per hit with n = {lights} lights, {} in all",
+            hits * per_hit
+        );
+    } else if bound.secondary == 2 {
+        let _ = writeln!(
+            out,
+            "rays spawned at hits: {spawned}; the bound is n + 2 = {per_hit} per hit with n = {} feelers to {lights} lights, {} in all",
+            bound.feelers,
+            hits * per_hit
         );
     } else {
         let _ = writeln!(
             out,
-            "rays spawned at hits: {spawned}; the bound is n + 2 = {} per hit with n = {feelers} feelers to {lights} lights, {} in all",
-            feelers + 2,
-            hits * (feelers + 2)
+            "rays spawned at hits: {spawned}; the bound is {} + {} = {per_hit} per hit ({} feelers to {lights} lights, {} R and T rays), {} in all",
+            bound.feelers,
+            bound.secondary,
+            bound.feelers,
+            bound.secondary,
+            hits * per_hit
         );
     }
 }

@@ -4,6 +4,7 @@
 //! carry, hit points with their normals, mu1 -> mu2 at each refraction, "TIR" where the light
 //! was trapped, and the L edges to the lights styled free, attenuated or blocked.
 
+mod feelers;
 mod markup;
 mod outline;
 mod style;
@@ -13,9 +14,9 @@ pub use view::View;
 
 use super::Explained;
 use glint_core::explain::{HitNode, RayEnd, RayNode};
-use glint_core::integrator::{FeelerOutcome, Interface, RayKind};
+use glint_core::integrator::{Interface, RayKind};
 use glint_core::light::Light;
-use glint_core::math::{Color, Vec2, Vec3A};
+use glint_core::math::{Vec2, Vec3A};
 use glint_core::scene::{ObjectId, Scene};
 use markup::Markup;
 use outline::Outline;
@@ -63,7 +64,7 @@ pub fn svg(explained: &Explained, view: View) -> String {
     let face_on = objects(&mut markup, scene, &frame, &outlines);
     for node in tree.walk() {
         if let RayEnd::Hit(hit) = &node.end {
-            feelers(&mut markup, scene, &frame, view, hit);
+            feelers::feelers(&mut markup, scene, &frame, view, hit, explained.all_samples);
         }
     }
     let mut tags = Tags::default();
@@ -173,7 +174,7 @@ impl Extent {
     }
 }
 
-fn light_position(light: &Light) -> Option<Vec3A> {
+pub(super) fn light_position(light: &Light) -> Option<Vec3A> {
     match light {
         Light::Point(point) => Some(point.position),
         Light::Spot(spot) => Some(spot.position),
@@ -275,42 +276,6 @@ fn half_plane(polygon: &[Vec2], point: Vec2, normal: Vec2) -> Vec<Vec2> {
     kept
 }
 
-/// The L edges of one hit: a dashed line to each light a feeler was sent to.
-fn feelers(markup: &mut Markup, scene: &Scene, frame: &Frame, view: View, hit: &HitNode) {
-    let start = view.project(hit.point);
-    for contribution in &hit.lights {
-        let (Some(outcome), Some(light)) = (contribution.feeler, scene.lights().get(contribution.light)) else {
-            continue;
-        };
-        let target = match light {
-            Light::Directional(directional) => {
-                hit.point - directional.direction.normalize_or_zero() * (frame.diagonal() * 2.0 + 1.0)
-            }
-            other => light_position(other).unwrap_or(hit.point),
-        };
-        let Some((from, to)) = frame.clip(start, view.project(target)) else { continue };
-        let (color, dashes, label) = match outcome {
-            FeelerOutcome::Free => (style::FEELER_FREE, "7 4", None),
-            FeelerOutcome::Attenuated(through) => {
-                (style::FEELER_ATTENUATED, "3 3", Some(format!("x{}", amount(through))))
-            }
-            FeelerOutcome::Blocked => (style::FEELER_BLOCKED, "2 4", Some("blocked".to_string())),
-        };
-        let (from, to) = (frame.pixel(from), frame.pixel(to));
-        markup.line(from, to, &format!(r#"stroke="{color}" stroke-width="1.4" stroke-dasharray="{dashes}""#));
-        if let Some(label) = label {
-            let middle = (from + to) * 0.5 + Vec2::new(4.0, -4.0);
-            markup.text(middle, &label, &format!(r#"{SMALL_FONT} fill="{color}""#));
-        }
-    }
-}
-
-/// `0.50` for a grey, `(0.50 0.40 0.30)` for a colour.
-fn amount(color: Color) -> String {
-    let [red, green, blue] = color.to_array();
-    if red == green && green == blue { format!("{red:.2}") } else { super::rgb(color) }
-}
-
 /// One ray: a line from its origin to its hit (a dot there, the normal, what the surface did
 /// to the light) or, when it hit nothing, to the frame's edge with an arrowhead.
 /// Returns, instead of drawing it, the label of a ray with a wavelength or an absorption:
@@ -394,6 +359,18 @@ fn hit_point(markup: &mut Markup, frame: &Frame, view: View, node: &RayNode, hit
         (Some(tag), Some(reflectance)) => Some(format!("{tag}, F {}", super::grey_or_rgb(reflectance))),
         (None, Some(reflectance)) => Some(format!("F {}", super::grey_or_rgb(reflectance))),
         (tag, None) => tag,
+    };
+    // A rough surface's glossy rays: how many of each kind, and the lobe's roughness.
+    let glossy: Vec<String> = hit
+        .glossy
+        .iter()
+        .filter(|group| group.count > 1)
+        .map(|group| format!("{} glossy {} (roughness {})", group.count, group.kind.letter(), group.roughness))
+        .collect();
+    let tag = match (tag, glossy.is_empty()) {
+        (Some(tag), false) => Some(format!("{tag}, {}", glossy.join(", "))),
+        (None, false) => Some(glossy.join(", ")),
+        (tag, true) => tag,
     };
     let tag = match (tag, hit.at_depth_limit) {
         (Some(tag), true) => Some(format!("{tag}, depth limit")),

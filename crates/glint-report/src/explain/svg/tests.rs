@@ -21,7 +21,8 @@ fn whitted() -> (LoadedScene, RenderSettings) {
 }
 
 fn drawn(scene: &Scene, settings: &RenderSettings, explanation: &PixelExplanation, view: View) -> (String, Pixmap) {
-    let explained = Explained { scene_name: "whitted.toml", scene, settings, explanation, sample: 0 };
+    let explained =
+        Explained { scene_name: "whitted.toml", scene, settings, explanation, sample: 0, all_samples: false };
     let document = svg(&explained, view);
     let tree = Tree::from_str(&document, &Options::default()).expect("resvg parses the SVG");
     let size = tree.size().to_int_size();
