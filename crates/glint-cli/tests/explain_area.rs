@@ -210,3 +210,34 @@ fn stats_count_area_light_feelers_and_bound_a_hit_by_feelers() {
         table.lines().find(|line| line.starts_with("area-light feelers (in L)")).unwrap_or_else(|| panic!("{table}"));
     assert!(line.ends_with("(100.0% of L)"), "{line}");
 }
+
+#[test]
+fn dot_and_svg_draw_an_area_light_as_one_counted_edge_or_with_all_samples_an_edge_a_sample() {
+    // Pixel (27, 30): 10 of the rect light's 25 strata seen, 15 blocked; the sphere light's
+    // 25 all seen, 9 of them by a feeler of their own (the other 16 blended).
+    let dir = tempfile::tempdir().unwrap();
+    let text = |more: &[&str]| {
+        let output = explain(dir.path(), "27,30", more);
+        assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+        String::from_utf8_lossy(&output.stdout).into_owned()
+    };
+    let dot = text(&["--format", "dot"]);
+    assert!(
+        dot.contains(r#"label="light 0\n25 samples: 10 visible / 0 attenuated / 15 blocked\nmean 0.40"]"#),
+        "{dot}"
+    );
+    assert!(dot.contains(r#"label="light 1\n25 samples: 25 visible / 0 attenuated / 0 blocked\nmean 1.00"]"#), "{dot}");
+    assert_eq!(dot.matches("[label=\"L x25\"").count(), 2, "{dot}");
+    let every = text(&["--format", "dot", "--all-samples"]);
+    assert_eq!(every.matches("_light0_sample").count(), 2 * 25, "a node and an edge a sample: {every}");
+    assert_eq!(every.matches("[label=\"L\" style=dotted").count(), 15, "{every}");
+
+    let svg = text(&["--format", "svg", "--view", "side"]);
+    assert!(svg.contains("25 samples: 10 visible / 0 attenuated / 15 blocked"), "{svg}");
+    let dashes = |svg: &str, pattern: &str| svg.matches(&format!(r#"stroke-dasharray="{pattern}""#)).count();
+    let every = text(&["--format", "svg", "--view", "side", "--all-samples"]);
+    assert!(!every.contains("25 samples:"), "{every}");
+    // Each blocked sample's edge is drawn (the legend has one of each style too).
+    assert_eq!(dashes(&every, "2 4"), 15 + 1, "{every}");
+    assert_eq!(dashes(&svg, "2 4"), 1, "one legend entry, no blocked group: {svg}");
+}
