@@ -1,9 +1,10 @@
 //! Numeric robustness as a property: random scenes of every shape under extreme transforms
 //! (scales from 1/1000 to 20, stretched up to 1000:1, sheared by rotation), with random
 //! glass, mirrors and lights (with or without Fresnel, absorption, dispersion, a metal's
-//! index), seen by random cameras under both shading models. Every
-//! sample of every pixel must be a finite colour: no NaN or infinity reaches the film, so
-//! none is counted and replaced by black.
+//! index), seen by random cameras under both shading models, at one sample a pixel or 2 x 2
+//! drawn by either sampler (independent or Sobol). Every sample of every pixel must be a
+//! finite colour: no NaN or infinity reaches the film, so none is counted and replaced by
+//! black.
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
@@ -12,7 +13,7 @@ mod common;
 use common::{shape, torus, unit_vector, vector};
 use glint_core::camera::Camera;
 use glint_core::geometry::Shape;
-use glint_core::integrator::{ShadingModel, TracerOptions};
+use glint_core::integrator::{Sampler, ShadingModel, TracerOptions};
 use glint_core::light::{
     AreaSampling, DirectionalLight, DiskLight, Falloff, Light, PointLight, RectLight, SphereLight,
 };
@@ -175,6 +176,8 @@ proptest! {
         fov in 10.0f32..150.0,
         book in any::<bool>(),
         max_depth in 0u32..12,
+        sobol in any::<bool>(),
+        samples_per_axis in 1u32..3,
     ) {
         prop_assume!((target - eye).length() > 0.1 && (target - eye).normalize().cross(Vec3A::Y).length() > 0.01);
         let mut builder = SceneBuilder::new(Camera::look_at(eye, target, Vec3A::Y, fov).unwrap());
@@ -191,7 +194,8 @@ proptest! {
         let settings = RenderSettings {
             width: 12,
             height: 12,
-            samples_per_axis: 1,
+            samples_per_axis,
+            sampler: if sobol { Sampler::Sobol } else { Sampler::Independent },
             tracer: TracerOptions { model, max_depth, min_weight: 0.0, ..TracerOptions::default() },
             threads: Some(1),
             ..RenderSettings::default()

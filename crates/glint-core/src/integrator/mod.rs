@@ -25,7 +25,7 @@ pub use optics::{Spectrum, dielectric_reflectance_by};
 pub use recorder::{
     CountTraversal, FeelerOutcome, HitRecord, Interface, LightContribution, NoRecorder, RayKind, TraceRecorder,
 };
-pub use stream::{SamplePurpose, SampleStream};
+pub use stream::{SamplePurpose, SampleStream, Sampler};
 
 use crate::bvh::Uncounted;
 use crate::geometry::SurfaceHit;

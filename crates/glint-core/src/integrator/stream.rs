@@ -25,8 +25,55 @@
 //!   (`4 + 2 (light + 2^31 feeler)` and the next for feeler `feeler` to light `light`). Within
 //!   one path distinct dimensions give distinct bits; across paths and samples the seeds are
 //!   64-bit hashes.
+//!
+//! ## Samplers
+//!
+//! Those are the independent sampler's numbers ([`Sampler::Independent`]). With
+//! [`Sampler::Sobol`] (`[render] sampler = "sobol"`) every purpose but the pixel position draws
+//! instead a point of an Owen-scrambled Sobol sequence (Burley 2020, "Practical Hash-based Owen
+//! Scrambling", JCGT 9(4); the `sobol_burley` crate): the point's index in the sequence is
+//! the sample's index in its pixel (0 to N x N - 1), and the sequence's seed, which both
+//! shuffles the index and scrambles the digits (Burley's section 4, "padding"), is a hash of
+//! the pixel and the purpose's first dimension, and for a hit's purposes of the path too. So
+//! across a pixel's samples the lens points, the times, the wavelengths, and at a given hit
+//! (the same path) the numbers of each light's feeler and each glossy ray are stratified
+//! together rather than independent, while distinct purposes, pixels and paths get
+//! independently shuffled sequences, uncorrelated with each other and with the pixel's
+//! strata. Each purpose's offsets are the sequence's first dimensions:
+//!
+//! | purpose                     | seed                              | Sobol dimensions |
+//! |-----------------------------|-----------------------------------|------------------|
+//! | `PixelPosition`             | (independent, as above)           | none             |
+//! | `Lens`                      | pixel, 2                          | 0, 1             |
+//! | `Time`                      | pixel, 4                          | 0                |
+//! | `Wavelength`                | pixel, 5                          | 0                |
+//! | `Lobe { sample }`           | pixel, path, the lobe's first dim | 0, 1 (2)         |
+//! | `Light { light, feeler }`   | pixel, path, the light's first dim| 0, 1             |
+//!
+//! For `2^m` samples a pixel the first two dimensions are a (0, m, 2)-net in base 2 (every
+//! elementary interval of area `2^-m` holds one point) and each dimension alone has one point
+//! in each interval `[k / 2^m, (k + 1) / 2^m)`. Other counts (9, 25, ... samples) take the
+//! sequence's first `N x N` points: a prefix of a (0, 2)-sequence, each power-of-two run
+//! within it still a net, so it is as well spread as a prefix can be, though not a net of its
+//! own. A render of one sample a pixel has no pixel's set to spread and draws the
+//! independent numbers whatever the setting ([`crate::render::PixelRenderer`]), bit for bit
+//! as before. The sampler is carried in the stream itself (a flag bit above the pixel's `x`),
+//! so no caller chooses: every `get_1d` and `get_2d` follows the render's setting.
 
 use super::RayKind;
+
+/// Which numbers a render's distributed dimensions (lens, time, wavelength, lights, lobes)
+/// draw: `[render] sampler` and `--sampler`. The pixel position is the independent jitter in
+/// both.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Sampler {
+    /// Each number a hash of its key alone (pbrt-v4's `IndependentSampler`).
+    #[default]
+    Independent,
+    /// Owen-scrambled Sobol points across a pixel's samples (Burley 2020): lower error for
+    /// the same samples (docs/performance.md, "Low-discrepancy sampling").
+    Sobol,
+}
 
 /// What a drawn number is for, which fixes its dimensions. The camera's purposes are the
 /// sample's, whatever ray asks for them; the others are the hit's at the end of the ray
@@ -55,6 +102,18 @@ pub enum SamplePurpose {
 
 /// The word's dimension reserved for a path's seed: never a sample dimension itself.
 const PATH_SEED_DIMENSION: u64 = 15;
+
+/// The word's dimension reserved for a pixel's Sobol seed (with the index bits clear): never
+/// a sample dimension itself.
+const PIXEL_SEED_DIMENSION: u64 = 14;
+
+/// The flag bit of the sample word that says the stream draws Sobol points: above `x`'s bits
+/// (`x` below [`crate::render::MAX_IMAGE_SIDE`] = 2^14 reaches bit 53), and masked out of
+/// every hashed word.
+const SOBOL_FLAG: u64 = 1 << 63;
+
+/// The sample index's bits in the sample word.
+const INDEX_BITS: u64 = 0xFFF << 4;
 
 /// The first hit dimension of [`SamplePurpose::Light`]; those below are the lobe's.
 const FIRST_LIGHT_DIMENSION: u64 = 4;
@@ -88,19 +147,37 @@ impl SamplePurpose {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct SampleStream {
     /// `x << 40 ^ y << 16 ^ index << 4`: the sample's key, its low four bits clear for the
-    /// dimension.
+    /// dimension; bit 63 set where the stream draws Sobol points ([`SOBOL_FLAG`]).
     sample_word: u64,
     /// The path from the camera ray: a leading 1, then two bits an edge (R 01, T 10).
     path: u64,
 }
 
 impl SampleStream {
-    /// The stream of sample `index` of pixel `(x, y)`, at its camera ray. Keys are exact for
+    /// The stream of sample `index` of pixel `(x, y)`, at its camera ray, drawing the
+    /// independent numbers ([`Self::with_sampler`] chooses). Keys are exact for
     /// `x` and `y` below 2^24 and `index` below 2^12, more than a render allows
     /// ([`crate::render::MAX_IMAGE_SIDE`], [`crate::render::MAX_SAMPLES_PER_AXIS`]).
     #[inline]
     pub fn new(x: u32, y: u32, index: u32) -> Self {
         Self { sample_word: (u64::from(x) << 40) ^ (u64::from(y) << 16) ^ (u64::from(index) << 4), path: 1 }
+    }
+
+    /// This stream drawing its distributed dimensions with `sampler` (the pixel position and
+    /// the path are unchanged).
+    #[inline]
+    pub fn with_sampler(self, sampler: Sampler) -> Self {
+        let sample_word = match sampler {
+            Sampler::Independent => self.sample_word & !SOBOL_FLAG,
+            Sampler::Sobol => self.sample_word | SOBOL_FLAG,
+        };
+        Self { sample_word, ..self }
+    }
+
+    /// The sampler the stream's distributed dimensions draw from.
+    #[inline]
+    pub fn sampler(&self) -> Sampler {
+        if self.sample_word & SOBOL_FLAG == 0 { Sampler::Independent } else { Sampler::Sobol }
     }
 
     /// The stream of this ray's child along an edge of `kind` (a camera kind names no edge
@@ -135,27 +212,65 @@ impl SampleStream {
     /// The first number of `purpose`, in `[0, 1)`.
     #[inline]
     pub fn get_1d(&self, purpose: SamplePurpose) -> f32 {
+        if self.draws_sobol(purpose) {
+            return sobol_burley::sample(self.sobol_index(), 0, self.sobol_seed(purpose));
+        }
         unit_float(self.bits(purpose, 0))
     }
 
     /// The first two numbers of `purpose`, in `[0, 1)^2`.
     #[inline]
     pub fn get_2d(&self, purpose: SamplePurpose) -> [f32; 2] {
+        if self.draws_sobol(purpose) {
+            let (index, seed) = (self.sobol_index(), self.sobol_seed(purpose));
+            return [sobol_burley::sample(index, 0, seed), sobol_burley::sample(index, 1, seed)];
+        }
         [unit_float(self.bits(purpose, 0)), unit_float(self.bits(purpose, 1))]
     }
 
-    /// The 64 bits of dimension `offset` of `purpose`, which the numbers are made from.
+    /// The independent sampler's 64 bits of dimension `offset` of `purpose`, which its
+    /// numbers are made from.
     #[inline]
     pub fn bits(&self, purpose: SamplePurpose, offset: u64) -> u64 {
         let (first, of_sample) = purpose.first_dimension();
         let dimension = first + offset;
-        if of_sample { split_mix(self.sample_word ^ dimension) } else { split_mix(self.path_seed() ^ dimension) }
+        if of_sample { split_mix(self.key_word() ^ dimension) } else { split_mix(self.path_seed() ^ dimension) }
+    }
+
+    /// Whether `purpose`'s numbers are Sobol points: every purpose but the pixel position,
+    /// where the stream draws them.
+    #[inline]
+    fn draws_sobol(&self, purpose: SamplePurpose) -> bool {
+        self.sample_word & SOBOL_FLAG != 0 && purpose != SamplePurpose::PixelPosition
+    }
+
+    /// The sample word without the sampler's flag: the key the independent numbers hash.
+    #[inline]
+    fn key_word(&self) -> u64 {
+        self.sample_word & !SOBOL_FLAG
     }
 
     /// The seed of this ray's hit dimensions.
     #[inline]
     fn path_seed(&self) -> u64 {
-        split_mix(split_mix(self.sample_word ^ PATH_SEED_DIMENSION) ^ self.path)
+        split_mix(split_mix(self.key_word() ^ PATH_SEED_DIMENSION) ^ self.path)
+    }
+
+    /// The sample's index in its pixel: the index of its point in each Sobol sequence.
+    #[inline]
+    fn sobol_index(&self) -> u32 {
+        ((self.sample_word & INDEX_BITS) >> 4) as u32
+    }
+
+    /// The seed of `purpose`'s Sobol sequence at this ray: a hash of the pixel (the sample
+    /// word without its index) and the purpose's first dimension, and of the path for a hit's
+    /// purposes, the same for every sample of the pixel.
+    #[inline]
+    fn sobol_seed(&self, purpose: SamplePurpose) -> u32 {
+        let (first, of_sample) = purpose.first_dimension();
+        let pixel = split_mix((self.key_word() & !INDEX_BITS) ^ PIXEL_SEED_DIMENSION);
+        let scope = if of_sample { pixel } else { split_mix(pixel ^ self.path) };
+        (split_mix(scope ^ first) >> 32) as u32
     }
 }
 

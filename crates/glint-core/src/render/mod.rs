@@ -26,7 +26,7 @@ use crate::camera::FilmRays;
 use crate::film::{Film, Tile, TileBands, tiles};
 use crate::integrator::{
     CountTraversal, MAX_DEPTH_LIMIT, MediaStack, NoRecorder, RayCounters, RayState, SamplePurpose, SampleStream,
-    TraceRecorder, Tracer, TracerOptions,
+    Sampler, TraceRecorder, Tracer, TracerOptions,
 };
 use crate::math::Color;
 use crate::scene::Scene;
@@ -50,6 +50,10 @@ pub struct RenderSettings {
     /// Every pixel's grid, or two probe samples and the grid only where they or their
     /// neighbours' differ.
     pub sampling: PixelSampling,
+    /// Where the distributed dimensions' numbers (lens, time, wavelength, area lights, glossy
+    /// lobes) come from across a pixel's samples; one sample a pixel draws the independent
+    /// numbers whatever this says.
+    pub sampler: Sampler,
     pub tracer: TracerOptions,
     /// Tile edge in pixels.
     pub tile_size: u32,
@@ -67,6 +71,7 @@ impl Default for RenderSettings {
             height: 600,
             samples_per_axis: 1,
             sampling: PixelSampling::Stratified,
+            sampler: Sampler::default(),
             tracer: TracerOptions::default(),
             tile_size: 16,
             threads: None,
@@ -176,6 +181,8 @@ pub struct PixelRenderer<'scene> {
     camera_media: MediaStack,
     samples_per_axis: u32,
     sampling: PixelSampling,
+    /// The settings' sampler, or the independent one for one sample a pixel.
+    sampler: Sampler,
     width: u32,
     height: u32,
     /// The halving tree of all of a pixel's samples.
@@ -191,6 +198,9 @@ impl<'scene> PixelRenderer<'scene> {
             camera_media: tracer.camera_media(),
             samples_per_axis: settings.samples_per_axis,
             sampling: settings.sampling,
+            // One sample a pixel has no set of samples to spread: it draws the numbers it
+            // always has, bit for bit (integrator/stream.rs, "Samplers").
+            sampler: if settings.samples_per_axis > 1 { settings.sampler } else { Sampler::Independent },
             width: settings.width,
             height: settings.height,
             pixel_plan: SamplePlan::new(settings.samples_per_axis * settings.samples_per_axis),
@@ -355,7 +365,7 @@ impl<'scene> PixelRenderer<'scene> {
         // Every number the sample draws comes from its stream, keyed by the pixel and the
         // sample alone (principle 9): here its place in the pixel (and, for a camera with a
         // lens or a shutter, its point on the lens and its time), below at each hit.
-        let stream = SampleStream::new(x, y, index);
+        let stream = SampleStream::new(x, y, index).with_sampler(self.sampler);
         let (dx, dy) = pixel_position(&stream, index, self.samples_per_axis);
         let (film_x, film_y) = (x as f32 + dx, y as f32 + dy);
         // A pinhole draws no lens numbers and computes its ray as it always has; a thin
