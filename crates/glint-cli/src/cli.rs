@@ -1,6 +1,7 @@
 //! The command line: `glint [render|explain|check|presets|diff|bench] ...`.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use glint_core::integrator::Sampler;
 use glint_report::explain::View;
 use std::path::PathBuf;
 
@@ -90,6 +91,12 @@ pub struct ImageArgs {
     #[arg(long, value_name = "THRESHOLD", num_args = 0..=1, require_equals = true, default_missing_value = "0.1")]
     pub adaptive: Option<f32>,
 
+    /// Where the lens, time, wavelength, area-light and glossy numbers come from across a
+    /// pixel's samples (overrides the scene's `[render]` sampler) [default: the scene's,
+    /// else sobol].
+    #[arg(long, value_enum, value_name = "SAMPLER")]
+    pub sampler: Option<SamplerArg>,
+
     /// Deepest recursion level (reflected and refracted bounces).
     #[arg(short = 'd', long, value_name = "N")]
     pub max_depth: Option<u32>,
@@ -165,6 +172,24 @@ pub struct RenderArgs {
     /// names another.
     #[arg(long, value_name = "FILE")]
     pub resume: Option<PathBuf>,
+}
+
+/// `--sampler`: glint-core's samplers (integrator/stream.rs, "Samplers").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SamplerArg {
+    /// Owen-scrambled Sobol points across each pixel's samples.
+    Sobol,
+    /// Each number an independent hash of its key.
+    Independent,
+}
+
+impl SamplerArg {
+    pub fn sampler(self) -> Sampler {
+        match self {
+            SamplerArg::Sobol => Sampler::Sobol,
+            SamplerArg::Independent => Sampler::Independent,
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

@@ -23,6 +23,9 @@ pub fn run(args: &RenderArgs, address: &str) -> Result<(), Failure> {
     if args.checkpoint.is_some() || args.resume.is_some() || args.layers.is_some() || args.stats.is_some() {
         return Err(input("--dask cannot be used with --checkpoint, --resume, --layers or --stats"));
     }
+    if args.image.sampler.is_some() {
+        return Err(input("--dask cannot be used with --sampler; set `sampler` in the scene's [render] instead"));
+    }
     let check = Command::new(&python)
         .args(["-c", "import glint.dask, distributed"])
         .stdin(Stdio::null())

@@ -2,6 +2,7 @@
 //! file it names (meshes), and every setting that changes a pixel or the tile layout. A
 //! resume refuses a checkpoint whose identity differs, naming what changed.
 
+use glint_core::integrator::Sampler;
 use glint_core::render::{PixelSampling, RenderSettings};
 use glint_scene::InputDigest;
 
@@ -44,6 +45,13 @@ impl RenderIdentity {
                 match settings.sampling {
                     PixelSampling::Stratified => vec![],
                     adaptive => vec![entry("sampling", format!("{adaptive:?}"))],
+                },
+                // Named only where it draws other numbers than the independent sampler (which
+                // one sample a pixel always draws), so that a checkpoint made before the
+                // samplers existed still resumes where its pixels are the same.
+                match (settings.sampler, settings.samples_per_axis > 1) {
+                    (Sampler::Sobol, true) => vec![entry("sampler", "Sobol".to_string())],
+                    _ => vec![],
                 },
             ]
             .concat(),
@@ -107,6 +115,22 @@ mod tests {
         assert_eq!(identity.differences(&wider), vec!["width: was 800, is 801".to_string()]);
         let threads = RenderIdentity::new(&scene, &RenderSettings { threads: Some(3), ..settings });
         assert!(identity.differences(&threads).is_empty(), "threads never change a pixel");
+    }
+
+    #[test]
+    fn a_sobol_render_of_several_samples_names_its_sampler() {
+        let scene = [InputDigest::of("scene.toml", b"[render]\n")];
+        let of = |samples_per_axis, sampler| {
+            RenderIdentity::new(&scene, &RenderSettings { samples_per_axis, sampler, ..RenderSettings::default() })
+        };
+        // One sample a pixel draws the independent numbers with either sampler: the same
+        // pixels, the same identity (and the one a checkpoint from before the samplers has).
+        assert!(of(1, Sampler::Sobol).differences(&of(1, Sampler::Independent)).is_empty());
+        assert!(!of(1, Sampler::Sobol).to_text().contains("sampler"));
+        assert_eq!(
+            of(2, Sampler::Independent).differences(&of(2, Sampler::Sobol)),
+            vec!["sampler: was (absent), is Sobol".to_string()]
+        );
     }
 
     #[test]

@@ -37,6 +37,9 @@ pub fn settings(loaded: &LoadedScene, image: &ImageArgs) -> Result<RenderSetting
     if let Some(threshold) = image.adaptive {
         settings.sampling = PixelSampling::Adaptive { threshold };
     }
+    if let Some(sampler) = image.sampler {
+        settings.sampler = sampler.sampler();
+    }
     if let Some(depth) = image.max_depth {
         settings.tracer.max_depth = depth;
     }

@@ -301,7 +301,9 @@ fn a_rough_balls_glossy_rays_are_grouped_with_their_mean() {
     let dir = tempfile::tempdir().unwrap();
     let scene = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/glossy.toml");
     let scene = scene.to_string_lossy().into_owned();
-    let arguments = ["explain", scene.as_str(), "--pixel", "50,14", "--width", "64", "--height", "32"];
+    // The independent sampler's numbers: Sobol's send one of the 16 to the ball beside.
+    let arguments =
+        ["explain", scene.as_str(), "--pixel", "50,14", "--width", "64", "--height", "32", "--sampler", "independent"];
     let output = glint(dir.path(), &arguments);
     assert!(output.status.success(), "{}", stderr(&output));
     let text = stdout(&output);

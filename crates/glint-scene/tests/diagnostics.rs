@@ -44,6 +44,16 @@ case!(huge_image, with_camera("huge_image", "[render]\nwidth = 100000\nheight = 
 case!(huge_depth, with_camera("huge_depth", "[render]\nmax_depth = 1000000\n"));
 case!(too_many_samples, with_camera("too_many_samples", "[render]\nsamples = 500\n"));
 case!(unknown_tir_mode, with_camera("unknown_tir_mode", "[render]\ntir = \"reflct\"\n"));
+case!(unknown_sampler, with_camera("unknown_sampler", "[render]\nsampler = \"sobl\"\n"));
+case!(sampler_not_a_string, with_camera("sampler_not_a_string", "[render]\nsampler = 2\n"));
+case!(
+    json_unknown_sampler,
+    report(
+        "json_unknown_sampler.json",
+        SceneFormat::Json,
+        "{\n  \"camera\": { \"position\": [0, 1, -5], \"look_at\": [0, 1, 0] },\n  \"render\": { \"sampler\": \"independant\" }\n}\n"
+    )
+);
 case!(negative_radius, with_camera("negative_radius", "[[object]]\ntype = \"sphere\"\nradius = -1\n"));
 case!(not_a_number, with_camera("not_a_number", "[[object]]\ntype = \"sphere\"\nradius = nan\n"));
 case!(ior_below_one, with_camera("ior_below_one", "[materials.odd]\nior = 0.5\n"));

@@ -189,7 +189,7 @@ class Scene:
 
     def set_render(self, **keys):
         """Sets ``[render]`` keys: width, height, samples, max_depth, min_weight,
-        background, ambient, tir, shade_inside, outside_ior."""
+        sampler, background, ambient, tir, shade_inside, outside_ior."""
         self._edit().setdefault("render", {}).update(_plain(keys))
         return self
 

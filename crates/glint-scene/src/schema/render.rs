@@ -2,7 +2,7 @@ use crate::decode::Fields;
 use crate::decode::values::{Bound, boolean, choice, color, integer_in, ior, number_in};
 use crate::diagnostic::Diagnostics;
 use crate::document::Node;
-use glint_core::integrator::{MAX_DEPTH_LIMIT, TirMode};
+use glint_core::integrator::{MAX_DEPTH_LIMIT, Sampler, TirMode};
 use glint_core::math::Color;
 use glint_core::render::{MAX_IMAGE_SIDE, MAX_SAMPLES_PER_AXIS, PixelSampling, RenderSettings};
 use glint_core::scene::Environment;
@@ -45,6 +45,12 @@ pub fn decode(node: &Node, diagnostics: &mut Diagnostics) -> RenderDto {
         .and_then(|n| number_in(n, Bound::Inclusive(0.0), Bound::Inclusive(3.0), diagnostics));
     if let Some(threshold) = adaptive {
         settings.sampling = PixelSampling::Adaptive { threshold };
+    }
+    // Where the lens, time, wavelength, area-light and glossy numbers come from across a
+    // pixel's samples (glint-core's integrator/stream.rs, "Samplers").
+    let samplers = [("sobol", Sampler::Sobol), ("independent", Sampler::Independent)];
+    if let Some(value) = fields.optional("sampler").and_then(|n| choice(n, &samplers, diagnostics)) {
+        settings.sampler = value;
     }
     let depth = fields.optional("max_depth").and_then(|n| integer_in(n, 0, i64::from(MAX_DEPTH_LIMIT), diagnostics));
     if let Some(value) = depth {
