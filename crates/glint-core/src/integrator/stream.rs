@@ -68,10 +68,10 @@ use super::RayKind;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Sampler {
     /// Each number a hash of its key alone (pbrt-v4's `IndependentSampler`).
-    #[default]
     Independent,
     /// Owen-scrambled Sobol points across a pixel's samples (Burley 2020): lower error for
     /// the same samples (docs/performance.md, "Low-discrepancy sampling").
+    #[default]
     Sobol,
 }
 
