@@ -213,7 +213,8 @@ impl SampleStream {
     #[inline]
     pub fn get_1d(&self, purpose: SamplePurpose) -> f32 {
         if self.draws_sobol(purpose) {
-            return sobol_burley::sample(self.sobol_index(), 0, self.sobol_seed(purpose));
+            let [number] = self.sobol_numbers(purpose);
+            return number;
         }
         unit_float(self.bits(purpose, 0))
     }
@@ -222,8 +223,7 @@ impl SampleStream {
     #[inline]
     pub fn get_2d(&self, purpose: SamplePurpose) -> [f32; 2] {
         if self.draws_sobol(purpose) {
-            let (index, seed) = (self.sobol_index(), self.sobol_seed(purpose));
-            return [sobol_burley::sample(index, 0, seed), sobol_burley::sample(index, 1, seed)];
+            return self.sobol_numbers(purpose);
         }
         [unit_float(self.bits(purpose, 0)), unit_float(self.bits(purpose, 1))]
     }
@@ -254,6 +254,15 @@ impl SampleStream {
     #[inline]
     fn path_seed(&self) -> u64 {
         split_mix(split_mix(self.key_word() ^ PATH_SEED_DIMENSION) ^ self.path)
+    }
+
+    /// The first `N` Sobol dimensions of `purpose`'s point for this sample. Out of line: the
+    /// callers that draw numbers (the camera, every hit's lights and lobes) stay as small as
+    /// they were for renders that never take this path.
+    #[inline(never)]
+    fn sobol_numbers<const N: usize>(&self, purpose: SamplePurpose) -> [f32; N] {
+        let (index, seed) = (self.sobol_index(), self.sobol_seed(purpose));
+        std::array::from_fn(|dimension| sobol_burley::sample(index, dimension as u32, seed))
     }
 
     /// The sample's index in its pixel: the index of its point in each Sobol sequence.
