@@ -1,6 +1,7 @@
 //! The command line: `glint [render|explain|check|presets|diff|bench] ...`.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use glint_core::integrator::Sampler;
 use glint_report::explain::View;
 use std::path::PathBuf;
 
@@ -92,10 +93,16 @@ pub struct ImageArgs {
 
     /// Sample each pixel until the standard error of its mean is at most TARGET in every
     /// channel (displayed values, 0 to 1: 0.01 is about 40 dB PSNR), checked every 4
-    /// samples from 8, up to the --samples grid: for soft shadows, glossy rays and focal
+    /// samples from 16, up to the --samples grid: for soft shadows, glossy rays and focal
     /// blur, where a settled pixel then costs a few samples.
     #[arg(long, value_name = "TARGET", conflicts_with = "adaptive")]
     pub noise_target: Option<f32>,
+
+    /// Where the lens, shutter time and wavelength numbers come from across a
+    /// pixel's samples (overrides the scene's `[render]` sampler) [default: the scene's,
+    /// else sobol].
+    #[arg(long, value_enum, value_name = "SAMPLER")]
+    pub sampler: Option<SamplerArg>,
 
     /// Deepest recursion level (reflected and refracted bounces).
     #[arg(short = 'd', long, value_name = "N")]
@@ -172,6 +179,24 @@ pub struct RenderArgs {
     /// names another.
     #[arg(long, value_name = "FILE")]
     pub resume: Option<PathBuf>,
+}
+
+/// `--sampler`: glint-core's samplers (integrator/stream.rs, "Samplers").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SamplerArg {
+    /// Owen-scrambled Sobol points across each pixel's samples.
+    Sobol,
+    /// Each number an independent hash of its key.
+    Independent,
+}
+
+impl SamplerArg {
+    pub fn sampler(self) -> Sampler {
+        match self {
+            SamplerArg::Sobol => Sampler::Sobol,
+            SamplerArg::Independent => Sampler::Independent,
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

@@ -40,6 +40,9 @@ pub fn settings(loaded: &LoadedScene, image: &ImageArgs) -> Result<RenderSetting
     if let Some(target) = image.noise_target {
         settings.sampling = PixelSampling::NoiseTarget { target };
     }
+    if let Some(sampler) = image.sampler {
+        settings.sampler = sampler.sampler();
+    }
     if let Some(depth) = image.max_depth {
         settings.tracer.max_depth = depth;
     }
