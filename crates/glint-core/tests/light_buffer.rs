@@ -86,7 +86,7 @@ proptest! {
             let origin = Vec3A::new(x, y, z);
             let feeler = Ray::new(origin, LIGHT - origin);
             let walked = scene.transmittance(&feeler, 1.0, &mut Uncounted);
-            let looked_up = scene.transmittance_to_light(0, &feeler, 1.0, None, &mut Uncounted);
+            let looked_up = scene.transmittance_to_light(0, &feeler, 0.0, 1.0, None, &mut Uncounted);
             same_light(walked, looked_up, origin)?;
         }
     }
@@ -102,7 +102,7 @@ fn feelers_through_the_light_buffer_walk_no_nodes_and_test_about_as_many_objects
         let origin = Vec3A::new(4.5 * angle.cos(), -0.99 + (step % 11) as f32 * 0.05, 4.5 * angle.sin());
         let feeler = Ray::new(origin, LIGHT - origin);
         let through = scene.transmittance(&feeler, 1.0, &mut walked);
-        assert_eq!(through, scene.transmittance_to_light(0, &feeler, 1.0, None, &mut looked_up));
+        assert_eq!(through, scene.transmittance_to_light(0, &feeler, 0.0, 1.0, None, &mut looked_up));
         blocked += usize::from(through.is_black());
     }
     // A feeler from the floor near the grid's edge meets a ball now and then.
@@ -174,7 +174,7 @@ proptest! {
             let origin = Vec3A::new(x, y, z);
             let feeler = Ray::new(origin, TOWARDS_SUN);
             let walked = scene.transmittance(&feeler, f32::INFINITY, &mut Uncounted);
-            let looked_up = scene.transmittance_to_light(1, &feeler, f32::INFINITY, None, &mut Uncounted);
+            let looked_up = scene.transmittance_to_light(1, &feeler, 0.0, f32::INFINITY, None, &mut Uncounted);
             same_light(walked, looked_up, origin)?;
         }
     }
@@ -187,10 +187,11 @@ fn feelers_to_a_directional_light_walk_no_nodes_and_others_walk_the_hierarchy() 
     let mut blocked = 0;
     for step in 0..2_000 {
         let origin = Vec3A::new((step % 50) as f32 * 0.2 - 5.0, -0.99, (step / 50) as f32 * 0.25 - 5.0);
-        let through = scene.transmittance_to_light(1, &Ray::new(origin, TOWARDS_SUN), f32::INFINITY, None, &mut along);
+        let through =
+            scene.transmittance_to_light(1, &Ray::new(origin, TOWARDS_SUN), 0.0, f32::INFINITY, None, &mut along);
         blocked += usize::from(through.is_black());
         // Not the light's own direction: no feeler of it, so down the hierarchy.
-        let _ = scene.transmittance_to_light(1, &Ray::new(origin, Vec3A::Y), f32::INFINITY, None, &mut askew);
+        let _ = scene.transmittance_to_light(1, &Ray::new(origin, Vec3A::Y), 0.0, f32::INFINITY, None, &mut askew);
     }
     assert!(blocked > 100 && blocked < 1_900, "{blocked} of 2,000 blocked");
     assert_eq!(along.nodes, 0);

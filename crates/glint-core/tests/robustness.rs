@@ -1,7 +1,8 @@
 //! Numeric robustness as a property: random scenes of every shape under extreme transforms
 //! (scales from 1/1000 to 20, stretched up to 1000:1, sheared by rotation), with random
 //! glass, mirrors and lights (with or without Fresnel, absorption, dispersion, a metal's
-//! index), seen by random cameras under both shading models. Every
+//! index), seen by random cameras under both shading models, moving or not while a random
+//! shutter is open (motion blur). Every
 //! sample of every pixel must be a finite colour: no NaN or infinity reaches the film, so
 //! none is counted and replaced by black.
 
@@ -10,13 +11,14 @@
 mod common;
 
 use common::{shape, torus, unit_vector, vector};
-use glint_core::camera::Camera;
+use glint_core::camera::{Camera, CameraMotion, CameraPose};
 use glint_core::geometry::Shape;
 use glint_core::integrator::{ShadingModel, TracerOptions};
 use glint_core::light::{
     AreaSampling, DirectionalLight, DiskLight, Falloff, Light, PointLight, RectLight, SphereLight,
 };
 use glint_core::material::{Absorption, Conductor, Dispersion, FresnelMode, Material, Metal};
+use glint_core::math::motion::{ObjectMotion, Shutter, Track};
 use glint_core::math::{Color, Transform, Vec3A};
 use glint_core::render::{RenderSettings, Unobserved, render};
 use glint_core::scene::{Environment, SceneBuilder};
@@ -159,6 +161,21 @@ fn light() -> impl Strategy<Value = Light> {
     ]
 }
 
+/// Motion blur's motion, half the time: travel, a turn about every axis (up to two turns),
+/// and a scale that keeps its sign, keyed at random times in and around the shutter.
+fn motion() -> impl Strategy<Value = Option<ObjectMotion>> {
+    prop::option::of(
+        (vector(5.0), vector(5.0), (-720.0f32..720.0, -720.0f32..720.0), (0.01f32..5.0, 0.01f32..5.0), -1.0f32..0.5)
+            .prop_map(|(from, to, (turn_x, turn_y), (scale_from, scale_to), first)| ObjectMotion {
+                translate: Track::new(vec![(first, from), (first + 1.5, to)]),
+                rotate_x: Track::new(vec![(0.0, 0.0), (1.0, turn_x)]),
+                rotate_y: Track::new(vec![(first, 0.0), (first + 0.7, turn_y)]),
+                scale: Track::new(vec![(0.0, Vec3A::splat(scale_from)), (0.5, Vec3A::new(scale_to, 1.0, scale_from))]),
+                ..ObjectMotion::default()
+            }),
+    )
+}
+
 fn any_shape() -> impl Strategy<Value = Shape> {
     prop_oneof![4 => shape(), 1 => torus()]
 }
@@ -168,7 +185,9 @@ proptest! {
 
     #[test]
     fn every_sample_of_a_random_scene_is_finite(
-        objects in prop::collection::vec((any_shape(), placement(), material()), 1..6),
+        objects in prop::collection::vec((any_shape(), placement(), material(), motion()), 1..6),
+        shutter in (-1.0f32..1.0, 0.0f32..2.0),
+        eye_moves_to in prop::option::of(vector(12.0)),
         lights in prop::collection::vec(light(), 1..3),
         eye in vector(12.0),
         target in vector(3.0),
@@ -182,9 +201,28 @@ proptest! {
         for light in lights {
             builder.add_light(light);
         }
-        for (index, (shape, placement, material)) in objects.into_iter().enumerate() {
+        for (index, (shape, placement, material, motion)) in objects.into_iter().enumerate() {
             let material = builder.add_material(material);
-            builder.add_object(format!("object {index}"), shape, placement, material, true).unwrap();
+            let world_from_object = match &motion {
+                Some(motion) => placement.then(&motion.at(0.0).unwrap()),
+                None => placement,
+            };
+            let object = builder.add_object(format!("object {index}"), shape, world_from_object, material, true).unwrap();
+            if let Some(motion) = motion {
+                builder.object_motion(object, motion);
+            }
+        }
+        // Motion blur: a shutter (empty a tenth of the time) and a camera that may travel.
+        if let Some(shutter) = Shutter::new(shutter.0, shutter.0 + shutter.1) {
+            builder.shutter(shutter);
+            let pose = |time: f32, position: Vec3A| {
+                let camera = Camera::look_at(position, target, Vec3A::Y, fov).ok()?;
+                Some(CameraPose { time, position, look_at: target, up: Vec3A::Y, vertical_fov_degrees: fov, camera })
+            };
+            let poses = eye_moves_to.and_then(|to| Some(vec![pose(shutter.open, eye)?, pose(shutter.close, to)?]));
+            if let Some(motion) = poses.and_then(CameraMotion::new) {
+                builder.camera_motion(motion);
+            }
         }
         let scene = builder.build();
         let model = if book { ShadingModel::RayTracerChallenge } else { ShadingModel::Glint };

@@ -89,13 +89,25 @@ pub struct Aggregate {
     bvh: Bvh,
     /// Primitives with infinite bounds, outside the hierarchy.
     unbounded: Vec<u32>,
+    /// The primitives in the hierarchy, which the buffers list.
+    bounded_still: Vec<u32>,
 }
 
 impl Aggregate {
     pub fn new(primitives: Vec<Primitive>) -> Self {
+        Self::with_still(primitives, |_| true)
+    }
+
+    /// An aggregate whose hierarchy, unbounded list and buffers hold only the primitives
+    /// `still` accepts (by index); the others are kept (for their surfaces and materials)
+    /// but searched elsewhere: objects moving during the exposure (scene/motion.rs).
+    pub fn with_still(primitives: Vec<Primitive>, still: impl Fn(u32) -> bool) -> Self {
         let mut items = Vec::with_capacity(primitives.len());
         let mut unbounded = Vec::new();
         for (index, primitive) in primitives.iter().enumerate() {
+            if !still(index as u32) {
+                continue;
+            }
             let bounds = primitive.world_bounds();
             if bounds.is_finite() {
                 items.push(BuildItem::new(bounds, index as u32));
@@ -103,7 +115,8 @@ impl Aggregate {
                 unbounded.push(index as u32);
             }
         }
-        Self { primitives, bvh: Bvh::build(items, TOP_LEVEL), unbounded }
+        let bounded_still = items.iter().map(|item| item.index()).collect();
+        Self { primitives, bvh: Bvh::build(items, TOP_LEVEL), unbounded, bounded_still }
     }
 
     pub fn primitives(&self) -> &[Primitive] {
@@ -248,13 +261,8 @@ impl Aggregate {
 
     /// The bounded primitives and their bounds, if they are enough for buffers to pay.
     fn bounded_for_buffers(&self) -> Option<Vec<(u32, Bounds3)>> {
-        let bounds: Vec<_> = self
-            .primitives
-            .iter()
-            .enumerate()
-            .map(|(index, primitive)| (index as u32, primitive.world_bounds()))
-            .filter(|(_, bounds)| bounds.is_finite())
-            .collect();
+        let bounds: Vec<_> =
+            self.bounded_still.iter().map(|&index| (index, self.primitives[index as usize].world_bounds())).collect();
         (bounds.len() >= LIGHT_BUFFER_MIN_PRIMITIVES).then_some(bounds)
     }
 

@@ -3,9 +3,11 @@
 //! (aperture.rs) and the scene has a depth of field.
 
 mod aperture;
+mod motion;
 mod thin_lens;
 
 pub use aperture::{Aperture, MAX_APERTURE_BLADES, MIN_APERTURE_BLADES, concentric_disk, polygon_point};
+pub use motion::{CameraMotion, CameraPose};
 pub use thin_lens::ThinLens;
 
 use crate::math::{Ray, Vec3A};

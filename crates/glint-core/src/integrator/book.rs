@@ -59,7 +59,7 @@ impl Tracer<'_> {
     ) -> Color {
         // "If there is no such intersection, return the color black."
         let find = |counters: &mut RayCounters| {
-            let hit = self.closest_hit::<R>(ray, state.kind, None, counters)?;
+            let hit = self.closest_hit::<R>(ray, state.kind, state.time, None, counters)?;
             Some(Found { hit, media: state.media, transition: None, false_hits: 0 })
         };
         let Found { hit, .. } = match self.arrive(ray, state, Color::BLACK, counters, recorder, find) {

@@ -29,6 +29,8 @@ pub(super) struct ShadingPoint {
     /// [`crate::scene::Scene::left_behind`].
     pub object: ObjectId,
     pub outward_normal: Vec3A,
+    /// The ray's time in the shutter interval, which its feelers keep.
+    pub time: f32,
 }
 
 impl Tracer<'_> {
@@ -215,15 +217,31 @@ impl Tracer<'_> {
         if self.optics.ordered_feelers {
             return if R::COUNT_TRAVERSAL {
                 let stats = &mut counters.shadow_traversal;
-                self.scene.ordered_transmittance_to_light(light, &feeler, t_max, left_behind, media, stats)
+                self.scene.ordered_transmittance_to_light(light, &feeler, at.time, t_max, left_behind, media, stats)
             } else {
-                self.scene.ordered_transmittance_to_light(light, &feeler, t_max, left_behind, media, &mut Uncounted)
+                let time = at.time;
+                self.scene.ordered_transmittance_to_light(
+                    light,
+                    &feeler,
+                    time,
+                    t_max,
+                    left_behind,
+                    media,
+                    &mut Uncounted,
+                )
             };
         }
         if R::COUNT_TRAVERSAL {
-            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, &mut counters.shadow_traversal)
+            self.scene.transmittance_to_light(
+                light,
+                &feeler,
+                at.time,
+                t_max,
+                left_behind,
+                &mut counters.shadow_traversal,
+            )
         } else {
-            self.scene.transmittance_to_light(light, &feeler, t_max, left_behind, &mut Uncounted)
+            self.scene.transmittance_to_light(light, &feeler, at.time, t_max, left_behind, &mut Uncounted)
         }
     }
 }

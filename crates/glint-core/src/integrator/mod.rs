@@ -107,6 +107,10 @@ pub struct RayState {
     pub stream: SampleStream,
     /// All wavelengths, or the one a dispersive refraction gave it.
     pub spectrum: Spectrum,
+    /// When in the shutter interval the ray's sample is taken, in frames from the frame
+    /// rendered (0 without a shutter): the camera ray's, inherited by every ray and feeler
+    /// below it, which see the moving objects where they are then.
+    pub time: f32,
 }
 
 impl RayState {
@@ -121,7 +125,13 @@ impl RayState {
             left_behind: None,
             stream,
             spectrum: Spectrum::White,
+            time: 0.0,
         }
+    }
+
+    /// This state at time `time` of the shutter interval.
+    pub fn at_time(self, time: f32) -> Self {
+        Self { time, ..self }
     }
 }
 
@@ -190,6 +200,11 @@ impl<'scene> Tracer<'scene> {
     /// samples.
     pub fn with_wavelength_jitter(self, jitter_wavelengths: bool) -> Self {
         Self { jitter_wavelengths, ..self }
+    }
+
+    /// The scene traced.
+    pub fn scene(&self) -> &'scene Scene {
+        self.scene
     }
 
     /// The media a camera ray starts in: those containing the camera.
@@ -266,6 +281,7 @@ impl<'scene> Tracer<'scene> {
             to_viewer: -ray.direction,
             object,
             outward_normal: hit.geometric_normal,
+            time: state.time,
         };
         recorder.hit(&HitRecord {
             surface: hit,
@@ -366,13 +382,14 @@ impl<'scene> Tracer<'scene> {
         &self,
         ray: &Ray,
         kind: RayKind,
+        time: f32,
         left_behind: Option<ObjectId>,
         counters: &mut RayCounters,
     ) -> Option<SurfaceHit> {
         if R::COUNT_TRAVERSAL {
-            self.scene.closest_hit_past(ray, f32::INFINITY, left_behind, counters.traversal_of(kind))
+            self.scene.closest_hit_past(ray, time, f32::INFINITY, left_behind, counters.traversal_of(kind))
         } else {
-            self.scene.closest_hit_past(ray, f32::INFINITY, left_behind, &mut Uncounted)
+            self.scene.closest_hit_past(ray, time, f32::INFINITY, left_behind, &mut Uncounted)
         }
     }
 
@@ -386,7 +403,7 @@ impl<'scene> Tracer<'scene> {
         let mut media = state.media;
         let mut left_behind = state.left_behind;
         for false_hits in 0..MAX_FALSE_HITS {
-            let hit = self.closest_hit::<R>(&ray, state.kind, left_behind, counters)?;
+            let hit = self.closest_hit::<R>(&ray, state.kind, state.time, left_behind, counters)?;
             let Some(interior) = self.scene.interior_of(ObjectId(hit.primitive)) else {
                 return Some(Found { hit, media, transition: None, false_hits });
             };

@@ -116,6 +116,7 @@ impl Tracer<'_> {
             left_behind: None,
             stream: parent.stream.child(kind),
             spectrum: parent.spectrum,
+            time: parent.time,
         })
     }
 

@@ -9,6 +9,7 @@ mod color;
 pub mod float;
 pub mod fresnel;
 pub mod lobe;
+pub mod motion;
 pub mod optics;
 mod ray;
 pub mod roots;

@@ -19,7 +19,7 @@ pub use memory::image_bytes;
 pub use part::{PartError, RenderPart, render_part};
 pub use pool::RenderPool;
 pub use sample_tree::{SamplePlan, combine_means, sample_halves};
-pub use sampler::{pixel_position, sample_offset};
+pub use sampler::{pixel_position, sample_offset, shutter_fraction};
 pub use stats::RenderStats;
 
 use crate::camera::FilmRays;
@@ -29,6 +29,7 @@ use crate::integrator::{
     TraceRecorder, Tracer, TracerOptions,
 };
 use crate::math::Color;
+use crate::math::motion::Shutter;
 use crate::scene::Scene;
 use adaptive::is_supersampled;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -180,6 +181,8 @@ pub struct PixelRenderer<'scene> {
     height: u32,
     /// The halving tree of all of a pixel's samples.
     pixel_plan: SamplePlan,
+    /// The shutter of a scene with motion blur: each sample then draws its time.
+    shutter: Option<Shutter>,
 }
 
 impl<'scene> PixelRenderer<'scene> {
@@ -194,6 +197,7 @@ impl<'scene> PixelRenderer<'scene> {
             width: settings.width,
             height: settings.height,
             pixel_plan: SamplePlan::new(settings.samples_per_axis * settings.samples_per_axis),
+            shutter: scene.shutter(),
         }
     }
 
@@ -358,6 +362,9 @@ impl<'scene> PixelRenderer<'scene> {
         let stream = SampleStream::new(x, y, index);
         let (dx, dy) = pixel_position(&stream, index, self.samples_per_axis);
         let (film_x, film_y) = (x as f32 + dx, y as f32 + dy);
+        if let Some(shutter) = self.shutter {
+            return self.sample_in_motion(x, y, index, (film_x, film_y), &stream, shutter, counters, recorder);
+        }
         // A pinhole draws no lens numbers and computes its ray as it always has; a thin
         // lens takes its point from the sample's own Lens dimensions.
         let ray = if self.rays.has_lens() {
@@ -367,6 +374,52 @@ impl<'scene> PixelRenderer<'scene> {
         };
         counters.camera += 1;
         let color = self.tracer.trace(&ray, &RayState::camera(self.camera_media, stream), counters, recorder);
+        if color.is_finite() {
+            color
+        } else {
+            counters.non_finite_samples += 1;
+            Color::BLACK
+        }
+    }
+}
+
+impl PixelRenderer<'_> {
+    /// [`PixelRenderer::sample_recorded`] in a scene with motion blur: the sample's time in
+    /// the shutter interval from its stream ([`shutter_fraction`]), the camera's rays there,
+    /// and a camera ray that carries the time down its tree. Kept out of line, so a still's
+    /// samples keep their code.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    fn sample_in_motion<R: TraceRecorder>(
+        &self,
+        x: u32,
+        y: u32,
+        index: u32,
+        (film_x, film_y): (f32, f32),
+        stream: &SampleStream,
+        shutter: Shutter,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
+        let count = self.samples_per_axis * self.samples_per_axis;
+        let time = shutter.time_at(shutter_fraction(x, y, index, count, stream));
+        let scene = self.tracer.scene();
+        let moved_rays;
+        let rays = match scene.motion().and_then(|motion| motion.camera.as_ref()) {
+            Some(camera) => {
+                moved_rays = camera.at(time).film_rays(self.width, self.height);
+                &moved_rays
+            }
+            None => &self.rays,
+        };
+        let ray = if rays.has_lens() {
+            rays.lens_ray(film_x, film_y, stream.get_2d(SamplePurpose::Lens))
+        } else {
+            rays.ray(film_x, film_y)
+        };
+        counters.camera += 1;
+        let state = RayState::camera(self.camera_media, *stream).at_time(time);
+        let color = self.tracer.trace(&ray, &state, counters, recorder);
         if color.is_finite() {
             color
         } else {

@@ -28,8 +28,65 @@ pub fn pixel_position(stream: &SampleStream, index: u32, per_axis: u32) -> (f32,
     ((column as f32 + jitter_x) * scale, (row as f32 + jitter_y) * scale)
 }
 
+/// Where in the shutter interval sample `index` of a pixel's `count` is taken, as a fraction
+/// in `[0, 1)`: the pixel's samples are stratified over the interval, one in each of `count`
+/// equal strata, jittered by the sample's own [`SamplePurpose::Time`] number. Which stratum a
+/// sample takes is a permutation of the indices fixed per pixel (seeded by the low bits of
+/// its first sample's time word, which the jitter, its top 24 bits, does not use), so a
+/// sample's time is not tied to its place in the pixel's grid: the streak of a moving edge
+/// is not sheared along the strata's rows (Kensler, "Correlated Multi-Jittered Sampling",
+/// Pixar technical memo 13-01, 2013: a hashed permutation, cycle-walked to the count).
+#[inline]
+pub fn shutter_fraction(x: u32, y: u32, index: u32, count: u32, stream: &SampleStream) -> f32 {
+    let jitter = stream.get_1d(SamplePurpose::Time);
+    if count <= 1 {
+        return jitter;
+    }
+    let seed = SampleStream::new(x, y, 0).bits(SamplePurpose::Time, 0) as u32;
+    // The sum rounds up to the next stratum's start for a jitter within an ulp of 1.
+    ((permuted(index, count, seed) as f32 + jitter) / count as f32).min(1.0 - f32::EPSILON / 2.0)
+}
+
+/// `index` in `[0, count)` sent to its place in a permutation of `[0, count)` that `seed`
+/// picks: a bijection of the words below the next power of two (xor, odd multiplication,
+/// xor-shift and addition each are one), applied again while the result is `count` or more,
+/// which is a bijection of `[0, count)` (cycle walking, Black and Rogaway 2002).
+fn permuted(index: u32, count: u32, seed: u32) -> u32 {
+    let mask = count.next_power_of_two() - 1;
+    let shift = (mask.count_ones() / 2).max(1);
+    let mut value = index;
+    loop {
+        value ^= seed & mask;
+        value = value.wrapping_mul(0x9E37_79B1 | 1) & mask;
+        value ^= value >> shift;
+        value = value.wrapping_add(seed >> 16) & mask;
+        value = value.wrapping_mul(0x85EB_CA77 | 1) & mask;
+        value ^= value >> shift;
+        if value < count {
+            return value;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn each_sample_takes_its_own_stratum_of_the_shutter() {
+        for count in [1, 2, 3, 9, 16, 49] {
+            for (x, y) in [(0, 0), (5, 9), (1023, 7)] {
+                let mut strata: Vec<u32> = (0..count)
+                    .map(|index| {
+                        let fraction = shutter_fraction(x, y, index, count, &SampleStream::new(x, y, index));
+                        assert!((0.0..1.0).contains(&fraction));
+                        (fraction * count as f32) as u32
+                    })
+                    .collect();
+                strata.sort_unstable();
+                assert_eq!(strata, (0..count).collect::<Vec<_>>(), "count {count}, pixel ({x}, {y})");
+            }
+        }
+    }
+
     use super::*;
 
     #[test]

@@ -1,10 +1,12 @@
-use super::{Environment, Interior, MaterialId, ObjectId, Scene, SceneObject, ShadowRole};
+use super::{Environment, Interior, MaterialId, ObjectId, Scene, SceneMotion, SceneObject, ShadowRole};
 use crate::accel::{Aggregate, FeelerCells};
 use crate::camera::Camera;
+use crate::camera::CameraMotion;
 use crate::geometry::{Primitive, Shape, UvNeed};
 use crate::light::{Light, PointLight, SpotLight};
 use crate::material::Material;
 use crate::math::Transform;
+use crate::math::motion::{ObjectMotion, Shutter};
 use rayon::prelude::*;
 
 /// A mistake in building a scene through the library API. Scene files are validated before
@@ -29,6 +31,9 @@ pub struct SceneBuilder {
     primitives: Vec<Primitive>,
     objects: Vec<SceneObject>,
     lights: Vec<Light>,
+    shutter: Option<Shutter>,
+    camera_motion: Option<CameraMotion>,
+    object_motions: Vec<(u32, ObjectMotion)>,
 }
 
 impl SceneBuilder {
@@ -41,7 +46,33 @@ impl SceneBuilder {
             primitives: Vec::new(),
             objects: Vec::new(),
             lights: Vec::new(),
+            shutter: None,
+            camera_motion: None,
+            object_motions: Vec::new(),
         }
+    }
+
+    /// Opens the shutter over `shutter` (motion blur): each sample is taken at a time of
+    /// it, where the camera and the objects given motions are then. Without a shutter, or
+    /// with one over which nothing moves, the scene is a still and draws no times.
+    pub fn shutter(&mut self, shutter: Shutter) -> &mut Self {
+        self.shutter = Some(shutter);
+        self
+    }
+
+    /// Moves the camera during the exposure. Its poses' camera at time 0, if it has one,
+    /// should be the builder's camera (the frame's).
+    pub fn camera_motion(&mut self, motion: CameraMotion) -> &mut Self {
+        self.camera_motion = Some(motion);
+        self
+    }
+
+    /// Moves `object` during the exposure: at time `t` it is where it was added, moved by
+    /// `motion.at(t)` after `motion.at(0)` is undone (so it was added at `motion.at(0)`,
+    /// as a frame places it).
+    pub fn object_motion(&mut self, object: ObjectId, motion: ObjectMotion) -> &mut Self {
+        self.object_motions.push((object.0, motion));
+        self
     }
 
     pub fn environment(&mut self, environment: Environment) -> &mut Self {
@@ -147,7 +178,18 @@ impl SceneBuilder {
             })
             .collect();
         let reentries = self.primitives.iter().map(|primitive| primitive.shape.reentry()).collect();
-        let aggregate = Aggregate::new(self.primitives);
+        let motion = self.shutter.and_then(|shutter| {
+            let camera = self
+                .camera_motion
+                .filter(|camera| camera.poses().windows(2).any(|pair| pair[0].camera != pair[1].camera));
+            SceneMotion::new(shutter, camera, self.object_motions, &self.primitives).map(Box::new)
+        });
+        // Moving objects are left out of the hierarchy and the buffers: their own are
+        // over the boxes they sweep (scene/motion.rs).
+        let aggregate = match &motion {
+            Some(motion) => Aggregate::with_still(self.primitives, |object| !motion.moves(object)),
+            None => Aggregate::new(self.primitives),
+        };
         // Each buffer is built on its own: on all cores, they are as they would be on one.
         // In a scene of many objects they are a large part of the loading, before any ray
         // (docs/performance.md).
@@ -191,6 +233,7 @@ impl SceneBuilder {
             light_buffers,
             vista_buffer,
             reentries,
+            motion,
         }
     }
 }

@@ -2,12 +2,14 @@
 //! environment, and the three ray queries of DESIGN.md principle 4.
 
 mod builder;
+mod motion;
 mod optics;
 #[cfg(feature = "packets")]
 mod packet;
 mod queries;
 
 pub use builder::{SceneBuilder, SceneError};
+pub use motion::SceneMotion;
 
 use crate::accel::{Aggregate, FeelerCells, LightBuffer};
 use crate::camera::Camera;
@@ -15,6 +17,7 @@ use crate::geometry::{Primitive, Reentry, UvNeed};
 use crate::light::Light;
 use crate::material::Material;
 use crate::math::Color;
+use crate::math::motion::Shutter;
 
 /// Index of a material in its scene.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -109,11 +112,33 @@ pub struct Scene {
     reentries: Vec<Reentry>,
     /// What the materials' optics need prepared.
     optics: optics::SceneOptics,
+    /// The shutter and what moves during it; `None` for a still (no shutter, an empty one,
+    /// or nothing that moves), which draws no times.
+    motion: Option<Box<SceneMotion>>,
 }
 
 impl Scene {
+    /// The camera at the frame rendered (time 0 of the shutter interval).
     pub fn camera(&self) -> &Camera {
         &self.camera
+    }
+
+    /// The shutter and what moves during it, for a scene with motion blur.
+    pub fn motion(&self) -> Option<&SceneMotion> {
+        self.motion.as_deref()
+    }
+
+    /// The shutter interval, where anything moves during it.
+    pub fn shutter(&self) -> Option<Shutter> {
+        self.motion.as_ref().map(|motion| motion.shutter)
+    }
+
+    /// The camera at `time` of the shutter interval.
+    pub fn camera_at(&self, time: f32) -> Camera {
+        match self.motion.as_ref().and_then(|motion| motion.camera.as_ref()) {
+            Some(camera) => camera.at(time),
+            None => self.camera,
+        }
     }
 
     pub fn environment(&self) -> &Environment {

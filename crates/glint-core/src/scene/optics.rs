@@ -105,12 +105,14 @@ impl Scene {
 
     /// A feeler's transmittance with its crossings taken in order from `media` (see the
     /// module's notes). The feelers of a scene without these optics never come here.
+    #[allow(clippy::too_many_arguments)]
     #[inline]
     pub(super) fn ordered_transmittance<C: TraversalCounter>(
         &self,
         cells: Option<&FeelerCells>,
         left_behind: Option<ObjectId>,
         ray: &Ray,
+        time: f32,
         t_max: f32,
         media: &MediaStack,
         stats: &mut C,
@@ -119,30 +121,40 @@ impl Scene {
         let mut on_heap: Vec<Crossing> = Vec::new();
         let mut blocked = false;
         let left_behind = left_behind.map(|object| object.0);
-        let visit = |index: u32, primitive: &Primitive, inner: &mut C| match self.shadow_role(ObjectId(index)) {
-            _ if Some(index) == left_behind => ControlFlow::Continue(()),
-            ShadowRole::Ignored => ControlFlow::Continue(()),
-            ShadowRole::Opaque if primitive.occluded_counted(ray, t_max, inner) => {
-                blocked = true;
-                ControlFlow::Break(())
-            }
-            ShadowRole::Opaque => ControlFlow::Continue(()),
-            ShadowRole::Transparent => primitive.for_each_hit_counted(ray, t_max, inner, &mut |candidate| {
-                if !self.material_at(ObjectId(index), candidate.part).is_transparent() {
+        // A crossing's `t` is of `ray`; a moving object's are found along the ray mapped to
+        // where its primitive is, `shift` behind.
+        let mut visit = |index: u32, primitive: &Primitive, ray: &Ray, shift: f32, inner: &mut C| {
+            let t_max = t_max - shift;
+            match self.shadow_role(ObjectId(index)) {
+                _ if Some(index) == left_behind => ControlFlow::Continue(()),
+                ShadowRole::Ignored => ControlFlow::Continue(()),
+                ShadowRole::Opaque if primitive.occluded_counted(ray, t_max, inner) => {
                     blocked = true;
-                    return ControlFlow::Break(());
+                    ControlFlow::Break(())
                 }
-                let crossing = Crossing { object: ObjectId(index), candidate };
-                if let Err(full) = on_stack.try_push(crossing) {
-                    on_heap.push(full.element());
-                }
-                ControlFlow::Continue(())
-            }),
+                ShadowRole::Opaque => ControlFlow::Continue(()),
+                ShadowRole::Transparent => primitive.for_each_hit_counted(ray, t_max, inner, &mut |candidate| {
+                    if !self.material_at(ObjectId(index), candidate.part).is_transparent() {
+                        blocked = true;
+                        return ControlFlow::Break(());
+                    }
+                    let candidate = Candidate { t: candidate.t + shift, ..candidate };
+                    let crossing = Crossing { object: ObjectId(index), candidate };
+                    if let Err(full) = on_stack.try_push(crossing) {
+                        on_heap.push(full.element());
+                    }
+                    ControlFlow::Continue(())
+                }),
+            }
         };
-        let _ = match cells {
-            Some(cells) => self.aggregate.for_each_primitive_seen_from(cells, ray, t_max, stats, visit),
-            None => self.aggregate.for_each_primitive_along(ray, t_max, stats, visit),
+        let still = |index: u32, primitive: &Primitive, inner: &mut C| visit(index, primitive, ray, 0.0, inner);
+        let flow = match cells {
+            Some(cells) => self.aggregate.for_each_primitive_seen_from(cells, ray, t_max, stats, still),
+            None => self.aggregate.for_each_primitive_along(ray, t_max, stats, still),
         };
+        if let (Some(motion), true) = (&self.motion, flow.is_continue()) {
+            let _ = self.for_each_moving_crossing(motion, ray, time, t_max, stats, visit);
+        }
         if blocked {
             return Color::BLACK;
         }
@@ -153,11 +165,11 @@ impl Scene {
             on_heap.as_mut_slice()
         };
         crossings.sort_unstable_by(|a, b| a.candidate.t.total_cmp(&b.candidate.t));
-        self.walk_crossings(crossings, ray, t_max, *media)
+        self.walk_crossings(crossings, ray, time, t_max, *media)
     }
 
     /// The product along the feeler, crossing by crossing in order.
-    fn walk_crossings(&self, crossings: &[Crossing], ray: &Ray, t_max: f32, mut media: MediaStack) -> Color {
+    fn walk_crossings(&self, crossings: &[Crossing], ray: &Ray, time: f32, t_max: f32, mut media: MediaStack) -> Color {
         let outside_ior = self.environment.outside_ior;
         let interior_of = |object| self.interior_of(object);
         let speed = ray.direction.length();
@@ -169,8 +181,11 @@ impl Scene {
             t_before = crossing.candidate.t;
             let index = crossing.object.0;
             let material = self.material_at(crossing.object, crossing.candidate.part);
-            let hit =
-                self.primitives()[index as usize].surface_hit_with(ray, &crossing.candidate, index, UvNeed::Unneeded);
+            let primitives = self.primitives();
+            let (candidate, uv) = (&crossing.candidate, UvNeed::Unneeded);
+            let moved =
+                self.motion.as_ref().and_then(|motion| motion.surface_hit(primitives, ray, time, index, candidate, uv));
+            let hit = moved.unwrap_or_else(|| primitives[index as usize].surface_hit_with(ray, candidate, index, uv));
             let entering = hit.is_front_face(ray.direction);
             let normal = if entering { hit.shading_normal } else { -hit.shading_normal };
             let cos_incident = (-unit_direction.dot(normal)).clamp(0.0, 1.0);

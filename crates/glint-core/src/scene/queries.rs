@@ -1,6 +1,6 @@
 //! The three ray queries (DESIGN.md principle 4).
 
-use super::{Interior, ObjectId, Scene, ShadowRole};
+use super::{Interior, ObjectId, Scene, SceneMotion, ShadowRole};
 use crate::accel::FeelerCells;
 use crate::bvh::TraversalCounter;
 use crate::geometry::{Candidate, Primitive, Reentry, SurfaceHit};
@@ -14,17 +14,20 @@ impl Scene {
     /// material of the object hit reads surface coordinates. A ray from the camera's
     /// position (every camera ray) takes the camera's vista buffer where the scene has one
     /// ([`crate::accel::LightBuffer`]) instead of the hierarchy; the hit is the same.
+    /// Moving objects are where they are at the frame (time 0).
     #[inline]
     pub fn closest_hit<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<SurfaceHit> {
-        self.closest_hit_past(ray, t_max, None, stats)
+        self.closest_hit_past(ray, 0.0, t_max, None, stats)
     }
 
-    /// [`Scene::closest_hit`] for a ray that starts on object `left_behind` and cannot meet
-    /// it again ([`Scene::left_behind`]): that object is not tested.
+    /// [`Scene::closest_hit`] at `time` of the shutter interval (where the moving objects
+    /// are then), for a ray that starts on object `left_behind` and cannot meet it again
+    /// ([`Scene::left_behind`]): that object is not tested.
     #[inline]
     pub fn closest_hit_past<C: TraversalCounter>(
         &self,
         ray: &Ray,
+        time: f32,
         t_max: f32,
         left_behind: Option<ObjectId>,
         stats: &mut C,
@@ -35,16 +38,45 @@ impl Scene {
             }
             _ => self.aggregate.nearest(ray, t_max, left_behind.map(|object| object.0), stats),
         };
+        if let Some(motion) = &self.motion {
+            return self.closest_hit_moving(motion, ray, time, left_behind, found, stats);
+        }
         let (index, candidate) = found?;
         let uv = self.uv_needs[index as usize];
         Some(self.primitives()[index as usize].surface_hit_with(ray, &candidate, index, uv))
+    }
+
+    /// [`Scene::closest_hit_past`]'s end in a scene with moving objects: they are tested
+    /// after the still ones, and a hit on one is made where it is at `time`.
+    #[inline(never)]
+    fn closest_hit_moving<C: TraversalCounter>(
+        &self,
+        motion: &SceneMotion,
+        ray: &Ray,
+        time: f32,
+        left_behind: Option<ObjectId>,
+        found: Option<(u32, Candidate)>,
+        stats: &mut C,
+    ) -> Option<SurfaceHit> {
+        let primitives = self.primitives();
+        let (index, candidate) =
+            motion.nearest(primitives, ray, time, left_behind.map(|object| object.0), found, stats)?;
+        let uv = self.uv_needs[index as usize];
+        motion
+            .surface_hit(primitives, ray, time, index, &candidate, uv)
+            .or_else(|| Some(primitives[index as usize].surface_hit_with(ray, &candidate, index, uv)))
     }
 
     /// The nearest hit's object and parameter `t` with `0 < t < t_max`, without building the
     /// surface record (for benchmarks against ray tracing libraries' intersection queries).
     #[inline]
     pub fn nearest<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Option<(ObjectId, f32)> {
-        self.aggregate.nearest(ray, t_max, None, stats).map(|(index, candidate)| (ObjectId(index), candidate.t))
+        let found = self.aggregate.nearest(ray, t_max, None, stats);
+        let found = match &self.motion {
+            Some(motion) => motion.nearest(self.primitives(), ray, 0.0, None, found, stats),
+            None => found,
+        };
+        found.map(|(index, candidate)| (ObjectId(index), candidate.t))
     }
 
     /// What fraction of light gets through along a shadow feeler, `0 < t < t_max`.
@@ -59,7 +91,7 @@ impl Scene {
     /// higher-priority one is no interface at all (Schmidt and Budge 2002) and is not
     /// counted; it is recognised by testing the point against the higher-priority volumes.
     pub fn transmittance<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> Color {
-        self.transmittance_through(None, None, ray, t_max, stats)
+        self.transmittance_through(None, None, ray, 0.0, t_max, stats)
     }
 
     /// [`Scene::transmittance`] for a feeler to light `light`, as the integrator spawns them
@@ -74,29 +106,32 @@ impl Scene {
         &self,
         light: usize,
         ray: &Ray,
+        time: f32,
         t_max: f32,
         left_behind: Option<ObjectId>,
         stats: &mut C,
     ) -> Color {
         let cells = self.light_buffers.get(light).and_then(Option::as_ref);
-        self.transmittance_through(cells, left_behind, ray, t_max, stats)
+        self.transmittance_through(cells, left_behind, ray, time, t_max, stats)
     }
 
     /// [`Scene::transmittance_to_light`] with the crossings taken in order through the media
     /// from `media` on, the feeler of a scene whose transparent materials have Fresnel on or
     /// absorb ([`Scene::has_ordered_feelers`]).
+    #[allow(clippy::too_many_arguments)]
     #[inline(never)]
     pub fn ordered_transmittance_to_light<C: TraversalCounter>(
         &self,
         light: usize,
         ray: &Ray,
+        time: f32,
         t_max: f32,
         left_behind: Option<ObjectId>,
         media: &MediaStack,
         stats: &mut C,
     ) -> Color {
         let cells = self.light_buffers.get(light).and_then(Option::as_ref);
-        self.ordered_transmittance(cells, left_behind, ray, t_max, media, stats)
+        self.ordered_transmittance(cells, left_behind, ray, time, t_max, media, stats)
     }
 
     #[inline]
@@ -105,6 +140,7 @@ impl Scene {
         cells: Option<&FeelerCells>,
         left_behind: Option<ObjectId>,
         ray: &Ray,
+        time: f32,
         t_max: f32,
         stats: &mut C,
     ) -> Color {
@@ -127,13 +163,24 @@ impl Scene {
             Some(cells) => self.aggregate.for_each_primitive_seen_from(cells, ray, t_max, stats, visit),
             None => self.aggregate.for_each_primitive_along(ray, t_max, stats, visit),
         };
+        if let Some(motion) = &self.motion
+            && !through.is_black()
+        {
+            self.moving_transmittance(motion, &mut through, left_behind, ray, time, t_max, stats);
+        }
         through
     }
 
     /// One crossing of a shadow feeler through a surface that may let light through:
     /// multiplies its transparency into `through`, and breaks once nothing gets through.
     #[inline]
-    fn attenuate(&self, through: &mut Color, object: ObjectId, ray: &Ray, candidate: &Candidate) -> ControlFlow<()> {
+    pub(super) fn attenuate(
+        &self,
+        through: &mut Color,
+        object: ObjectId,
+        ray: &Ray,
+        candidate: &Candidate,
+    ) -> ControlFlow<()> {
         let material = self.material_at(object, candidate.part);
         if !material.is_transparent() {
             *through = Color::BLACK;
@@ -150,13 +197,33 @@ impl Scene {
 
     /// Whether anything that casts shadows is hit with `0 < t < t_max`, stopping at the
     /// first hit found (pure any-hit).
+    /// Moving objects are where they are at the frame (time 0).
     pub fn occluded<C: TraversalCounter>(&self, ray: &Ray, t_max: f32, stats: &mut C) -> bool {
-        self.aggregate.any_hit(ray, t_max, stats, |primitive| self.object(ObjectId(primitive)).casts_shadow)
+        let casts_shadow = |primitive| self.object(ObjectId(primitive)).casts_shadow;
+        self.aggregate.any_hit(ray, t_max, stats, casts_shadow)
+            || self.motion.as_ref().is_some_and(|motion| {
+                self.for_each_moving_crossing(
+                    motion,
+                    ray,
+                    0.0,
+                    t_max,
+                    stats,
+                    |index, primitive, moved, shift, inner| {
+                        if casts_shadow(index) && primitive.occluded_counted(moved, t_max - shift, inner) {
+                            ControlFlow::Break(())
+                        } else {
+                            ControlFlow::Continue(())
+                        }
+                    },
+                )
+                .is_break()
+            })
     }
 
     /// Every surface crossing with `0 < t < t_max`, in no order, as the object, the part of
     /// it that was hit (a mesh's triangle) and `t`: for rules that need the whole list, as The
-    /// Ray Tracer Challenge's refractive indices do.
+    /// Ray Tracer Challenge's refractive indices do. Moving objects are where they are at
+    /// the frame (time 0).
     pub fn for_each_crossing<F>(&self, ray: &Ray, t_max: f32, mut visit: F)
     where
         F: FnMut(ObjectId, u32, f32),
@@ -165,6 +232,16 @@ impl Scene {
             visit(ObjectId(primitive), candidate.part, candidate.t);
             ControlFlow::Continue(())
         });
+        if let Some(motion) = &self.motion {
+            let stats = &mut crate::bvh::Uncounted;
+            let _ =
+                self.for_each_moving_crossing(motion, ray, 0.0, t_max, stats, |index, primitive, moved, shift, _| {
+                    primitive.for_each_hit(moved, t_max - shift, &mut |candidate| {
+                        visit(ObjectId(index), candidate.part, candidate.t + shift);
+                        ControlFlow::Continue(())
+                    })
+                });
+        }
     }
 
     /// The object a ray cannot meet again when it starts on `object`'s surface, whose

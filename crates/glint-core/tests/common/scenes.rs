@@ -83,3 +83,46 @@ pub fn optics_showcase() -> Scene {
     }));
     builder.build()
 }
+
+/// [`glass_and_matte_balls`] with the matte ball rolling to the left and spinning while the
+/// shutter is open over `[0, 1]`: moving objects in every tile's secondary rays.
+pub fn moving_balls() -> Scene {
+    use glint_core::math::motion::{ObjectMotion, Shutter, Track};
+    let camera = Camera::look_at(Vec3A::new(0.0, 0.5, -6.0), Vec3A::ZERO, Vec3A::Y, 40.0).unwrap();
+    let mut builder = SceneBuilder::new(camera);
+    let glass = builder.add_material(Material {
+        color: Texture::Solid(Color::WHITE),
+        diffuse: 0.1,
+        transparency: Color::gray(0.8),
+        ior: 1.5,
+        ..Material::default()
+    });
+    let matte =
+        builder.add_material(Material { color: Texture::Solid(Color::new(0.8, 0.3, 0.1)), ..Material::default() });
+    let motion = ObjectMotion {
+        translate: Track::new(vec![(0.0, Vec3A::new(1.0, 0.0, 2.0)), (1.0, Vec3A::new(-1.5, 0.0, 2.0))]),
+        rotate_z: Track::new(vec![(0.0, 0.0), (1.0, 90.0)]),
+        ..ObjectMotion::default()
+    };
+    builder
+        .add_object(
+            "glass",
+            Shape::Sphere(Sphere::new(Vec3A::new(-0.5, 0.0, 0.0), 1.0)),
+            Transform::IDENTITY,
+            glass,
+            true,
+        )
+        .unwrap();
+    let ball = builder
+        .add_object("matte", Shape::Sphere(Sphere::new(Vec3A::ZERO, 1.2)), motion.at(0.0).unwrap(), matte, true)
+        .unwrap();
+    builder.object_motion(ball, motion).shutter(Shutter::new(0.0, 1.0).unwrap());
+    builder.add_light(Light::Point(PointLight {
+        position: Vec3A::new(-3.0, 4.0, -4.0),
+        color: Color::WHITE,
+        intensity: 1.0,
+        falloff: Falloff::None,
+        ambient: Color::BLACK,
+    }));
+    builder.build()
+}
