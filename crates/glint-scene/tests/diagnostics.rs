@@ -139,6 +139,11 @@ case!(
     lens_camera("aperture_rotation_without_blades", "aperture = 0.1\naperture_rotation = 15\n")
 );
 case!(misspelt_aperture, lens_camera("misspelt_aperture", "apertrue = 0.1\n"));
+case!(shutter_closes_before_it_opens, lens_camera("shutter_closes_before_it_opens", "shutter = [0.5, 0.25]\n"));
+case!(shutter_not_finite, lens_camera("shutter_not_finite", "shutter = [0, inf]\n"));
+case!(shutter_of_one_number, lens_camera("shutter_of_one_number", "shutter = 0.5\n"));
+case!(shutter_of_three_numbers, lens_camera("shutter_of_three_numbers", "shutter = [0, 0.5, 1]\n"));
+case!(shutter_too_far_from_its_frame, lens_camera("shutter_too_far_from_its_frame", "shutter = [0, 5000]\n"));
 case!(
     json_negative_focus_distance,
     report(

@@ -57,9 +57,9 @@ pub struct Track<T> {
 }
 
 impl<T: Lerp> Track<T> {
-    /// A track of `keys`, which must be in increasing time order.
+    /// A track of `keys`, in increasing time order (out of order, the value is that of the
+    /// first keyframe whose successor lies ahead, as before it).
     pub fn new(keys: Vec<(f32, T)>) -> Self {
-        debug_assert!(keys.windows(2).all(|pair| pair[0].0 < pair[1].0));
         Self { keys }
     }
 

@@ -82,7 +82,12 @@ pub fn build(
             object.casts_shadow,
         );
         match added {
-            Ok(_) => object_places.push(object.place.clone()),
+            Ok(id) => {
+                if let Some(motion) = &object.motion {
+                    builder.object_motion(id, motion.clone());
+                }
+                object_places.push(object.place.clone());
+            }
             Err(error) => {
                 diagnostics.error_without_span(error.to_string());
             }
@@ -90,6 +95,12 @@ pub fn build(
     }
     for light in &description.lights {
         builder.add_light(light.light.clone());
+    }
+    if let Some(shutter) = description.shutter {
+        builder.shutter(shutter);
+    }
+    if let Some(camera) = &description.camera_motion {
+        builder.camera_motion(camera.clone());
     }
     if !diagnostics.is_empty() || description.camera.is_none() {
         return None;
@@ -152,6 +163,7 @@ mod tests {
             material: ObjectMaterial::FromGeometryOrDefault,
             pattern_world_from_object: None,
             casts_shadow: true,
+            motion: None,
             place: Some(place(at)),
         };
         SceneDescription {
@@ -167,6 +179,8 @@ mod tests {
             ],
             assets,
             frames: None,
+            shutter: None,
+            camera_motion: None,
             notes: Vec::new(),
         }
     }

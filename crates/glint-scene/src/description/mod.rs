@@ -18,10 +18,11 @@ pub use geometry::{Geometry, MeshNormals};
 
 use crate::assets::Assets;
 use crate::source::Place;
-use glint_core::camera::Camera;
+use glint_core::camera::{Camera, CameraMotion};
 use glint_core::light::Light;
 use glint_core::material::Material;
 use glint_core::math::Transform;
+use glint_core::math::motion::{ObjectMotion, Shutter};
 use glint_core::render::RenderSettings;
 use glint_core::scene::Environment;
 
@@ -44,6 +45,11 @@ pub struct SceneDescription {
     pub assets: Assets,
     /// The frame count of an animated scene; `None` for a still.
     pub frames: Option<u32>,
+    /// The shutter interval of motion blur, in frames from the frame described; `None` for
+    /// none (or an empty one).
+    pub shutter: Option<Shutter>,
+    /// The camera's poses over the shutter interval, where it moves then.
+    pub camera_motion: Option<CameraMotion>,
     /// What the reader tells about every scene of its format (`glint check` prints it after
     /// the builder's notes).
     pub notes: Vec<String>,
@@ -86,6 +92,9 @@ pub struct ObjectDescription {
     /// into the world.
     pub pattern_world_from_object: Option<Transform>,
     pub casts_shadow: bool,
+    /// How the object moves while the shutter is open: at time `t` it is at
+    /// `world_from_object` moved by `motion.at(t)` after `motion.at(0)` (motion blur).
+    pub motion: Option<ObjectMotion>,
     /// Where the object was written.
     pub place: Option<Place>,
 }

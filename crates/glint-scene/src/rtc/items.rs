@@ -299,6 +299,7 @@ impl<'doc> Decoder<'doc> {
                         // The book evaluates patterns in its object space.
                         pattern_world_from_object: Some(world_from_object),
                         casts_shadow: casts_shadow.unwrap_or(true),
+                        motion: None,
                         place: place.clone(),
                     });
                 }

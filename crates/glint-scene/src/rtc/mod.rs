@@ -87,6 +87,8 @@ pub fn read(root: &Node, source: &SourceFile, diagnostics: &mut Diagnostics) -> 
         objects: book.objects,
         assets: book.assets,
         frames: None,
+        shutter: None,
+        camera_motion: None,
         notes: vec![SHADING_NOTE.to_string()],
     }
 }

@@ -2,6 +2,7 @@
 //! thin lens focused at `focus_distance` or on the point `focus_on`, its aperture round or
 //! a polygon of `aperture_blades` sides.
 
+use super::shutter::ShutterDto;
 use crate::decode::Fields;
 use crate::decode::values::{Bound, integer_in, number, number_in, vec3};
 use crate::diagnostic::{Diagnostics, Span};
@@ -20,6 +21,8 @@ pub struct CameraDto {
     /// The thin lens, where `aperture` or `f_number` is given (a radius of 0 is kept: the
     /// camera is then the pinhole).
     pub lens: Option<LensDto>,
+    /// The shutter interval of motion blur, where `shutter` is given.
+    pub shutter: Option<ShutterDto>,
     /// Where to point at if the camera as a whole is invalid.
     pub anchor: Span,
 }
@@ -56,9 +59,14 @@ pub fn decode(node: &Node, diagnostics: &mut Diagnostics) -> Option<CameraDto> {
         .optional("fov")
         .map_or(Some(45.0), |n| number_in(n, Bound::Exclusive(0.0), Bound::Exclusive(180.0), diagnostics));
     let lens = lens(&mut fields, diagnostics);
+    let shutter = fields.optional("shutter").map(|node| super::shutter::decode(node, diagnostics));
     let anchor = fields.anchor();
     fields.finish(diagnostics);
-    Some(CameraDto { position: position?, look_at: look_at?, up: up?, fov: fov?, lens: lens?, anchor })
+    let shutter = match shutter {
+        Some(shutter) => Some(shutter?),
+        None => None,
+    };
+    Some(CameraDto { position: position?, look_at: look_at?, up: up?, fov: fov?, lens: lens?, shutter, anchor })
 }
 
 /// The lens keys: `None` if any is wrong, `Some(None)` for a pinhole.

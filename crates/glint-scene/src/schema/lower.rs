@@ -42,6 +42,7 @@ pub fn lower(dto: SceneDto, diagnostics: &mut Diagnostics) -> SceneDescription {
             material: material.unwrap_or(ObjectMaterial::FromGeometryOrDefault),
             pattern_world_from_object: None,
             casts_shadow: object.casts_shadow,
+            motion: object.motion,
             place: Some(object.place),
         });
     }
@@ -55,6 +56,8 @@ pub fn lower(dto: SceneDto, diagnostics: &mut Diagnostics) -> SceneDescription {
         objects,
         assets: dto.assets,
         frames: None,
+        shutter: None,
+        camera_motion: None,
         notes: Vec::new(),
     }
 }

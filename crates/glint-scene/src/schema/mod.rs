@@ -15,6 +15,7 @@ mod object;
 mod optics;
 mod render;
 mod shapes;
+mod shutter;
 mod texture;
 mod transform;
 
@@ -39,11 +40,11 @@ pub fn read(root: &Node, directory: &Path, frame: u32, diagnostics: &mut Diagnos
     frame::check(&dto, diagnostics);
     let frames = dto.animation.as_ref().map(|animation| animation.frames);
     // The frame is made from keyframes known to be good.
-    if diagnostics.is_empty() {
-        frame::apply(&mut dto, frame, diagnostics);
-    }
+    let motion = if diagnostics.is_empty() { frame::apply(&mut dto, frame, diagnostics) } else { Default::default() };
     let mut description = lower::lower(dto, diagnostics);
     description.frames = frames;
+    description.shutter = motion.shutter;
+    description.camera_motion = motion.camera;
     description
 }
 

@@ -12,6 +12,7 @@ use crate::document::{Node, Value};
 use crate::source::Place;
 use glint_core::geometry::CsgOperation;
 use glint_core::math::Transform;
+use glint_core::math::motion::ObjectMotion;
 use std::sync::LazyLock;
 
 /// Which material an object names.
@@ -33,6 +34,8 @@ pub struct ObjectDto {
     pub geometry: Option<(Geometry, Transform)>,
     pub material: MaterialRef,
     pub casts_shadow: bool,
+    /// How it moves while the shutter is open (from `[animation]`), where it does.
+    pub motion: Option<ObjectMotion>,
     /// Its table in the file.
     pub place: Place,
 }
@@ -162,7 +165,7 @@ fn decode_object(
         .zip(user)
         .map(|((geometry, placement), user)| (geometry, placement.then(&user).then(&world_from_group)));
     let place = diagnostics.place(node.span.clone());
-    objects.push(ObjectDto { name, geometry, material, casts_shadow, place });
+    objects.push(ObjectDto { name, geometry, material, casts_shadow, motion: None, place });
 }
 
 fn decode_material_ref(node: &Node, context: &str, diagnostics: &mut Diagnostics) -> Option<MaterialRef> {
