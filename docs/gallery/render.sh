@@ -13,7 +13,7 @@ render_480() {
   )" -o "$2"
 }
 for scene in whitted refractive-indices water-glass diamond coloured-shadows many-spheres shapes glass-dragon \
-  dispersion absorption metals depth-of-field soft-shadows glossy; do
+  dispersion absorption metals depth-of-field soft-shadows glossy motion-blur; do
   render_480 "examples/$scene.toml" "docs/gallery/$scene.png"
 done
 # The built-in scene's glass ball without Fresnel, beside whitted.png in gallery.md: the

@@ -332,3 +332,23 @@ fn threads_tiles_and_runs_of_samples_give_the_same_bits() {
         }
     }
 }
+
+#[test]
+fn an_explained_pixel_is_the_rendered_one_and_shows_each_sample_s_time() {
+    let scene = moving_balls();
+    let settings = RenderSettings { width: 29, height: 21, samples_per_axis: 3, ..RenderSettings::default() };
+    let film = render(&scene, &settings, &Unobserved).unwrap().film;
+    let explained = glint_core::explain::explain_pixel(&scene, &settings, 20, 10).unwrap();
+    assert_eq!(explained.pixel_color.to_array().map(f32::to_bits), film.pixel(20, 10).to_array().map(f32::to_bits));
+    let mut times: Vec<f32> = explained.trees.iter().map(|tree| tree.time.unwrap()).collect();
+    // One time in each ninth of the shutter [0, 1].
+    times.sort_by(f32::total_cmp);
+    for (stratum, time) in times.iter().enumerate() {
+        assert!((stratum as f32 / 9.0..(stratum + 1) as f32 / 9.0).contains(time), "{times:?}");
+    }
+    assert!(explained.trees.iter().all(|tree| tree.children.iter().all(|child| child.time.is_none())));
+    // A still's samples have no time.
+    let still = common::scenes::glass_and_matte_balls();
+    let explained = glint_core::explain::explain_pixel(&still, &settings, 20, 10).unwrap();
+    assert!(explained.trees.iter().all(|tree| tree.time.is_none()));
+}

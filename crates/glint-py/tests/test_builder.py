@@ -191,6 +191,27 @@ def test_a_built_thin_lens_is_the_file_s_and_aperture_zero_is_the_pinhole(tmp_pa
         lens_scene(aperture=0.2, focus_distance=-1).render()
 
 
+def test_a_built_shutter_blurs_the_animated_ball_as_the_file_does(tmp_path):
+    def rolling(**camera):
+        scene = glint.Scene().set_render(width=24, height=16, samples=2)
+        scene.set_camera((0, 1.2, -5), (0, 0.8, 0), **camera).add_point_light((-4, 6, -5))
+        scene.add_plane().add_sphere(radius=0.6, name="ball").set_animation(2)
+        scene.add_object_key("ball", 1, translate=(-1, 0.6, 0)).add_object_key("ball", 2, translate=(1, 0.6, 0))
+        return scene
+
+    still, _ = rolling().render()
+    empty, _ = rolling(shutter=(0.5, 0.5)).render()
+    assert np.array_equal(still.view(np.uint32), empty.view(np.uint32))
+    blurred, _ = rolling(shutter=(0, 1)).render()
+    assert not np.array_equal(still, blurred)
+    path = tmp_path / "rolling.json"
+    path.write_text(rolling(shutter=(0, 1)).source)
+    from_file, _ = glint.load(path).render()
+    assert np.array_equal(blurred.view(np.uint32), from_file.view(np.uint32))
+    with pytest.raises(glint.SceneError, match="closes .* before it opens"):
+        rolling(shutter=(1, 0)).render()
+
+
 def test_a_rect_light_sends_its_strata_of_feelers():
     # 3 x 3 strata: up to nine feelers from every point (none to the strata behind it), a
     # soft shadow that grades between the blocked and the free.

@@ -51,6 +51,7 @@ fn the_issue_lists_these_examples() {
         "depth-of-field",
         "soft-shadows",
         "glossy",
+        "motion-blur",
     ] {
         assert!(names.iter().any(|name| name == required), "examples/{required}.toml is missing");
     }

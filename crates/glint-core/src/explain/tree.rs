@@ -32,6 +32,9 @@ pub struct RayNode {
     /// What the absorbing medium the ray travelled in kept of its light, and over what
     /// length; [`RayNode::weight`] includes it.
     pub absorption: Option<Absorbed>,
+    /// A camera ray's time in the shutter interval, in frames from the frame (motion blur
+    /// only); the rays below it share it.
+    pub time: Option<f32>,
 }
 
 /// A ray's travel through an absorbing medium.
@@ -163,6 +166,8 @@ pub struct TreeRecorder {
     open: Vec<RayNode>,
     /// Finished trees, in sample order.
     pub trees: Vec<RayNode>,
+    /// The time of the sample whose camera ray comes next.
+    sample_time: Option<f32>,
 }
 
 impl TreeRecorder {
@@ -191,7 +196,12 @@ impl TraceRecorder for TreeRecorder {
             color: Color::BLACK,
             wavelength: None,
             absorption: None,
+            time: if self.open.is_empty() { self.sample_time.take() } else { None },
         });
+    }
+
+    fn sample_time(&mut self, time: f32) {
+        self.sample_time = Some(time);
     }
 
     fn spectrum(&mut self, spectrum: Spectrum) {

@@ -124,6 +124,9 @@ pub trait TraceRecorder {
     /// The light the ray (just started) carries: after a dispersive refraction split its
     /// parent's light, one wavelength ([`Spectrum::Wavelength`]).
     fn spectrum(&mut self, _spectrum: Spectrum) {}
+    /// The time in the shutter interval of the sample whose camera ray comes next (motion
+    /// blur only; a still's samples have none).
+    fn sample_time(&mut self, _time: f32) {}
     /// A child ray of `kind` was not traced: its weight was below the cutoff.
     fn pruned(&mut self, _kind: RayKind, _weight: Color) {}
     /// The hit is at the seed's maxRecursion: it spawns no reflected or refracted ray.

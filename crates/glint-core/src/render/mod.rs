@@ -419,6 +419,7 @@ impl PixelRenderer<'_> {
         };
         counters.camera += 1;
         let state = RayState::camera(self.camera_media, *stream).at_time(time);
+        recorder.sample_time(time);
         let color = self.tracer.trace(&ray, &state, counters, recorder);
         if color.is_finite() {
             color

@@ -197,7 +197,9 @@ class Scene:
         """Sets ``[camera]``: position, look_at, and up, fov; and for depth of field a thin
         lens: ``aperture=`` (its radius in scene units) or ``f_number=`` with
         ``focal_length=``, ``focus_distance=`` or ``focus_on=`` (a point), and
-        ``aperture_blades=``, ``aperture_rotation=`` for a polygonal aperture, as the scene
+        ``aperture_blades=``, ``aperture_rotation=`` for a polygonal aperture; for motion
+        blur over the animation's keyframes ``shutter=(open, close)`` in frames from the
+        frame rendered (``(0, 0.5)``: open at the frame for half a frame), as the scene
         format has them (docs/scene-format.md)."""
         self._edit()["camera"] = _plain({"position": position, "look_at": look_at, **keys})
         return self

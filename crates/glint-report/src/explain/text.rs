@@ -50,6 +50,9 @@ fn node(out: &mut String, explained: &Explained, ray: &RayNode, lead: &str, inde
         head.push_str(", ");
         head.push_str(&wavelength_description(wavelength));
     }
+    if let Some(time) = ray.time {
+        let _ = write!(head, ", time {time:.4} (frames after the frame, in the shutter)");
+    }
     let children = !ray.children.is_empty();
     // Lines under this ray carry a bar while children follow.
     let body = format!("{indent}{}   ", if children { "│" } else { " " });
