@@ -311,3 +311,26 @@ fn a_rough_balls_glossy_rays_are_grouped_with_their_mean() {
     let children = text.lines().filter(|line| line.contains("─ R depth 1")).count();
     assert_eq!(children, 16, "{text}");
 }
+
+#[test]
+fn a_sample_of_a_blurred_scene_shows_its_time_and_stats_count_its_rays() {
+    // examples/motion-blur.toml: the shutter is open over [0, 1]; each sample's camera ray
+    // says when in it the sample was taken (sample 0 of 25 here), and `--stats` still runs.
+    let dir = tempfile::tempdir().unwrap();
+    let scene = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/motion-blur.toml");
+    let scene = scene.to_string_lossy().into_owned();
+    let arguments = ["explain", scene.as_str(), "--pixel", "30,20", "--width", "64", "--height", "36"];
+    let output = glint(dir.path(), &arguments);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    let camera = text.lines().find(|line| line.starts_with("camera depth 0")).unwrap_or_else(|| panic!("{text}"));
+    let time: f32 = camera.split("time ").nth(1).and_then(|rest| rest.split(' ').next()).unwrap().parse().unwrap();
+    assert!((0.0..1.0).contains(&time), "{camera}");
+    let png = dir.path().join("blur.png");
+    let png = png.to_string_lossy().into_owned();
+    let rendered = glint(
+        dir.path(),
+        &["render", scene.as_str(), "-W", "32", "-H", "18", "-s", "2", "--stats", "-o", png.as_str()],
+    );
+    assert!(rendered.status.success(), "{}", stderr(&rendered));
+}

@@ -377,7 +377,7 @@ impl<'scene> Tracer<'scene> {
 
     /// The scene's closest hit along `ray`, its traversal counted for `kind` when the
     /// recorder asks for it (`--stats`) and not at all otherwise.
-    #[inline]
+    #[inline(always)]
     fn closest_hit<R: TraceRecorder>(
         &self,
         ray: &Ray,

@@ -11,10 +11,10 @@
 //! through over its length, and a surface inside a higher-priority medium is a false hit
 //! (Schmidt and Budge 2002), as it is for every other ray. Feelers still go straight.
 
-use super::{ObjectId, Scene, ShadowRole};
+use super::{ObjectId, Scene, SceneMotion, ShadowRole};
 use crate::accel::FeelerCells;
 use crate::bvh::TraversalCounter;
-use crate::geometry::{Candidate, Primitive, UvNeed};
+use crate::geometry::{Candidate, Primitive, SurfaceHit, UvNeed};
 use crate::integrator::MediaStack;
 use crate::material::{Absorption, Material};
 use crate::math::spectrum::{Cauchy, SpectralBand, spectral_bands};
@@ -121,19 +121,76 @@ impl Scene {
         let mut on_heap: Vec<Crossing> = Vec::new();
         let mut blocked = false;
         let left_behind = left_behind.map(|object| object.0);
-        // A crossing's `t` is of `ray`; a moving object's are found along the ray mapped to
-        // where its primitive is, `shift` behind.
-        let mut visit = |index: u32, primitive: &Primitive, ray: &Ray, shift: f32, inner: &mut C| {
+        let visit = |index: u32, primitive: &Primitive, inner: &mut C| match self.shadow_role(ObjectId(index)) {
+            _ if Some(index) == left_behind => ControlFlow::Continue(()),
+            ShadowRole::Ignored => ControlFlow::Continue(()),
+            ShadowRole::Opaque if primitive.occluded_counted(ray, t_max, inner) => {
+                blocked = true;
+                ControlFlow::Break(())
+            }
+            ShadowRole::Opaque => ControlFlow::Continue(()),
+            ShadowRole::Transparent => primitive.for_each_hit_counted(ray, t_max, inner, &mut |candidate| {
+                if !self.material_at(ObjectId(index), candidate.part).is_transparent() {
+                    blocked = true;
+                    return ControlFlow::Break(());
+                }
+                let crossing = Crossing { object: ObjectId(index), candidate };
+                if let Err(full) = on_stack.try_push(crossing) {
+                    on_heap.push(full.element());
+                }
+                ControlFlow::Continue(())
+            }),
+        };
+        let _ = match cells {
+            Some(cells) => self.aggregate.for_each_primitive_seen_from(cells, ray, t_max, stats, visit),
+            None => self.aggregate.for_each_primitive_along(ray, t_max, stats, visit),
+        };
+        if let Some(motion) = &self.motion
+            && !blocked
+        {
+            blocked = self.moving_crossings(motion, left_behind, ray, time, t_max, &mut on_stack, &mut on_heap, stats);
+        }
+        if blocked {
+            return Color::BLACK;
+        }
+        let crossings: &mut [Crossing] = if on_heap.is_empty() {
+            on_stack.as_mut_slice()
+        } else {
+            on_heap.extend(on_stack.iter().copied());
+            on_heap.as_mut_slice()
+        };
+        crossings.sort_unstable_by(|a, b| a.candidate.t.total_cmp(&b.candidate.t));
+        self.walk_crossings(crossings, ray, time, t_max, *media)
+    }
+
+    /// The moving objects' crossings of a feeler at `time`, added to the still objects'
+    /// (`t` of the feeler); whether an opaque one blocks it. Out of line, so the feelers of a
+    /// still keep their code.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    fn moving_crossings<C: TraversalCounter>(
+        &self,
+        motion: &SceneMotion,
+        left_behind: Option<u32>,
+        ray: &Ray,
+        time: f32,
+        t_max: f32,
+        on_stack: &mut ArrayVec<Crossing, CROSSINGS_ON_STACK>,
+        on_heap: &mut Vec<Crossing>,
+        stats: &mut C,
+    ) -> bool {
+        let mut blocked = false;
+        let visit = |index: u32, primitive: &Primitive, moved: &Ray, shift: f32, inner: &mut C| {
             let t_max = t_max - shift;
             match self.shadow_role(ObjectId(index)) {
                 _ if Some(index) == left_behind => ControlFlow::Continue(()),
                 ShadowRole::Ignored => ControlFlow::Continue(()),
-                ShadowRole::Opaque if primitive.occluded_counted(ray, t_max, inner) => {
+                ShadowRole::Opaque if primitive.occluded_counted(moved, t_max, inner) => {
                     blocked = true;
                     ControlFlow::Break(())
                 }
                 ShadowRole::Opaque => ControlFlow::Continue(()),
-                ShadowRole::Transparent => primitive.for_each_hit_counted(ray, t_max, inner, &mut |candidate| {
+                ShadowRole::Transparent => primitive.for_each_hit_counted(moved, t_max, inner, &mut |candidate| {
                     if !self.material_at(ObjectId(index), candidate.part).is_transparent() {
                         blocked = true;
                         return ControlFlow::Break(());
@@ -147,25 +204,19 @@ impl Scene {
                 }),
             }
         };
-        let still = |index: u32, primitive: &Primitive, inner: &mut C| visit(index, primitive, ray, 0.0, inner);
-        let flow = match cells {
-            Some(cells) => self.aggregate.for_each_primitive_seen_from(cells, ray, t_max, stats, still),
-            None => self.aggregate.for_each_primitive_along(ray, t_max, stats, still),
-        };
-        if let (Some(motion), true) = (&self.motion, flow.is_continue()) {
-            let _ = self.for_each_moving_crossing(motion, ray, time, t_max, stats, visit);
-        }
-        if blocked {
-            return Color::BLACK;
-        }
-        let crossings: &mut [Crossing] = if on_heap.is_empty() {
-            on_stack.as_mut_slice()
-        } else {
-            on_heap.extend(on_stack.iter().copied());
-            on_heap.as_mut_slice()
-        };
-        crossings.sort_unstable_by(|a, b| a.candidate.t.total_cmp(&b.candidate.t));
-        self.walk_crossings(crossings, ray, time, t_max, *media)
+        let _ = self.for_each_moving_crossing(motion, ray, time, t_max, stats, visit);
+        blocked
+    }
+
+    /// The surface of a crossing in a scene with moving objects: where its object is at
+    /// `time`.
+    #[inline(never)]
+    fn crossing_hit(&self, motion: &SceneMotion, ray: &Ray, time: f32, crossing: &Crossing) -> SurfaceHit {
+        let (index, candidate, uv) = (crossing.object.0, &crossing.candidate, UvNeed::Unneeded);
+        let primitives = self.primitives();
+        motion
+            .surface_hit(primitives, ray, time, index, candidate, uv)
+            .unwrap_or_else(|| primitives[index as usize].surface_hit_with(ray, candidate, index, uv))
     }
 
     /// The product along the feeler, crossing by crossing in order.
@@ -181,11 +232,15 @@ impl Scene {
             t_before = crossing.candidate.t;
             let index = crossing.object.0;
             let material = self.material_at(crossing.object, crossing.candidate.part);
-            let primitives = self.primitives();
-            let (candidate, uv) = (&crossing.candidate, UvNeed::Unneeded);
-            let moved =
-                self.motion.as_ref().and_then(|motion| motion.surface_hit(primitives, ray, time, index, candidate, uv));
-            let hit = moved.unwrap_or_else(|| primitives[index as usize].surface_hit_with(ray, candidate, index, uv));
+            let hit = match &self.motion {
+                None => self.primitives()[index as usize].surface_hit_with(
+                    ray,
+                    &crossing.candidate,
+                    index,
+                    UvNeed::Unneeded,
+                ),
+                Some(motion) => self.crossing_hit(motion, ray, time, crossing),
+            };
             let entering = hit.is_front_face(ray.direction);
             let normal = if entering { hit.shading_normal } else { -hit.shading_normal };
             let cos_incident = (-unit_direction.dot(normal)).clamp(0.0, 1.0);

@@ -22,8 +22,9 @@ impl Scene {
 
     /// [`Scene::closest_hit`] at `time` of the shutter interval (where the moving objects
     /// are then), for a ray that starts on object `left_behind` and cannot meet it again
-    /// ([`Scene::left_behind`]): that object is not tested.
-    #[inline]
+    /// ([`Scene::left_behind`]): that object is not tested. Always inlined, as it was
+    /// before the motion branch made it larger: every ray of the tracer calls it.
+    #[inline(always)]
     pub fn closest_hit_past<C: TraversalCounter>(
         &self,
         ray: &Ray,
