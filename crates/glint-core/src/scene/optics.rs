@@ -105,14 +105,12 @@ impl Scene {
 
     /// A feeler's transmittance with its crossings taken in order from `media` (see the
     /// module's notes). The feelers of a scene without these optics never come here.
-    #[allow(clippy::too_many_arguments)]
     #[inline]
     pub(super) fn ordered_transmittance<C: TraversalCounter>(
         &self,
         cells: Option<&FeelerCells>,
         left_behind: Option<ObjectId>,
         ray: &Ray,
-        time: f32,
         t_max: f32,
         media: &MediaStack,
         stats: &mut C,
@@ -145,11 +143,6 @@ impl Scene {
             Some(cells) => self.aggregate.for_each_primitive_seen_from(cells, ray, t_max, stats, visit),
             None => self.aggregate.for_each_primitive_along(ray, t_max, stats, visit),
         };
-        if let Some(motion) = &self.motion
-            && !blocked
-        {
-            blocked = self.moving_crossings(motion, left_behind, ray, time, t_max, &mut on_stack, &mut on_heap, stats);
-        }
         if blocked {
             return Color::BLACK;
         }
@@ -160,37 +153,45 @@ impl Scene {
             on_heap.as_mut_slice()
         };
         crossings.sort_unstable_by(|a, b| a.candidate.t.total_cmp(&b.candidate.t));
-        self.walk_crossings(crossings, ray, time, t_max, *media)
+        self.walk_crossings(crossings, ray, t_max, *media, |crossing| {
+            let index = crossing.object.0;
+            self.primitives()[index as usize].surface_hit_with(ray, &crossing.candidate, index, UvNeed::Unneeded)
+        })
     }
 
-    /// The moving objects' crossings of a feeler at `time`, added to the still objects'
-    /// (`t` of the feeler); whether an opaque one blocks it. Out of line, so the feelers of a
-    /// still keep their code.
+    /// [`Scene::ordered_transmittance`] at `time` in a scene with moving objects: the still
+    /// objects' crossings, then the moving objects' where they are then, in order. Out of
+    /// line, and a function of its own, so the feelers of a still keep their code.
     #[allow(clippy::too_many_arguments)]
     #[inline(never)]
-    fn moving_crossings<C: TraversalCounter>(
+    pub(super) fn ordered_transmittance_in_motion<C: TraversalCounter>(
         &self,
         motion: &SceneMotion,
-        left_behind: Option<u32>,
+        cells: Option<&FeelerCells>,
+        left_behind: Option<ObjectId>,
         ray: &Ray,
         time: f32,
         t_max: f32,
-        on_stack: &mut ArrayVec<Crossing, CROSSINGS_ON_STACK>,
-        on_heap: &mut Vec<Crossing>,
+        media: &MediaStack,
         stats: &mut C,
-    ) -> bool {
+    ) -> Color {
+        let mut on_stack: ArrayVec<Crossing, CROSSINGS_ON_STACK> = ArrayVec::new();
+        let mut on_heap: Vec<Crossing> = Vec::new();
         let mut blocked = false;
-        let visit = |index: u32, primitive: &Primitive, moved: &Ray, shift: f32, inner: &mut C| {
+        let left_behind = left_behind.map(|object| object.0);
+        // A crossing's `t` is of `ray`; a moving object's are found along the ray mapped to
+        // where its primitive is, `shift` behind.
+        let mut visit = |index: u32, primitive: &Primitive, ray: &Ray, shift: f32, inner: &mut C| {
             let t_max = t_max - shift;
             match self.shadow_role(ObjectId(index)) {
                 _ if Some(index) == left_behind => ControlFlow::Continue(()),
                 ShadowRole::Ignored => ControlFlow::Continue(()),
-                ShadowRole::Opaque if primitive.occluded_counted(moved, t_max, inner) => {
+                ShadowRole::Opaque if primitive.occluded_counted(ray, t_max, inner) => {
                     blocked = true;
                     ControlFlow::Break(())
                 }
                 ShadowRole::Opaque => ControlFlow::Continue(()),
-                ShadowRole::Transparent => primitive.for_each_hit_counted(moved, t_max, inner, &mut |candidate| {
+                ShadowRole::Transparent => primitive.for_each_hit_counted(ray, t_max, inner, &mut |candidate| {
                     if !self.material_at(ObjectId(index), candidate.part).is_transparent() {
                         blocked = true;
                         return ControlFlow::Break(());
@@ -204,23 +205,43 @@ impl Scene {
                 }),
             }
         };
-        let _ = self.for_each_moving_crossing(motion, ray, time, t_max, stats, visit);
-        blocked
-    }
-
-    /// The surface of a crossing in a scene with moving objects: where its object is at
-    /// `time`.
-    #[inline(never)]
-    fn crossing_hit(&self, motion: &SceneMotion, ray: &Ray, time: f32, crossing: &Crossing) -> SurfaceHit {
-        let (index, candidate, uv) = (crossing.object.0, &crossing.candidate, UvNeed::Unneeded);
-        let primitives = self.primitives();
-        motion
-            .surface_hit(primitives, ray, time, index, candidate, uv)
-            .unwrap_or_else(|| primitives[index as usize].surface_hit_with(ray, candidate, index, uv))
+        let still = |index: u32, primitive: &Primitive, inner: &mut C| visit(index, primitive, ray, 0.0, inner);
+        let flow = match cells {
+            Some(cells) => self.aggregate.for_each_primitive_seen_from(cells, ray, t_max, stats, still),
+            None => self.aggregate.for_each_primitive_along(ray, t_max, stats, still),
+        };
+        if flow.is_continue() {
+            let _ = self.for_each_moving_crossing(motion, ray, time, t_max, stats, visit);
+        }
+        if blocked {
+            return Color::BLACK;
+        }
+        let crossings: &mut [Crossing] = if on_heap.is_empty() {
+            on_stack.as_mut_slice()
+        } else {
+            on_heap.extend(on_stack.iter().copied());
+            on_heap.as_mut_slice()
+        };
+        crossings.sort_unstable_by(|a, b| a.candidate.t.total_cmp(&b.candidate.t));
+        self.walk_crossings(crossings, ray, t_max, *media, |crossing| {
+            let (index, candidate, uv) = (crossing.object.0, &crossing.candidate, UvNeed::Unneeded);
+            let primitives = self.primitives();
+            motion
+                .surface_hit(primitives, ray, time, index, candidate, uv)
+                .unwrap_or_else(|| primitives[index as usize].surface_hit_with(ray, candidate, index, uv))
+        })
     }
 
     /// The product along the feeler, crossing by crossing in order.
-    fn walk_crossings(&self, crossings: &[Crossing], ray: &Ray, time: f32, t_max: f32, mut media: MediaStack) -> Color {
+    /// `surface` is where a crossing's surface is (a moving object's, at the feeler's time).
+    fn walk_crossings(
+        &self,
+        crossings: &[Crossing],
+        ray: &Ray,
+        t_max: f32,
+        mut media: MediaStack,
+        surface: impl Fn(&Crossing) -> SurfaceHit,
+    ) -> Color {
         let outside_ior = self.environment.outside_ior;
         let interior_of = |object| self.interior_of(object);
         let speed = ray.direction.length();
@@ -230,17 +251,8 @@ impl Scene {
         for crossing in crossings {
             through *= self.absorbed_between(&media, t_before, crossing.candidate.t, speed);
             t_before = crossing.candidate.t;
-            let index = crossing.object.0;
             let material = self.material_at(crossing.object, crossing.candidate.part);
-            let hit = match &self.motion {
-                None => self.primitives()[index as usize].surface_hit_with(
-                    ray,
-                    &crossing.candidate,
-                    index,
-                    UvNeed::Unneeded,
-                ),
-                Some(motion) => self.crossing_hit(motion, ray, time, crossing),
-            };
+            let hit = surface(crossing);
             let entering = hit.is_front_face(ray.direction);
             let normal = if entering { hit.shading_normal } else { -hit.shading_normal };
             let cos_incident = (-unit_direction.dot(normal)).clamp(0.0, 1.0);

@@ -132,7 +132,12 @@ impl Scene {
         stats: &mut C,
     ) -> Color {
         let cells = self.light_buffers.get(light).and_then(Option::as_ref);
-        self.ordered_transmittance(cells, left_behind, ray, time, t_max, media, stats)
+        match &self.motion {
+            None => self.ordered_transmittance(cells, left_behind, ray, t_max, media, stats),
+            Some(motion) => {
+                self.ordered_transmittance_in_motion(motion, cells, left_behind, ray, time, t_max, media, stats)
+            }
+        }
     }
 
     #[inline]
