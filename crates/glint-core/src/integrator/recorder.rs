@@ -133,6 +133,10 @@ pub trait TraceRecorder {
     /// spread over a Phong lobe of `roughness` (integrator/glossy.rs), each weighted `1 /
     /// count` of the one ray they stand for.
     fn glossy(&mut self, _kind: RayKind, _count: u32, _roughness: f32) {}
+
+    /// The time in the shutter interval of the sample whose camera ray comes next (motion
+    /// blur only; a still's samples have none).
+    fn sample_time(&mut self, _time: f32) {}
     /// A child ray of `kind` was not traced: its weight was below the cutoff.
     fn pruned(&mut self, _kind: RayKind, _weight: Color) {}
     /// The hit is at the seed's maxRecursion: it spawns no reflected or refracted ray.

@@ -11,10 +11,10 @@
 //! through over its length, and a surface inside a higher-priority medium is a false hit
 //! (Schmidt and Budge 2002), as it is for every other ray. Feelers still go straight.
 
-use super::{ObjectId, Scene, ShadowRole};
+use super::{ObjectId, Scene, SceneMotion, ShadowRole};
 use crate::accel::FeelerCells;
 use crate::bvh::TraversalCounter;
-use crate::geometry::{Candidate, Primitive, UvNeed};
+use crate::geometry::{Candidate, Primitive, SurfaceHit, UvNeed};
 use crate::integrator::MediaStack;
 use crate::material::{Absorption, Material};
 use crate::math::spectrum::{Cauchy, SpectralBand, spectral_bands};
@@ -153,11 +153,95 @@ impl Scene {
             on_heap.as_mut_slice()
         };
         crossings.sort_unstable_by(|a, b| a.candidate.t.total_cmp(&b.candidate.t));
-        self.walk_crossings(crossings, ray, t_max, *media)
+        self.walk_crossings(crossings, ray, t_max, *media, |crossing| {
+            let index = crossing.object.0;
+            self.primitives()[index as usize].surface_hit_with(ray, &crossing.candidate, index, UvNeed::Unneeded)
+        })
+    }
+
+    /// [`Scene::ordered_transmittance`] at `time` in a scene with moving objects: the still
+    /// objects' crossings, then the moving objects' where they are then, in order. Out of
+    /// line, and a function of its own, so the feelers of a still keep their code.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    pub(super) fn ordered_transmittance_in_motion<C: TraversalCounter>(
+        &self,
+        motion: &SceneMotion,
+        cells: Option<&FeelerCells>,
+        left_behind: Option<ObjectId>,
+        ray: &Ray,
+        time: f32,
+        t_max: f32,
+        media: &MediaStack,
+        stats: &mut C,
+    ) -> Color {
+        let mut on_stack: ArrayVec<Crossing, CROSSINGS_ON_STACK> = ArrayVec::new();
+        let mut on_heap: Vec<Crossing> = Vec::new();
+        let mut blocked = false;
+        let left_behind = left_behind.map(|object| object.0);
+        // A crossing's `t` is of `ray`; a moving object's are found along the ray mapped to
+        // where its primitive is, `shift` behind.
+        let mut visit = |index: u32, primitive: &Primitive, ray: &Ray, shift: f32, inner: &mut C| {
+            let t_max = t_max - shift;
+            match self.shadow_role(ObjectId(index)) {
+                _ if Some(index) == left_behind => ControlFlow::Continue(()),
+                ShadowRole::Ignored => ControlFlow::Continue(()),
+                ShadowRole::Opaque if primitive.occluded_counted(ray, t_max, inner) => {
+                    blocked = true;
+                    ControlFlow::Break(())
+                }
+                ShadowRole::Opaque => ControlFlow::Continue(()),
+                ShadowRole::Transparent => primitive.for_each_hit_counted(ray, t_max, inner, &mut |candidate| {
+                    if !self.material_at(ObjectId(index), candidate.part).is_transparent() {
+                        blocked = true;
+                        return ControlFlow::Break(());
+                    }
+                    let candidate = Candidate { t: candidate.t + shift, ..candidate };
+                    let crossing = Crossing { object: ObjectId(index), candidate };
+                    if let Err(full) = on_stack.try_push(crossing) {
+                        on_heap.push(full.element());
+                    }
+                    ControlFlow::Continue(())
+                }),
+            }
+        };
+        let still = |index: u32, primitive: &Primitive, inner: &mut C| visit(index, primitive, ray, 0.0, inner);
+        let flow = match cells {
+            Some(cells) => self.aggregate.for_each_primitive_seen_from(cells, ray, t_max, stats, still),
+            None => self.aggregate.for_each_primitive_along(ray, t_max, stats, still),
+        };
+        if flow.is_continue() {
+            let _ = self.for_each_moving_crossing(motion, ray, time, t_max, stats, visit);
+        }
+        if blocked {
+            return Color::BLACK;
+        }
+        let crossings: &mut [Crossing] = if on_heap.is_empty() {
+            on_stack.as_mut_slice()
+        } else {
+            on_heap.extend(on_stack.iter().copied());
+            on_heap.as_mut_slice()
+        };
+        crossings.sort_unstable_by(|a, b| a.candidate.t.total_cmp(&b.candidate.t));
+        self.walk_crossings(crossings, ray, t_max, *media, |crossing| {
+            let (index, candidate, uv) = (crossing.object.0, &crossing.candidate, UvNeed::Unneeded);
+            let primitives = self.primitives();
+            motion
+                .surface_hit(primitives, ray, time, index, candidate, uv)
+                .unwrap_or_else(|| primitives[index as usize].surface_hit_with(ray, candidate, index, uv))
+        })
     }
 
     /// The product along the feeler, crossing by crossing in order.
-    fn walk_crossings(&self, crossings: &[Crossing], ray: &Ray, t_max: f32, mut media: MediaStack) -> Color {
+    /// `surface` is where a crossing's surface is (a moving object's, at the feeler's time).
+    fn walk_crossings(
+        &self,
+        crossings: &[Crossing],
+        ray: &Ray,
+        t_max: f32,
+        mut media: MediaStack,
+        surface: impl Fn(&Crossing) -> SurfaceHit,
+    ) -> Color {
         let outside_ior = self.environment.outside_ior;
         let interior_of = |object| self.interior_of(object);
         let speed = ray.direction.length();
@@ -167,10 +251,8 @@ impl Scene {
         for crossing in crossings {
             through *= self.absorbed_between(&media, t_before, crossing.candidate.t, speed);
             t_before = crossing.candidate.t;
-            let index = crossing.object.0;
             let material = self.material_at(crossing.object, crossing.candidate.part);
-            let hit =
-                self.primitives()[index as usize].surface_hit_with(ray, &crossing.candidate, index, UvNeed::Unneeded);
+            let hit = surface(crossing);
             let entering = hit.is_front_face(ray.direction);
             let normal = if entering { hit.shading_normal } else { -hit.shading_normal };
             let cos_incident = (-unit_direction.dot(normal)).clamp(0.0, 1.0);

@@ -55,6 +55,9 @@ fn node(out: &mut String, explained: &Explained, ray: &RayNode, lead: &str, inde
         head.push_str(", ");
         head.push_str(&wavelength_description(wavelength));
     }
+    if let Some(time) = ray.time {
+        let _ = write!(head, ", time {time:.4} (frames after the frame, in the shutter)");
+    }
     let groups = ray.hit().map_or(&[][..], |hit| hit.glossy.as_slice());
     let grouped = |index: usize| groups.iter().find(|group| group.count > 1 && group.children().contains(&index));
     let drawn: Vec<usize> =
