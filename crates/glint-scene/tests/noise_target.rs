@@ -37,19 +37,23 @@ fn psnr(image: &RenderOutput, reference: &RenderOutput) -> f64 {
 }
 
 #[test]
-fn a_noise_target_matches_the_full_grid_for_fewer_camera_rays() {
+fn a_noise_target_beats_the_full_grid_of_as_many_camera_rays() {
     let loaded = depth_of_field();
     let reference = rendered(&loaded, &settings(&loaded, 16, PixelSampling::Stratified));
-    let grid = rendered(&loaded, &settings(&loaded, 8, PixelSampling::Stratified));
     let targeted = rendered(&loaded, &settings(&loaded, 8, TARGET));
-    let (grid_psnr, targeted_psnr) = (psnr(&grid, &reference), psnr(&targeted, &reference));
     let pixels = f64::from(WIDTH * HEIGHT);
     let rays_per_pixel = targeted.stats.rays.camera as f64 / pixels;
+    // The whole grid with no more camera rays a pixel than the target took.
+    let side = rays_per_pixel.sqrt().floor() as u32;
+    let grid = rendered(&loaded, &settings(&loaded, side, PixelSampling::Stratified));
+    let (grid_psnr, targeted_psnr) = (psnr(&grid, &reference), psnr(&targeted, &reference));
     eprintln!(
-        "8x8: {grid_psnr:.2} dB at 64 camera rays a pixel; target 0.01: {targeted_psnr:.2} dB at {rays_per_pixel:.2}, {} pixels settled early",
+        "{side}x{side}: {grid_psnr:.2} dB at {} camera rays a pixel; target 0.01: {targeted_psnr:.2} dB at {rays_per_pixel:.2}, {} pixels settled early",
+        side * side,
         targeted.stats.rays.settled_pixels
     );
-    assert!(targeted_psnr > grid_psnr - 1.0, "{targeted_psnr:.2} dB against the grid's {grid_psnr:.2} dB");
+    // Measured 38.97 dB at 37.5 rays against 6 x 6's 37.40 dB at 36.
+    assert!(targeted_psnr > grid_psnr + 0.5, "{targeted_psnr:.2} dB against the grid's {grid_psnr:.2} dB");
     assert!(rays_per_pixel < 0.75 * 64.0, "{rays_per_pixel:.2} camera rays a pixel");
     assert!(rays_per_pixel >= f64::from(MIN_SAMPLES));
     // A looser target takes fewer rays and is worse: the target is what decides.

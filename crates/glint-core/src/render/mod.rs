@@ -265,7 +265,8 @@ impl<'scene> PixelRenderer<'scene> {
         let tree_rays_before = counters.tree_rays();
         let mut noise = PixelNoise::default();
         for position in 0..total {
-            noise.add(self.sample_in_stratum(x, y, position, order.stratum(position), counters, recorder));
+            // The grid's own sample of that stratum (noise_target.rs says why).
+            noise.add(self.sample_recorded(x, y, order.stratum(position), counters, recorder));
             if noise.settled(total, target) {
                 break;
             }
@@ -412,27 +413,11 @@ impl<'scene> PixelRenderer<'scene> {
         counters: &mut RayCounters,
         recorder: &mut R,
     ) -> Color {
-        self.sample_in_stratum(x, y, index, index, counters, recorder)
-    }
-
-    /// Sample `index` of pixel `(x, y)` (its stream's index) in stratum `stratum` of the
-    /// grid: [`Self::sample_recorded`] has them equal, a noise target takes the strata in
-    /// its own order.
-    #[inline(always)]
-    fn sample_in_stratum<R: TraceRecorder>(
-        &self,
-        x: u32,
-        y: u32,
-        index: u32,
-        stratum: u32,
-        counters: &mut RayCounters,
-        recorder: &mut R,
-    ) -> Color {
         // Every number the sample draws comes from its stream, keyed by the pixel and the
         // sample alone (principle 9): here its place in the pixel (and, for a camera with a
         // lens or a shutter, its point on the lens and its time), below at each hit.
         let stream = SampleStream::new(x, y, index).with_sampler(self.sampler);
-        let (dx, dy) = pixel_position(&stream, stratum, self.samples_per_axis);
+        let (dx, dy) = pixel_position(&stream, index, self.samples_per_axis);
         let (film_x, film_y) = (x as f32 + dx, y as f32 + dy);
         if let Some(shutter) = self.shutter {
             return self.sample_in_motion(x, y, index, (film_x, film_y), &stream, shutter, counters, recorder);

@@ -16,9 +16,19 @@
 //!
 //! Everything a pixel's decision reads is its own samples, each a pure function of the pixel
 //! and its index (the stream's), so the image is the same for any thread count, tile size
-//! or resume (DESIGN.md principle 9). Sample `k` of a pixel takes stratum
-//! `StratumOrder::stratum(k)` and stream index `k`, so what a low-discrepancy sampler
-//! draws for the `k` first samples is its own well-spread prefix.
+//! or resume (DESIGN.md principle 9). The sample a pixel takes `k`-th is its grid's sample
+//! `StratumOrder::stratum(k)`, stream and all, so a pixel that takes its whole grid has the
+//! grid's samples, summed in another order. (Giving it stream index `k` instead, so that
+//! Sobol's lens points run as a prefix, cost 1.4 dB at the whole grid on depth-of-field.toml,
+//! 128x72 at 8 x 8: 38.87 against 40.22 dB.)
+//!
+//! What it cannot see: a bright detail that few of a pixel's samples meet (an out-of-focus
+//! highlight) can be missed by all of its first 16, and the pixel stops without it. On
+//! depth-of-field.toml (128x72, at most 8 x 8, Sobol) the target 0.01 gave 38.97 dB against a
+//! 16 x 16 reference at 37.5 camera rays a pixel, where the whole 6 x 6 grid (36) gives
+//! 37.40 dB, 7 x 7 (49) 38.78 dB and 8 x 8 40.34 dB; on bench/quality/focal-blur.toml (320x180,
+//! at most 12 x 12) 0.02 gave 42.95 dB at 42.9, against 42.41 dB for 6 x 6 and 45.27 dB for
+//! 8 x 8.
 
 use crate::math::Color;
 use crate::math::srgb::srgb_from_linear;
@@ -27,8 +37,8 @@ use crate::math::srgb::srgb_from_linear;
 /// has fewer). A variance from fewer is too often far too small by chance: under a third of
 /// the true one 6.1 % of the time from 8 samples, 0.79 % from 16 (for normal samples, the
 /// chi-square law with 7 and 15 degrees of freedom). On bench/quality/focal-blur.toml
-/// (320x180, at most 8 x 8, target 0.01) a first measurement at 8 gave 37.8 dB at 23.9
-/// camera rays a pixel, at 16 40.4 dB at 30.7, against 41.2 dB for all 64.
+/// (320x180, at most 8 x 8, target 0.01, independent lens points) a first measurement at 8
+/// gave 37.8 dB at 23.9 camera rays a pixel, at 16 40.4 dB at 30.7, against 41.2 dB for all 64.
 pub const MIN_SAMPLES: u32 = 16;
 
 /// Samples taken between two measurements of a pixel's noise.
