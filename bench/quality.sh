@@ -91,9 +91,9 @@ area_scene() {
 steps() {
   local gl=("$glint" render) pov=(povray -D +WT"$threads" +W"$width" +H"$height" +FN)
   local size=(-W "$width" -H "$height" -t "$threads" -q)
-  local area_n="2 3 5 9 17" blur_s="2 3 4 6 8 12" blur_b="4 9 16 36 64 144" blur_t="0.04 0.02 0.01 0.005" aa_s="2 3 4 6" aa_r="2 3 4 5"
+  local area_n="2 3 5 9 17" blur_s="2 3 4 6 8 12" blur_b="4 9 16 36 64 144" blur_t="0.04 0.02 0.01 0.005" blur_a="3 4 6 8" aa_s="2 3 4 6" aa_r="2 3 4 5"
   if [ "$quick" = 1 ]; then
-    area_n="3 9"; blur_s="3 6"; blur_b="9 36"; blur_t="0.02"; aa_s="2 4"; aa_r="2 4"
+    area_n="3 9"; blur_s="3 6"; blur_b="9 36"; blur_t="0.02"; blur_a="4"; aa_s="2 4"; aa_r="2 4"
   fi
   for pair in ${PAIRS:-area-light focal-blur adaptive-aa}; do
     case $pair in
@@ -110,6 +110,9 @@ steps() {
         echo "$pair|povray|reference|blur_samples 256, variance 0|${pov[*]} -A +Ibench/quality/focal-blur.pov Declare=Blur_Samples=256 Declare=Blur_Variance=0 +O@IMG"
         for s in $blur_s; do
           echo "$pair|glint|stratified|-s $s|${gl[*]} bench/quality/focal-blur.toml ${size[*]} -s $s -o @IMG"
+        done
+        for s in $blur_a; do
+          echo "$pair|glint|--adaptive=0.1|-s $s|${gl[*]} bench/quality/focal-blur.toml ${size[*]} -s $s --adaptive=0.1 -o @IMG"
         done
         for t in $blur_t; do
           echo "$pair|glint|-s 12 --noise-target|$t|${gl[*]} bench/quality/focal-blur.toml ${size[*]} -s 12 --noise-target $t -o @IMG"
