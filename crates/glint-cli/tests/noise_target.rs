@@ -4,12 +4,10 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)] // Tests may fail loudly.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn glint(directory: &Path, arguments: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_glint")).args(arguments).current_dir(directory).output().unwrap()
-}
+use common::{explained_rgb_bits, exr_rgb_bits, glint};
+use std::path::PathBuf;
 
 fn depth_of_field() -> String {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/depth-of-field.toml").to_string_lossy().into_owned()
@@ -51,14 +49,7 @@ fn the_explained_colour_of_a_pixel_is_the_rendered_one_bit_for_bit() {
     render.extend(SMALL);
     let output = glint(dir.path(), &render);
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-    let image = exr::prelude::read_all_flat_layers_from_file(dir.path().join("small.exr")).unwrap();
-    let layer = &image.layer_data[0];
-    let width = layer.size.width();
-    let channel = |name: &str| -> Vec<f32> {
-        let found = layer.channel_data.list.iter().find(|c| c.name.to_string() == name).unwrap();
-        found.sample_data.values_as_f32().collect()
-    };
-    let (red, green, blue) = (channel("R"), channel("G"), channel("B"));
+    let rendered = exr_rgb_bits(&dir.path().join("small.exr"));
     // The sky, a blurred ball before the plane of focus, the ball in it, the floor behind.
     for (x, y) in [(2, 2), (10, 24), (32, 20), (50, 30)] {
         let pixel = format!("{x},{y}");
@@ -66,11 +57,7 @@ fn the_explained_colour_of_a_pixel_is_the_rendered_one_bit_for_bit() {
         arguments.extend(SMALL);
         let output = glint(dir.path(), &arguments);
         assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
-        let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
-        let explained: Vec<u32> =
-            json["pixel"]["color"].as_array().unwrap().iter().map(|v| (v.as_f64().unwrap() as f32).to_bits()).collect();
-        let index = y * width + x;
-        assert_eq!(explained, vec![red[index].to_bits(), green[index].to_bits(), blue[index].to_bits()], "({x}, {y})");
+        assert_eq!(explained_rgb_bits(&output), rendered(x, y), "({x}, {y})");
     }
 }
 

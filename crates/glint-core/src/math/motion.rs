@@ -163,7 +163,7 @@ impl ObjectMotion {
     /// is linear in the time for a fixed point and linear in the point for a fixed time, so
     /// its extremes over the box and the segment are at corners and ends: the ends' boxes
     /// bound it exactly. Where angles change, the segment is cut into steps of at most
-    /// [`SWEEP_STEP_RADIANS`] of rotation, and over a step from `t0` to `t1` a point `q`
+    /// `SWEEP_STEP_RADIANS` of rotation, and over a step from `t0` to `t1` a point `q`
     /// moves from `R0 S0 q + T0` by at most `|(S1 - S0) q| + |dR| |S0 q|` plus the
     /// translation's own sweep, where `|dR| <= |d rx| + |d ry| + |d rz|` (a rotation by
     /// `a` moves a vector of length `l` by `2 l sin(a / 2) <= a l`, and the three add by the

@@ -7,6 +7,7 @@
 mod adaptive;
 mod layers;
 mod memory;
+mod motion_sample;
 mod noise_target;
 mod part;
 mod pool;
@@ -249,37 +250,6 @@ impl<'scene> PixelRenderer<'scene> {
         }
     }
 
-    /// A pixel sampled until its noise is at most `target` (`noise_target.rs`): the mean of
-    /// the samples it took. Out of line, as [`Self::lone_adaptive_pixel`] is.
-    #[inline(never)]
-    fn noise_target_pixel<R: TraceRecorder>(
-        &self,
-        x: u32,
-        y: u32,
-        target: f32,
-        counters: &mut RayCounters,
-        recorder: &mut R,
-    ) -> Color {
-        let order = &self.stratum_order;
-        let total = order.len();
-        let tree_rays_before = counters.tree_rays();
-        let mut noise = PixelNoise::default();
-        for position in 0..total {
-            // The grid's own sample of that stratum (noise_target.rs says why).
-            noise.add(self.sample_recorded(x, y, order.stratum(position), counters, recorder));
-            if noise.settled(total, target) {
-                break;
-            }
-        }
-        if noise.count() < total {
-            counters.settled_pixels += 1;
-        }
-        let tree_rays = counters.tree_rays() - tree_rays_before;
-        counters.most_tree_rays_per_pixel = counters.most_tree_rays_per_pixel.max(tree_rays);
-        counters.pixels += 1;
-        noise.mean()
-    }
-
     /// An adaptive pixel on its own, its neighbours' probes traced to decide it. Kept out of
     /// line: inlined into every caller of [`Self::pixel_recorded`] it cost stratified renders
     /// 3 % of their instructions (whitted, callgrind).
@@ -431,53 +401,6 @@ impl<'scene> PixelRenderer<'scene> {
         };
         counters.camera += 1;
         let color = self.tracer.trace(&ray, &RayState::camera(self.camera_media, stream), counters, recorder);
-        if color.is_finite() {
-            color
-        } else {
-            counters.non_finite_samples += 1;
-            Color::BLACK
-        }
-    }
-}
-
-impl PixelRenderer<'_> {
-    /// [`PixelRenderer::sample_recorded`] in a scene with motion blur: the sample's time in
-    /// the shutter interval from its stream ([`shutter_fraction`]), the camera's rays there,
-    /// and a camera ray that carries the time down its tree. Kept out of line, so a still's
-    /// samples keep their code.
-    #[allow(clippy::too_many_arguments)]
-    #[inline(never)]
-    fn sample_in_motion<R: TraceRecorder>(
-        &self,
-        x: u32,
-        y: u32,
-        index: u32,
-        (film_x, film_y): (f32, f32),
-        stream: &SampleStream,
-        shutter: Shutter,
-        counters: &mut RayCounters,
-        recorder: &mut R,
-    ) -> Color {
-        let count = self.samples_per_axis * self.samples_per_axis;
-        let time = shutter.time_at(shutter_fraction(x, y, index, count, stream));
-        let scene = self.tracer.scene();
-        let moved_rays;
-        let rays = match scene.motion().and_then(|motion| motion.camera.as_ref()) {
-            Some(camera) => {
-                moved_rays = camera.at(time).film_rays(self.width, self.height);
-                &moved_rays
-            }
-            None => &self.rays,
-        };
-        let ray = if rays.has_lens() {
-            rays.lens_ray(film_x, film_y, stream.get_2d(SamplePurpose::Lens))
-        } else {
-            rays.ray(film_x, film_y)
-        };
-        counters.camera += 1;
-        let state = RayState::camera(self.camera_media, *stream).at_time(time);
-        recorder.sample_time(time);
-        let color = self.tracer.trace(&ray, &state, counters, recorder);
         if color.is_finite() {
             color
         } else {

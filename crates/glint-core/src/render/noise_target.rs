@@ -30,6 +30,8 @@
 //! at most 12 x 12) 0.02 gave 42.95 dB at 42.9, against 42.41 dB for 6 x 6 and 45.27 dB for
 //! 8 x 8.
 
+use super::PixelRenderer;
+use crate::integrator::{RayCounters, TraceRecorder};
 use crate::math::Color;
 use crate::math::srgb::srgb_from_linear;
 
@@ -163,6 +165,39 @@ impl PixelNoise {
             || (taken >= MIN_SAMPLES
                 && (taken - MIN_SAMPLES).is_multiple_of(CHECK_EVERY)
                 && self.standard_error() <= f64::from(target))
+    }
+}
+
+impl PixelRenderer<'_> {
+    /// A pixel sampled until its noise is at most `target` (`noise_target.rs`): the mean of
+    /// the samples it took. Out of line, as [`Self::lone_adaptive_pixel`] is.
+    #[inline(never)]
+    pub(super) fn noise_target_pixel<R: TraceRecorder>(
+        &self,
+        x: u32,
+        y: u32,
+        target: f32,
+        counters: &mut RayCounters,
+        recorder: &mut R,
+    ) -> Color {
+        let order = &self.stratum_order;
+        let total = order.len();
+        let tree_rays_before = counters.tree_rays();
+        let mut noise = PixelNoise::default();
+        for position in 0..total {
+            // The grid's own sample of that stratum (noise_target.rs says why).
+            noise.add(self.sample_recorded(x, y, order.stratum(position), counters, recorder));
+            if noise.settled(total, target) {
+                break;
+            }
+        }
+        if noise.count() < total {
+            counters.settled_pixels += 1;
+        }
+        let tree_rays = counters.tree_rays() - tree_rays_before;
+        counters.most_tree_rays_per_pixel = counters.most_tree_rays_per_pixel.max(tree_rays);
+        counters.pixels += 1;
+        noise.mean()
     }
 }
 
